@@ -157,7 +157,7 @@ fn points_of_every_dimension() {
     let mid = CubicBez::new(glam::Vec2::ZERO, glam::Vec2::X, glam::Vec2::Y, glam::Vec2::ONE).sample_uniform(3)[1];
     assert_eq!(mid, glam::Vec2::new(0.5, 0.5));
     let mid = QuadBez::new(glam::DVec4::ZERO, glam::DVec4::X, glam::DVec4::ONE).sample_uniform(3)[1];
-    assert_eq!(mid, glam::DVec4::new(0.5, 0.25, 0.25, 0.25));
+    assert_eq!(mid, glam::DVec4::new(0.75, 0.25, 0.25, 0.25));
 }
 
 #[allow(dead_code)]
