@@ -98,7 +98,7 @@ pub fn to_svg(fig: &Figure) -> String {
                 }
             }
             Item::Text { at, offset, text, size, color, anchor } => {
-                let q = v.to_px(*at) + *offset;
+                let q = keep_on_canvas(v.to_px(*at) + *offset, text, *size, *anchor, fig.width, fig.height);
                 let anchor = match anchor {
                     Anchor::Start => "start",
                     Anchor::Middle => "middle",
@@ -117,6 +117,20 @@ pub fn to_svg(fig: &Figure) -> String {
     }
     s.push_str("</svg>\n");
     s
+}
+
+/// Moves a label's anchor so its (estimated) extent stays inside the canvas.
+fn keep_on_canvas(q: DVec2, text: &str, size: f64, anchor: Anchor, width: f64, height: f64) -> DVec2 {
+    // Average glyph advance of a sans-serif face is about 0.6 em.
+    let w = 0.6 * size * text.chars().count() as f64;
+    let (left, right) = match anchor {
+        Anchor::Start => (0.0, w),
+        Anchor::Middle => (w / 2.0, w / 2.0),
+        Anchor::End => (w, 0.0),
+    };
+    let x = q.x.min(width - 4.0 - right).max(4.0 + left);
+    let y = q.y.clamp(size + 2.0, height - 4.0);
+    DVec2::new(x, y)
 }
 
 /// The filled triangle of an arrow head at `b` (pixel coordinates), or `None` for a

@@ -1,0 +1,6 @@
+//! One module per subcommand.
+
+pub mod demo;
+pub mod plot;
+pub mod sample;
+pub mod schema;

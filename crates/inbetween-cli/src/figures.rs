@@ -1,0 +1,188 @@
+//! Building figures of curves: the curve, its control polygon, convex hull and end
+//! tangents, for `plot` and the demo page.
+
+use std::path::Path;
+
+use glam::{DVec2, DVec3};
+use inbetween::{Bezier, ConvexHull2, Curve};
+use inbetween_io::figure::{Anchor, Figure, Item, Stroke, palette};
+use inbetween_io::projection::Camera;
+use inbetween_io::spec::{Coords, CurveKind, Loaded, LoadedCurve};
+
+/// How `plot` draws.
+#[derive(Clone, Copy, Debug)]
+pub struct PlotOptions {
+    /// Canvas width, pixels.
+    pub width: f64,
+    /// Canvas height, pixels.
+    pub height: f64,
+    /// Camera for 3-D curves.
+    pub camera: Camera,
+    /// Sample count for curves without an exact cubic path.
+    pub samples: usize,
+}
+
+/// Writes a figure as SVG and/or PNG, each atomically.
+pub fn write_figure(fig: &Figure, svg: Option<&Path>, png: Option<&Path>) -> Result<(), String> {
+    if let Some(p) = svg {
+        inbetween_io::atomic::write_atomic(p, inbetween_io::svg::to_svg(fig).as_bytes()).map_err(|e| e.to_string())?;
+    }
+    if let Some(p) = png {
+        let bytes = inbetween_io::png::to_png(fig).map_err(|e| format!("{}: {e}", p.display()))?;
+        inbetween_io::atomic::write_atomic(p, &bytes).map_err(|e| e.to_string())?;
+    }
+    Ok(())
+}
+
+/// The figure `plot` draws for any loaded curve.
+pub fn curve_figure(curve: &LoadedCurve, opts: &PlotOptions) -> Result<Figure, String> {
+    let mut fig = Figure::new(opts.width, opts.height);
+    match curve {
+        LoadedCurve::D1(c) => graph_1d(&mut fig, c, opts.samples),
+        LoadedCurve::D2(c) => plane(&mut fig, c, |p| p, opts.samples),
+        LoadedCurve::D3(c) => {
+            // A grid in screen space would read as world coordinates; leave it out.
+            fig.grid = false;
+            let cam = opts.camera;
+            if let Some(b) = &c.bezier {
+                add_box(&mut fig, &b.control_box().min, &b.control_box().max, &cam);
+            }
+            plane(&mut fig, c, |p| cam.project(p), opts.samples);
+        }
+        LoadedCurve::D4(_) => {
+            return Err("plot: 4-D curves cannot be drawn; plot one to three of their coordinates instead".into());
+        }
+    }
+    Ok(fig)
+}
+
+/// A 1-D curve as the graph `(t, x(t))`. A 1-D Bezier's graph is the 2-D Bezier with
+/// control points `(i/n, Pᵢ)`, drawn with its polygon and hull.
+fn graph_1d(fig: &mut Figure, c: &Loaded<f64>, samples: usize) {
+    fig.equal_axes = false;
+    let (t0, t1) = c.curve.domain();
+    match &c.bezier {
+        Some(b) if c.kind != CurveKind::Polynomial || b.degree() <= 3 => {
+            let n = b.degree().max(1) as f64;
+            let lifted: Vec<DVec2> =
+                b.points().iter().enumerate().map(|(i, &p)| DVec2::new(i as f64 / n, p)).collect();
+            let lifted = Bezier::new(lifted).expect("finite");
+            add_hull(fig, lifted.points());
+            add_control_polygon(fig, lifted.points(), true);
+            add_bezier(fig, &lifted, palette::CURVE, samples);
+        }
+        _ => {
+            let pts: Vec<DVec2> = (0..samples)
+                .map(|i| {
+                    let t = t0 + (t1 - t0) * i as f64 / (samples - 1) as f64;
+                    DVec2::new(t, c.curve.eval(t))
+                })
+                .collect();
+            fig.push(Item::Polyline { points: pts, stroke: Stroke::solid(palette::CURVE, 2.5), closed: false });
+        }
+    }
+}
+
+/// A 2-D (or projected 3-D) curve with control polygon, hull and end tangents.
+fn plane<P: Coords>(fig: &mut Figure, c: &Loaded<P>, to_2d: impl Fn(P) -> DVec2, samples: usize) {
+    let (t0, t1) = c.curve.domain();
+    let pts: Vec<DVec2> =
+        (0..samples).map(|i| to_2d(c.curve.eval(t0 + (t1 - t0) * i as f64 / (samples - 1) as f64))).collect();
+    if let Some(b) = &c.bezier {
+        let control: Vec<DVec2> = b.points().iter().map(|&p| to_2d(p)).collect();
+        add_hull(fig, &control);
+        add_control_polygon(fig, &control, true);
+    }
+    match &c.bezier {
+        Some(b) if P::DIM == 2 && b.degree() <= 3 => {
+            let flat = Bezier::new(b.points().iter().map(|&p| to_2d(p)).collect()).expect("finite");
+            add_bezier(fig, &flat, palette::CURVE, samples);
+        }
+        _ => {
+            fig.push(Item::Polyline { points: pts.clone(), stroke: Stroke::solid(palette::CURVE, 2.5), closed: false });
+        }
+    }
+    // End tangents as arrows of a fixed share of the figure's size.
+    let (lo, hi) = fig.world_bounds();
+    let len = (hi - lo).max_element() * 0.18;
+    for (t, label) in [(t0, "Q′(start)"), (t1, "Q′(end)")] {
+        if let Some(dir) = c.curve.unit_tangent(t) {
+            let at = to_2d(c.curve.eval(t));
+            let tip = to_2d(c.curve.eval(t) + dir * 1.0);
+            if let Some(d2) = (tip - at).try_normalize() {
+                add_arrow(fig, at, at + d2 * len, label);
+            }
+        }
+    }
+    if c.kind == CurveKind::Circle {
+        let centre = to_2d(c.curve.eval(t0) * 0.5 + c.curve.eval((t0 + t1) * 0.5) * 0.5);
+        fig.push(Item::Dot { at: centre, radius: 3.0, fill: palette::CONTROL });
+    }
+}
+
+/// Draws a Bezier: exact cubic path up to degree 3 (lower degrees elevated), sampled
+/// polyline above.
+pub fn add_bezier(fig: &mut Figure, b: &Bezier<DVec2>, color: inbetween_io::figure::Color, samples: usize) {
+    let stroke = Stroke::solid(color, 2.5);
+    let mut b = b.clone();
+    while b.degree() < 3 {
+        b = b.elevate();
+    }
+    if b.degree() == 3 {
+        let p = b.points();
+        fig.push(Item::Cubic { points: [p[0], p[1], p[2], p[3]], stroke });
+    } else {
+        fig.push(Item::Polyline { points: b.sample_uniform(samples), stroke, closed: false });
+    }
+}
+
+/// The control polygon: dashed grey lines, dots and `P0 … Pn` labels.
+pub fn add_control_polygon(fig: &mut Figure, points: &[DVec2], labels: bool) {
+    fig.push(Item::Polyline { points: points.to_vec(), stroke: Stroke::dashed(palette::CONTROL, 1.2, 5.0), closed: false });
+    for (i, &p) in points.iter().enumerate() {
+        fig.push(Item::Dot { at: p, radius: 4.0, fill: palette::CONTROL });
+        if labels {
+            fig.push(label(p, &format!("P{i}"), DVec2::new(7.0, -7.0), Anchor::Start));
+        }
+    }
+}
+
+/// The convex hull of the control points, filled translucent.
+pub fn add_hull(fig: &mut Figure, points: &[DVec2]) {
+    let hull = ConvexHull2::new(points);
+    if hull.vertices().len() >= 3 {
+        fig.push(Item::Polygon {
+            points: hull.vertices().to_vec(),
+            fill: palette::HULL.alpha(60),
+            stroke: Some(Stroke::solid(palette::HULL.alpha(160), 1.0)),
+        });
+    }
+}
+
+/// A red tangent arrow with a label at its tip.
+pub fn add_arrow(fig: &mut Figure, from: DVec2, to: DVec2, text: &str) {
+    fig.push(Item::Arrow { from, to, stroke: Stroke::solid(palette::TANGENT, 2.0) });
+    fig.push(Item::Text { at: to, offset: DVec2::new(6.0, 4.0), text: text.into(), size: 12.0, color: palette::TANGENT, anchor: Anchor::Start });
+}
+
+/// A text label.
+pub fn label(at: DVec2, text: &str, offset: DVec2, anchor: Anchor) -> Item {
+    Item::Text { at, offset, text: text.into(), size: 13.0, color: palette::TEXT, anchor }
+}
+
+/// The 12 edges of an axis-aligned box in 3-D, projected.
+pub fn add_box(fig: &mut Figure, lo: &DVec3, hi: &DVec3, cam: &Camera) {
+    let corner = |i: usize| DVec3::new(
+        if i & 1 == 0 { lo.x } else { hi.x },
+        if i & 2 == 0 { lo.y } else { hi.y },
+        if i & 4 == 0 { lo.z } else { hi.z },
+    );
+    for i in 0..8 {
+        for bit in [1, 2, 4] {
+            if i & bit == 0 {
+                let (a, b) = (cam.project(corner(i)), cam.project(corner(i | bit)));
+                fig.push(Item::Polyline { points: vec![a, b], stroke: Stroke::solid(palette::CURVE4.alpha(140), 1.0), closed: false });
+            }
+        }
+    }
+}

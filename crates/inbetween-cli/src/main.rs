@@ -1,0 +1,58 @@
+//! `inbetween`: sample, plot and demonstrate parametric curves.
+//!
+//! ```text
+//! inbetween demo [--out DIR]                      the gallery page of every curve
+//! inbetween sample [FILE] [--steps N | --at T,..] [--derivatives K] [--format csv|json] [--table] [-o FILE]
+//! inbetween plot [FILE] --svg OUT.svg [--png OUT.png] [--azimuth A --elevation E]
+//! inbetween schema [-o FILE]                      the JSON Schema of the curve format
+//! ```
+//!
+//! A missing FILE or `-` reads standard input. Errors print one line
+//! (`inbetween: error: FILE: FIELD: problem`) and exit with status 1.
+
+mod cmd;
+mod figures;
+mod input;
+
+use std::process::ExitCode;
+
+use clap::{Parser, Subcommand};
+
+/// Parametric curves for animation and drawing.
+#[derive(Parser)]
+#[command(name = "inbetween", version, about, long_about = None)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Write the gallery page showing every curve of the library (no input needed).
+    Demo(cmd::demo::Args),
+    /// Evaluate a curve description at parameters; CSV, JSON or the course's table.
+    Sample(cmd::sample::Args),
+    /// Draw a curve with its control polygon, convex hull and end tangents (SVG/PNG).
+    Plot(cmd::plot::Args),
+    /// Print the JSON Schema of the curve description format.
+    Schema(cmd::schema::Args),
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Demo(a) => cmd::demo::run(a),
+        Command::Sample(a) => cmd::sample::run(a),
+        Command::Plot(a) => cmd::plot::run(a),
+        Command::Schema(a) => cmd::schema::run(a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(message) => {
+            // One line, whatever the message held.
+            let one_line = message.replace('\n', " ");
+            eprintln!("inbetween: error: {one_line}");
+            ExitCode::FAILURE
+        }
+    }
+}
