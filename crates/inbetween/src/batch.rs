@@ -20,8 +20,12 @@ use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
 
-/// Number of interleaved difference chains in [`forward_difference`].
+/// Number of interleaved difference chains in [`forward_difference`] (fits the 16
+/// SSE2 registers of the default x86-64 target).
 pub const LANES: usize = 4;
+
+/// Chains used by the AVX2 path of [`forward_difference_many`] (twice as wide registers).
+pub const AVX2_LANES: usize = 8;
 
 /// Writes `Q(uᵢ)` for `uᵢ = i / (n - 1)`, `i = 0..n`, `n = out.len()`, into `out`
 /// (`n = 1` writes `Q(0)`). The last point is exactly `Q(1)`'s Horner value.
@@ -33,7 +37,7 @@ pub const LANES: usize = 4;
 /// batch::eval_uniform(&q, &mut out);
 /// assert!((out[3] - 2.685).abs() < 1e-14);
 /// ```
-#[inline]
+#[inline(always)]
 pub fn eval_uniform<P: Vector>(q: &CubicPoly<P>, out: &mut [P]) {
     let n = out.len();
     let step = P::Scalar::ONE / P::Scalar::from_usize(n.saturating_sub(1).max(1));
@@ -64,23 +68,31 @@ pub fn eval_uniform<P: Vector>(q: &CubicPoly<P>, out: &mut [P]) {
 ///     assert!((p - q.eval(i as f64 / 63.0)).abs() < 1e-13);
 /// }
 /// ```
+#[inline(always)]
 pub fn forward_difference<P: Vector>(q: &CubicPoly<P>, out: &mut [P]) {
+    forward_difference_chains::<P, LANES>(q, out);
+}
+
+/// [`forward_difference`] with `L` interleaved chains.
+#[inline(always)]
+fn forward_difference_chains<P: Vector, const L: usize>(q: &CubicPoly<P>, out: &mut [P]) {
+    const { assert!(L > 0) };
     let n = out.len();
-    if n < 2 * LANES {
+    if n < 2 * L {
         eval_uniform(q, out);
         return;
     }
     let h = P::Scalar::ONE / P::Scalar::from_usize(n - 1);
-    let big = h * P::Scalar::from_usize(LANES);
+    let big = h * P::Scalar::from_usize(L);
     let (h2, h3) = (big * big, big * big * big);
     let six = P::Scalar::from_f64(6.0);
     let two = P::Scalar::from_f64(2.0);
     let three = P::Scalar::from_f64(3.0);
     let d3 = q.a * (six * h3);
-    let mut p = [P::ZERO; LANES];
-    let mut d1 = [P::ZERO; LANES];
-    let mut d2 = [P::ZERO; LANES];
-    for lane in 0..LANES {
+    let mut p = [P::ZERO; L];
+    let mut d1 = [P::ZERO; L];
+    let mut d2 = [P::ZERO; L];
+    for lane in 0..L {
         let u = P::Scalar::from_usize(lane) * h;
         // Differences of Q at u with step H: exact Taylor expansion of the cubic.
         let q1 = (q.a * (three * u) + q.b * two) * u + q.c; // Q'(u)
@@ -89,16 +101,16 @@ pub fn forward_difference<P: Vector>(q: &CubicPoly<P>, out: &mut [P]) {
         d1[lane] = q1 * big + q2 * (h2 / two) + q.a * h3;
         d2[lane] = q2 * h2 + d3;
     }
-    let full = n / LANES;
-    for chunk in out[..full * LANES].chunks_exact_mut(LANES) {
-        for lane in 0..LANES {
+    let full = n / L;
+    for chunk in out[..full * L].chunks_exact_mut(L) {
+        for lane in 0..L {
             chunk[lane] = p[lane];
             p[lane] += d1[lane];
             d1[lane] += d2[lane];
             d2[lane] += d3;
         }
     }
-    for (lane, o) in out[full * LANES..].iter_mut().enumerate() {
+    for (lane, o) in out[full * L..].iter_mut().enumerate() {
         *o = p[lane];
     }
     out[n - 1] = q.eval(P::Scalar::ONE);
@@ -129,6 +141,45 @@ pub fn eval_uniform_many<P: Vector>(curves: &[CubicPoly<P>], points_per_curve: u
     eval_many_portable(curves, points_per_curve, out);
 }
 
+/// Forward differencing of every curve at `points_per_curve` equal steps (see
+/// [`forward_difference`]); curve `k`'s points go to
+/// `out[k * points_per_curve ..][.. points_per_curve]`. Dispatches at run time to a copy
+/// compiled for AVX2 where the processor has it, which runs [`AVX2_LANES`] chains
+/// (results then differ from [`forward_difference`] by rounding only).
+///
+/// # Panics
+/// If `out.len() != curves.len() * points_per_curve`.
+pub fn forward_difference_many<P: Vector>(curves: &[CubicPoly<P>], points_per_curve: usize, out: &mut [P]) {
+    assert_eq!(out.len(), curves.len() * points_per_curve, "output slice has the wrong length");
+    if points_per_curve == 0 {
+        return;
+    }
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            unsafe { fd_many_avx2(curves, points_per_curve, out) };
+            return;
+        }
+    }
+    fd_many_portable(curves, points_per_curve, out);
+}
+
+#[inline(always)]
+fn fd_many_portable<P: Vector>(curves: &[CubicPoly<P>], m: usize, out: &mut [P]) {
+    for (q, chunk) in curves.iter().zip(out.chunks_exact_mut(m)) {
+        forward_difference(q, chunk);
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn fd_many_avx2<P: Vector>(curves: &[CubicPoly<P>], m: usize, out: &mut [P]) {
+    for (q, chunk) in curves.iter().zip(out.chunks_exact_mut(m)) {
+        forward_difference_chains::<P, AVX2_LANES>(q, chunk);
+    }
+}
+
 #[inline(always)]
 fn eval_many_portable<P: Vector>(curves: &[CubicPoly<P>], m: usize, out: &mut [P]) {
     for (q, chunk) in curves.iter().zip(out.chunks_exact_mut(m)) {
@@ -153,13 +204,16 @@ mod tests {
         for n in [1, 2, 3, 7, 8, 9, 64, 65, 1000] {
             let mut h = vec![DVec2::ZERO; n];
             let mut f = vec![DVec2::ZERO; n];
+            let mut wide = vec![DVec2::ZERO; n];
             eval_uniform(&q, &mut h);
             forward_difference(&q, &mut f);
+            forward_difference_many(std::slice::from_ref(&q), n, &mut wide);
             for i in 0..n {
                 let u = if n == 1 { 0.0 } else { i as f64 / (n - 1) as f64 };
                 let exact = q.eval(u);
                 assert!((h[i] - exact).length() < 1e-13, "horner n={n} i={i}");
                 assert!((f[i] - exact).length() < 1e-11, "fd n={n} i={i}: {} vs {}", f[i], exact);
+                assert!((wide[i] - exact).length() < 1e-11, "fd many n={n} i={i}");
             }
         }
     }
@@ -173,11 +227,17 @@ mod tests {
             })
             .collect();
         let mut out = vec![Vec2::ZERO; 5 * 17];
+        let mut fd = vec![Vec2::ZERO; 5 * 17];
         eval_uniform_many(&curves, 17, &mut out);
+        forward_difference_many(&curves, 17, &mut fd);
         for (k, q) in curves.iter().enumerate() {
             let mut one = vec![Vec2::ZERO; 17];
             eval_uniform(q, &mut one);
             assert_eq!(&out[k * 17..(k + 1) * 17], &one[..]);
+            forward_difference(q, &mut one);
+            for (a, b) in fd[k * 17..(k + 1) * 17].iter().zip(&one) {
+                assert!((*a - *b).length() <= 1e-5 * (1.0 + b.length()), "{a} vs {b}");
+            }
         }
     }
 }

@@ -1,0 +1,47 @@
+//! Shared inputs for the benchmarks: deterministic random cubics.
+//!
+//! The generator is SplitMix64, so every run (and every library in one run) sees the
+//! same curves.
+
+use glam::DVec2;
+
+/// SplitMix64: a tiny, well-mixed deterministic generator.
+#[derive(Clone, Debug)]
+pub struct SplitMix64(pub u64);
+
+impl SplitMix64 {
+    /// The next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in `[-1, 1)`.
+    pub fn unit(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    }
+}
+
+/// `n` random 2-D cubic Bezier control polygons with coordinates in `[-100, 100)`.
+pub fn random_cubics(n: usize, seed: u64) -> Vec<[DVec2; 4]> {
+    let mut rng = SplitMix64(seed);
+    (0..n)
+        .map(|_| std::array::from_fn(|_| DVec2::new(rng.unit() * 100.0, rng.unit() * 100.0)))
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn deterministic_and_in_range() {
+        let a = random_cubics(100, 7);
+        assert_eq!(a, random_cubics(100, 7));
+        assert!(a.iter().flatten().all(|p| p.abs().max_element() <= 100.0));
+        assert_ne!(a, random_cubics(100, 8));
+    }
+}
