@@ -18,9 +18,19 @@ fn bench_f64(c: &mut Criterion) {
     let raw = random_cubics(CURVES, 42);
     let kurbo_curves: Vec<kurbo::CubicBez> = raw
         .iter()
-        .map(|p| kurbo::CubicBez::new((p[0].x, p[0].y), (p[1].x, p[1].y), (p[2].x, p[2].y), (p[3].x, p[3].y)))
+        .map(|p| {
+            kurbo::CubicBez::new(
+                (p[0].x, p[0].y),
+                (p[1].x, p[1].y),
+                (p[2].x, p[2].y),
+                (p[3].x, p[3].y),
+            )
+        })
         .collect();
-    let ours: Vec<CubicBez<DVec2>> = raw.iter().map(|p| CubicBez::new(p[0], p[1], p[2], p[3])).collect();
+    let ours: Vec<CubicBez<DVec2>> = raw
+        .iter()
+        .map(|p| CubicBez::new(p[0], p[1], p[2], p[3]))
+        .collect();
     let polys: Vec<CubicPoly<DVec2>> = ours.iter().map(|c| c.to_poly()).collect();
     let mut out = vec![DVec2::ZERO; CURVES * POINTS];
     let mut kout = vec![kurbo::Point::ZERO; CURVES * POINTS];
@@ -91,7 +101,10 @@ fn bench_f32(c: &mut Criterion) {
             bez.to_curve().expect("one segment").segments()[0]
         })
         .collect();
-    let ours: Vec<CubicBez<Vec2>> = pts32.iter().map(|p| CubicBez::new(p[0], p[1], p[2], p[3])).collect();
+    let ours: Vec<CubicBez<Vec2>> = pts32
+        .iter()
+        .map(|p| CubicBez::new(p[0], p[1], p[2], p[3]))
+        .collect();
     let polys: Vec<CubicPoly<Vec2>> = ours.iter().map(|c| c.to_poly()).collect();
     let mut out = vec![Vec2::ZERO; CURVES * POINTS];
     let step = 1.0 / (POINTS - 1) as f32;

@@ -25,7 +25,8 @@ pub struct PlotOptions {
 /// Writes a figure as SVG and/or PNG, each atomically.
 pub fn write_figure(fig: &Figure, svg: Option<&Path>, png: Option<&Path>) -> Result<(), String> {
     if let Some(p) = svg {
-        inbetween_io::atomic::write_atomic(p, inbetween_io::svg::to_svg(fig).as_bytes()).map_err(|e| e.to_string())?;
+        inbetween_io::atomic::write_atomic(p, inbetween_io::svg::to_svg(fig).as_bytes())
+            .map_err(|e| e.to_string())?;
     }
     if let Some(p) = png {
         let bytes = inbetween_io::png::to_png(fig).map_err(|e| format!("{}: {e}", p.display()))?;
@@ -50,7 +51,9 @@ pub fn curve_figure(curve: &LoadedCurve, opts: &PlotOptions) -> Result<Figure, S
             plane(&mut fig, c, |p| cam.project(p), opts.samples);
         }
         LoadedCurve::D4(_) => {
-            return Err("plot: 4-D curves cannot be drawn; plot one to three of their coordinates instead".into());
+            return Err(
+                "plot: 4-D curves cannot be drawn; plot one to three of their coordinates instead".into(),
+            );
         }
     }
     Ok(fig)
@@ -64,8 +67,12 @@ fn graph_1d(fig: &mut Figure, c: &Loaded<f64>, samples: usize) {
     match &c.bezier {
         Some(b) if c.kind != CurveKind::Polynomial || b.degree() <= 3 => {
             let n = b.degree().max(1) as f64;
-            let lifted: Vec<DVec2> =
-                b.points().iter().enumerate().map(|(i, &p)| DVec2::new(i as f64 / n, p)).collect();
+            let lifted: Vec<DVec2> = b
+                .points()
+                .iter()
+                .enumerate()
+                .map(|(i, &p)| DVec2::new(i as f64 / n, p))
+                .collect();
             let lifted = Bezier::new(lifted).expect("finite");
             add_hull(fig, lifted.points());
             add_control_polygon(fig, lifted.points(), true);
@@ -78,7 +85,11 @@ fn graph_1d(fig: &mut Figure, c: &Loaded<f64>, samples: usize) {
                     DVec2::new(t, c.curve.eval(t))
                 })
                 .collect();
-            fig.push(Item::Polyline { points: pts, stroke: Stroke::solid(palette::CURVE, 2.5), closed: false });
+            fig.push(Item::Polyline {
+                points: pts,
+                stroke: Stroke::solid(palette::CURVE, 2.5),
+                closed: false,
+            });
         }
     }
 }
@@ -86,8 +97,9 @@ fn graph_1d(fig: &mut Figure, c: &Loaded<f64>, samples: usize) {
 /// A 2-D (or projected 3-D) curve with control polygon, hull and end tangents.
 fn plane<P: Coords>(fig: &mut Figure, c: &Loaded<P>, to_2d: impl Fn(P) -> DVec2, samples: usize) {
     let (t0, t1) = c.curve.domain();
-    let pts: Vec<DVec2> =
-        (0..samples).map(|i| to_2d(c.curve.eval(t0 + (t1 - t0) * i as f64 / (samples - 1) as f64))).collect();
+    let pts: Vec<DVec2> = (0..samples)
+        .map(|i| to_2d(c.curve.eval(t0 + (t1 - t0) * i as f64 / (samples - 1) as f64)))
+        .collect();
     if let Some(b) = &c.bezier {
         let control: Vec<DVec2> = b.points().iter().map(|&p| to_2d(p)).collect();
         add_hull(fig, &control);
@@ -99,7 +111,11 @@ fn plane<P: Coords>(fig: &mut Figure, c: &Loaded<P>, to_2d: impl Fn(P) -> DVec2,
             add_bezier(fig, &flat, palette::CURVE, samples);
         }
         _ => {
-            fig.push(Item::Polyline { points: pts.clone(), stroke: Stroke::solid(palette::CURVE, 2.5), closed: false });
+            fig.push(Item::Polyline {
+                points: pts.clone(),
+                stroke: Stroke::solid(palette::CURVE, 2.5),
+                closed: false,
+            });
         }
     }
     // End tangents as arrows of a fixed share of the figure's size.
@@ -116,7 +132,11 @@ fn plane<P: Coords>(fig: &mut Figure, c: &Loaded<P>, to_2d: impl Fn(P) -> DVec2,
     }
     if c.kind == CurveKind::Circle {
         let centre = to_2d(c.curve.eval(t0) * 0.5 + c.curve.eval((t0 + t1) * 0.5) * 0.5);
-        fig.push(Item::Dot { at: centre, radius: 3.0, fill: palette::CONTROL });
+        fig.push(Item::Dot {
+            at: centre,
+            radius: 3.0,
+            fill: palette::CONTROL,
+        });
     }
 }
 
@@ -130,17 +150,32 @@ pub fn add_bezier(fig: &mut Figure, b: &Bezier<DVec2>, color: inbetween_io::figu
     }
     if b.degree() == 3 {
         let p = b.points();
-        fig.push(Item::Cubic { points: [p[0], p[1], p[2], p[3]], stroke });
+        fig.push(Item::Cubic {
+            points: [p[0], p[1], p[2], p[3]],
+            stroke,
+        });
     } else {
-        fig.push(Item::Polyline { points: b.sample_uniform(samples), stroke, closed: false });
+        fig.push(Item::Polyline {
+            points: b.sample_uniform(samples),
+            stroke,
+            closed: false,
+        });
     }
 }
 
 /// The control polygon: dashed grey lines, dots and `P0 … Pn` labels.
 pub fn add_control_polygon(fig: &mut Figure, points: &[DVec2], labels: bool) {
-    fig.push(Item::Polyline { points: points.to_vec(), stroke: Stroke::dashed(palette::CONTROL, 1.2, 5.0), closed: false });
+    fig.push(Item::Polyline {
+        points: points.to_vec(),
+        stroke: Stroke::dashed(palette::CONTROL, 1.2, 5.0),
+        closed: false,
+    });
     for (i, &p) in points.iter().enumerate() {
-        fig.push(Item::Dot { at: p, radius: 4.0, fill: palette::CONTROL });
+        fig.push(Item::Dot {
+            at: p,
+            radius: 4.0,
+            fill: palette::CONTROL,
+        });
         if labels {
             fig.push(label(p, &format!("P{i}"), DVec2::new(7.0, -7.0), Anchor::Start));
         }
@@ -161,27 +196,51 @@ pub fn add_hull(fig: &mut Figure, points: &[DVec2]) {
 
 /// A red tangent arrow with a label at its tip.
 pub fn add_arrow(fig: &mut Figure, from: DVec2, to: DVec2, text: &str) {
-    fig.push(Item::Arrow { from, to, stroke: Stroke::solid(palette::TANGENT, 2.0) });
-    fig.push(Item::Text { at: to, offset: DVec2::new(6.0, 4.0), text: text.into(), size: 12.0, color: palette::TANGENT, anchor: Anchor::Start });
+    fig.push(Item::Arrow {
+        from,
+        to,
+        stroke: Stroke::solid(palette::TANGENT, 2.0),
+    });
+    fig.push(Item::Text {
+        at: to,
+        offset: DVec2::new(6.0, 4.0),
+        text: text.into(),
+        size: 12.0,
+        color: palette::TANGENT,
+        anchor: Anchor::Start,
+    });
 }
 
 /// A text label.
 pub fn label(at: DVec2, text: &str, offset: DVec2, anchor: Anchor) -> Item {
-    Item::Text { at, offset, text: text.into(), size: 13.0, color: palette::TEXT, anchor }
+    Item::Text {
+        at,
+        offset,
+        text: text.into(),
+        size: 13.0,
+        color: palette::TEXT,
+        anchor,
+    }
 }
 
 /// The 12 edges of an axis-aligned box in 3-D, projected.
 pub fn add_box(fig: &mut Figure, lo: &DVec3, hi: &DVec3, cam: &Camera) {
-    let corner = |i: usize| DVec3::new(
-        if i & 1 == 0 { lo.x } else { hi.x },
-        if i & 2 == 0 { lo.y } else { hi.y },
-        if i & 4 == 0 { lo.z } else { hi.z },
-    );
+    let corner = |i: usize| {
+        DVec3::new(
+            if i & 1 == 0 { lo.x } else { hi.x },
+            if i & 2 == 0 { lo.y } else { hi.y },
+            if i & 4 == 0 { lo.z } else { hi.z },
+        )
+    };
     for i in 0..8 {
         for bit in [1, 2, 4] {
             if i & bit == 0 {
                 let (a, b) = (cam.project(corner(i)), cam.project(corner(i | bit)));
-                fig.push(Item::Polyline { points: vec![a, b], stroke: Stroke::solid(palette::CURVE4.alpha(140), 1.0), closed: false });
+                fig.push(Item::Polyline {
+                    points: vec![a, b],
+                    stroke: Stroke::solid(palette::CURVE4.alpha(140), 1.0),
+                    closed: false,
+                });
             }
         }
     }

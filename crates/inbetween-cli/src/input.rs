@@ -14,7 +14,9 @@ pub fn load_curve(file: Option<&Path>) -> Result<LoadedCurve, String> {
         }
         _ => {
             let mut text = String::new();
-            std::io::stdin().read_to_string(&mut text).map_err(|e| format!("<stdin>: {e}"))?;
+            std::io::stdin()
+                .read_to_string(&mut text)
+                .map_err(|e| format!("<stdin>: {e}"))?;
             ("<stdin>".to_string(), text)
         }
     };
@@ -24,13 +26,22 @@ pub fn load_curve(file: Option<&Path>) -> Result<LoadedCurve, String> {
 /// Writes `text` to FILE atomically, or to stdout for `None` / `-`.
 pub fn write_output(out: Option<&PathBuf>, text: &str) -> Result<(), String> {
     match out {
-        Some(p) if p != Path::new("-") => inbetween_io::atomic::write_atomic(p, text.as_bytes()).map_err(|e| e.to_string()),
+        Some(p) if p != Path::new("-") => {
+            inbetween_io::atomic::write_atomic(p, text.as_bytes()).map_err(|e| e.to_string())
+        }
         _ => {
             let mut stdout = std::io::stdout().lock();
-            stdout.write_all(text.as_bytes()).and_then(|_| stdout.flush()).or_else(|e| {
-                // A closed pipe (`| head`) is not an error worth reporting.
-                if e.kind() == std::io::ErrorKind::BrokenPipe { Ok(()) } else { Err(format!("<stdout>: {e}")) }
-            })
+            stdout
+                .write_all(text.as_bytes())
+                .and_then(|_| stdout.flush())
+                .or_else(|e| {
+                    // A closed pipe (`| head`) is not an error worth reporting.
+                    if e.kind() == std::io::ErrorKind::BrokenPipe {
+                        Ok(())
+                    } else {
+                        Err(format!("<stdout>: {e}"))
+                    }
+                })
         }
     }
 }

@@ -39,16 +39,30 @@ fn course_table_comes_out_of_the_tool() {
     assert!(o.status.success(), "{}", stderr(&o));
     let text = stdout(&o);
     let lines: Vec<&str> = text.lines().collect();
-    assert_eq!(lines[0].split_whitespace().collect::<Vec<_>>(), ["u", "u²", "u³", "x(u)"]);
-    let xs: Vec<&str> = lines[1..].iter().map(|l| l.split_whitespace().last().unwrap()).collect();
-    assert_eq!(xs, ["3", "2.775", "2.68", "2.685", "2.76", "2.875", "3", "3.105", "3.16", "3.135", "3"]);
+    assert_eq!(
+        lines[0].split_whitespace().collect::<Vec<_>>(),
+        ["u", "u²", "u³", "x(u)"]
+    );
+    let xs: Vec<&str> = lines[1..]
+        .iter()
+        .map(|l| l.split_whitespace().last().unwrap())
+        .collect();
+    assert_eq!(
+        xs,
+        [
+            "3", "2.775", "2.68", "2.685", "2.76", "2.875", "3", "3.105", "3.16", "3.135", "3"
+        ]
+    );
     let row3: Vec<&str> = lines[4].split_whitespace().collect();
     assert_eq!(row3, ["0.3", "0.09", "0.027", "2.685"]);
 }
 
 #[test]
 fn csv_samples_match_the_course_values() {
-    let o = run(&["sample", "--steps", "10", "--format", "csv"], Some(COURSE_CUBIC));
+    let o = run(
+        &["sample", "--steps", "10", "--format", "csv"],
+        Some(COURSE_CUBIC),
+    );
     assert!(o.status.success(), "{}", stderr(&o));
     let text = stdout(&o);
     let mut lines = text.lines();
@@ -64,8 +78,24 @@ fn csv_samples_match_the_course_values() {
 fn json_samples_with_derivatives_from_a_file() {
     let dir = tempfile::tempdir().unwrap();
     let file = dir.path().join("q.json");
-    std::fs::write(&file, r#"{"type": "bezier", "points": [[0, 0], [1, 2], [3, 2], [4, 0]]}"#).unwrap();
-    let o = run(&["sample", file.to_str().unwrap(), "--at", "0,0.5,1", "--derivatives", "2", "--format", "json"], None);
+    std::fs::write(
+        &file,
+        r#"{"type": "bezier", "points": [[0, 0], [1, 2], [3, 2], [4, 0]]}"#,
+    )
+    .unwrap();
+    let o = run(
+        &[
+            "sample",
+            file.to_str().unwrap(),
+            "--at",
+            "0,0.5,1",
+            "--derivatives",
+            "2",
+            "--format",
+            "json",
+        ],
+        None,
+    );
     assert!(o.status.success(), "{}", stderr(&o));
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     assert_eq!(v["dimension"], 2);
@@ -78,13 +108,34 @@ fn json_samples_with_derivatives_from_a_file() {
 
 #[test]
 fn course_style_table_for_other_curves() {
-    let o = run(&["sample", "--table", "--steps", "4"], Some(r#"{"type":"circle","center":[0,0],"radius":1}"#));
+    let o = run(
+        &["sample", "--table", "--steps", "4"],
+        Some(r#"{"type":"circle","center":[0,0],"radius":1}"#),
+    );
     assert!(o.status.success(), "{}", stderr(&o));
     let text = stdout(&o);
-    assert_eq!(text.lines().next().unwrap().split_whitespace().collect::<Vec<_>>(), ["u", "x(u)", "y(u)"]);
+    assert_eq!(
+        text.lines()
+            .next()
+            .unwrap()
+            .split_whitespace()
+            .collect::<Vec<_>>(),
+        ["u", "x(u)", "y(u)"]
+    );
     // t = π/2 → (1, 0) in the course's x = r sin t, y = r cos t.
-    let row: Vec<f64> = text.lines().nth(2).unwrap().split_whitespace().map(|c| c.parse().unwrap()).collect();
-    assert!((row[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-11 && (row[1] - 1.0).abs() < 1e-11 && row[2].abs() < 1e-11, "{row:?}");
+    let row: Vec<f64> = text
+        .lines()
+        .nth(2)
+        .unwrap()
+        .split_whitespace()
+        .map(|c| c.parse().unwrap())
+        .collect();
+    assert!(
+        (row[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-11
+            && (row[1] - 1.0).abs() < 1e-11
+            && row[2].abs() < 1e-11,
+        "{row:?}"
+    );
 }
 
 #[test]
@@ -93,19 +144,37 @@ fn bad_input_is_one_line_naming_file_and_field() {
     let file = dir.path().join("bad.json");
     std::fs::write(&file, r#"{"type": "bezier", "points": [[0, 0], [1, "two"]]}"#).unwrap();
     let out = dir.path().join("out.csv");
-    let o = run(&["sample", file.to_str().unwrap(), "-o", out.to_str().unwrap()], None);
+    let o = run(
+        &["sample", file.to_str().unwrap(), "-o", out.to_str().unwrap()],
+        None,
+    );
     assert_eq!(o.status.code(), Some(1));
     let err = stderr(&o);
     assert_eq!(err.lines().count(), 1, "{err}");
     assert!(err.starts_with("inbetween: error: "), "{err}");
-    assert!(err.contains("bad.json: points[1][1]: invalid type: string \"two\""), "{err}");
+    assert!(
+        err.contains("bad.json: points[1][1]: invalid type: string \"two\""),
+        "{err}"
+    );
     assert!(!out.exists(), "a failed run must not write its output");
 
     for (input, needle) in [
-        (r#"{"type": "bezier", "points": [[0, 0]], "colour": 1}"#, "<stdin>: colour: unknown field `colour`"),
-        (r#"{"type": "nurbz"}"#, "<stdin>: type: unknown curve type `nurbz`"),
-        (r#"{"type": "bezier", "points": [[0, 0], [1, 1, 1]]}"#, "<stdin>: points[1]: has 3 coordinates"),
-        (r#"{"type": "circle", "radius": -2}"#, "<stdin>: radius: radius must be positive"),
+        (
+            r#"{"type": "bezier", "points": [[0, 0]], "colour": 1}"#,
+            "<stdin>: colour: unknown field `colour`",
+        ),
+        (
+            r#"{"type": "nurbz"}"#,
+            "<stdin>: type: unknown curve type `nurbz`",
+        ),
+        (
+            r#"{"type": "bezier", "points": [[0, 0], [1, 1, 1]]}"#,
+            "<stdin>: points[1]: has 3 coordinates",
+        ),
+        (
+            r#"{"type": "circle", "radius": -2}"#,
+            "<stdin>: radius: radius must be positive",
+        ),
         ("not json", "<stdin>: .: expected ident"),
     ] {
         let o = run(&["sample"], Some(input));
@@ -119,8 +188,14 @@ fn bad_input_is_one_line_naming_file_and_field() {
 #[test]
 fn bad_arguments_are_rejected() {
     for (args, needle) in [
-        (vec!["sample", "--at", "0.5,nan"], "--at: value 2 `nan` is not finite"),
-        (vec!["sample", "--at", "abc"], "--at: value 1 `abc` is not a number"),
+        (
+            vec!["sample", "--at", "0.5,nan"],
+            "--at: value 2 `nan` is not finite",
+        ),
+        (
+            vec!["sample", "--at", "abc"],
+            "--at: value 1 `abc` is not a number",
+        ),
         (vec!["sample", "--steps", "0"], "--steps: must be between 1"),
         (vec!["plot"], "give --svg FILE and/or --png FILE"),
     ] {
@@ -139,38 +214,75 @@ fn schema_is_json_and_covers_every_type() {
     assert!(o.status.success());
     let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
     let text = v.to_string();
-    for t in ["line", "polynomial", "cubic", "bezier", "hermite", "sine", "circle"] {
+    for t in [
+        "line",
+        "polynomial",
+        "cubic",
+        "bezier",
+        "hermite",
+        "sine",
+        "circle",
+    ] {
         assert!(text.contains(&format!("\"{t}\"")), "{t}");
     }
 }
 
 fn is_png(path: &Path) -> bool {
-    std::fs::read(path).map(|b| b.starts_with(b"\x89PNG\r\n\x1a\n") && b.len() > 1000).unwrap_or(false)
+    std::fs::read(path)
+        .map(|b| b.starts_with(b"\x89PNG\r\n\x1a\n") && b.len() > 1000)
+        .unwrap_or(false)
 }
 
 #[test]
 fn plot_writes_svg_and_png_for_2d_and_3d() {
     let dir = tempfile::tempdir().unwrap();
     for (name, curve) in [
-        ("bez2", r#"{"type": "bezier", "points": [[0, 0], [1, 2], [3, 2], [4, 0]]}"#),
-        ("bez3", r#"{"type": "bezier", "points": [[0, 0, 0], [1, 2, 1], [3, 2, 3], [4, 0, 0]]}"#),
-        ("quintic", r#"{"type": "bezier", "points": [[0, 0], [1, 2], [2, -1], [3, 3], [4, 1], [5, 0]]}"#),
+        (
+            "bez2",
+            r#"{"type": "bezier", "points": [[0, 0], [1, 2], [3, 2], [4, 0]]}"#,
+        ),
+        (
+            "bez3",
+            r#"{"type": "bezier", "points": [[0, 0, 0], [1, 2, 1], [3, 2, 3], [4, 0, 0]]}"#,
+        ),
+        (
+            "quintic",
+            r#"{"type": "bezier", "points": [[0, 0], [1, 2], [2, -1], [3, 3], [4, 1], [5, 0]]}"#,
+        ),
         ("sine", r#"{"type": "sine", "min": -30, "max": 60}"#),
         ("circle", r#"{"type": "circle", "center": [1, 2], "radius": 3}"#),
-        ("hermite", r#"{"type": "hermite", "p0": [0, 0], "p1": [4, 1], "m0": [3, 6], "m1": [6, -3]}"#),
+        (
+            "hermite",
+            r#"{"type": "hermite", "p0": [0, 0], "p1": [4, 1], "m0": [3, 6], "m1": [6, -3]}"#,
+        ),
     ] {
         let svg = dir.path().join(format!("{name}.svg"));
         let png = dir.path().join(format!("{name}.png"));
-        let o = run(&["plot", "--svg", svg.to_str().unwrap(), "--png", png.to_str().unwrap()], Some(curve));
+        let o = run(
+            &[
+                "plot",
+                "--svg",
+                svg.to_str().unwrap(),
+                "--png",
+                png.to_str().unwrap(),
+            ],
+            Some(curve),
+        );
         assert!(o.status.success(), "{name}: {}", stderr(&o));
         let s = std::fs::read_to_string(&svg).unwrap();
-        assert!(s.starts_with("<svg") && s.trim_end().ends_with("</svg>"), "{name}");
+        assert!(
+            s.starts_with("<svg") && s.trim_end().ends_with("</svg>"),
+            "{name}"
+        );
         assert!(is_png(&png), "{name}");
     }
     // An exact cubic path for a 2-D cubic, with the control polygon and hull.
     let s = std::fs::read_to_string(dir.path().join("bez2.svg")).unwrap();
     assert!(s.contains("<path d=\"M") && s.contains("stroke-dasharray") && s.contains("fill-opacity"));
-    let o = run(&["plot", "--svg", dir.path().join("x.svg").to_str().unwrap()], Some(r#"{"type":"bezier","points":[[0,0,0,0],[1,1,1,1]]}"#));
+    let o = run(
+        &["plot", "--svg", dir.path().join("x.svg").to_str().unwrap()],
+        Some(r#"{"type":"bezier","points":[[0,0,0,0],[1,1,1,1]]}"#),
+    );
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("4-D curves cannot be drawn"));
     assert!(!dir.path().join("x.svg").exists());
@@ -185,7 +297,18 @@ fn demo_writes_the_page_and_prints_its_path() {
     let printed = stdout(&o).trim().to_string();
     assert!(printed.ends_with("index.html"), "{printed}");
     let html = std::fs::read_to_string(&printed).unwrap();
-    for f in ["line.svg", "cubic.svg", "sine.svg", "circle.svg", "bezier.svg", "bernstein.svg", "de-casteljau.svg", "bezier-3d.svg", "affine.svg", "hermite.svg"] {
+    for f in [
+        "line.svg",
+        "cubic.svg",
+        "sine.svg",
+        "circle.svg",
+        "bezier.svg",
+        "bernstein.svg",
+        "de-casteljau.svg",
+        "bezier-3d.svg",
+        "affine.svg",
+        "hermite.svg",
+    ] {
         assert!(html.contains(f), "{f} missing from the page");
         let svg = std::fs::read_to_string(out.join(f)).unwrap();
         assert!(svg.contains("<svg") && svg.len() > 1500, "{f}");
@@ -195,7 +318,8 @@ fn demo_writes_the_page_and_prints_its_path() {
 
 #[test]
 fn readme_examples_all_load() {
-    let readme = std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md")).unwrap();
+    let readme =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("../../README.md")).unwrap();
     let mut count = 0;
     let mut rest = readme.as_str();
     while let Some(start) = rest.find("```json\n") {
@@ -203,9 +327,16 @@ fn readme_examples_all_load() {
         let end = after.find("```").unwrap();
         let block = &after[..end];
         let o = run(&["sample", "--steps", "4"], Some(block));
-        assert!(o.status.success(), "README example failed:\n{block}\n{}", stderr(&o));
+        assert!(
+            o.status.success(),
+            "README example failed:\n{block}\n{}",
+            stderr(&o)
+        );
         count += 1;
         rest = &after[end..];
     }
-    assert!(count >= 7, "README should show an example per curve type, found {count}");
+    assert!(
+        count >= 7,
+        "README should show an example per curve type, found {count}"
+    );
 }

@@ -63,11 +63,19 @@ pub struct Stroke {
 impl Stroke {
     /// A solid stroke.
     pub const fn solid(color: Color, width: f64) -> Self {
-        Stroke { color, width, dash: None }
+        Stroke {
+            color,
+            width,
+            dash: None,
+        }
     }
     /// A dashed stroke.
     pub const fn dashed(color: Color, width: f64, dash: f64) -> Self {
-        Stroke { color, width, dash: Some(dash) }
+        Stroke {
+            color,
+            width,
+            dash: Some(dash),
+        }
     }
 }
 
@@ -187,7 +195,13 @@ impl Viewport {
 impl Figure {
     /// An empty figure.
     pub fn new(width: f64, height: f64) -> Self {
-        Figure { width, height, items: Vec::new(), equal_axes: true, grid: true }
+        Figure {
+            width,
+            height,
+            items: Vec::new(),
+            equal_axes: true,
+            grid: true,
+        }
     }
 
     /// Adds an item.
@@ -208,7 +222,9 @@ impl Figure {
         };
         for item in &self.items {
             match item {
-                Item::Polyline { points, .. } | Item::Polygon { points, .. } => points.iter().for_each(|&p| add(p)),
+                Item::Polyline { points, .. } | Item::Polygon { points, .. } => {
+                    points.iter().for_each(|&p| add(p))
+                }
                 Item::Cubic { points, .. } => points.iter().for_each(|&p| add(p)),
                 Item::Dot { at, .. } | Item::Text { at, .. } => add(*at),
                 Item::Arrow { from, to, .. } => {
@@ -223,8 +239,16 @@ impl Figure {
         // Never a zero-size box: pad degenerate extents.
         let size = (hi - lo).max(DVec2::splat(1e-9));
         let pad = DVec2::new(
-            if hi.x - lo.x < 1e-9 { size.y.max(1.0) * 0.5 } else { 0.0 },
-            if hi.y - lo.y < 1e-9 { size.x.max(1.0) * 0.5 } else { 0.0 },
+            if hi.x - lo.x < 1e-9 {
+                size.y.max(1.0) * 0.5
+            } else {
+                0.0
+            },
+            if hi.y - lo.y < 1e-9 {
+                size.x.max(1.0) * 0.5
+            } else {
+                0.0
+            },
         );
         (lo - pad, hi + pad)
     }
@@ -245,7 +269,12 @@ impl Figure {
             lo -= extra * 0.5;
             hi += extra * 0.5;
         }
-        Viewport { scale, world_min: lo, world_max: hi, margin }
+        Viewport {
+            scale,
+            world_min: lo,
+            world_max: hi,
+            margin,
+        }
     }
 }
 
@@ -276,7 +305,11 @@ mod tests {
     #[test]
     fn viewport_fits_world_with_equal_scale() {
         let mut f = Figure::new(400.0, 300.0);
-        f.push(Item::Polyline { points: vec![DVec2::ZERO, DVec2::new(4.0, 1.0)], stroke: Stroke::solid(palette::CURVE, 1.0), closed: false });
+        f.push(Item::Polyline {
+            points: vec![DVec2::ZERO, DVec2::new(4.0, 1.0)],
+            stroke: Stroke::solid(palette::CURVE, 1.0),
+            closed: false,
+        });
         let v = f.viewport();
         assert_eq!(v.scale.x, v.scale.y);
         let a = v.to_px(DVec2::ZERO);

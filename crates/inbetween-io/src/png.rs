@@ -17,7 +17,12 @@ fn paint(c: Color) -> Paint<'static> {
 }
 
 fn sk_stroke(s: &Stroke) -> SkStroke {
-    let mut st = SkStroke { width: s.width as f32, line_cap: tiny_skia::LineCap::Round, line_join: tiny_skia::LineJoin::Round, ..SkStroke::default() };
+    let mut st = SkStroke {
+        width: s.width as f32,
+        line_cap: tiny_skia::LineCap::Round,
+        line_join: tiny_skia::LineJoin::Round,
+        ..SkStroke::default()
+    };
     if let Some(d) = s.dash {
         st.dash = StrokeDash::new(vec![d as f32, d as f32], 0.0);
         st.line_cap = tiny_skia::LineCap::Butt;
@@ -72,7 +77,11 @@ pub fn to_png(fig: &Figure) -> Result<Vec<u8>, String> {
     }
     for item in &fig.items {
         match item {
-            Item::Polyline { points, stroke, closed } => {
+            Item::Polyline {
+                points,
+                stroke,
+                closed,
+            } => {
                 if let Some(p) = polyline(&v, points, *closed) {
                     pm.stroke_path(&p, &paint(stroke.color), &sk_stroke(stroke), id, None);
                 }
@@ -89,7 +98,9 @@ pub fn to_png(fig: &Figure) -> Result<Vec<u8>, String> {
                 let [a, b, c, d] = points.map(|p| v.to_px(p));
                 let mut pb = PathBuilder::new();
                 pb.move_to(a.x as f32, a.y as f32);
-                pb.cubic_to(b.x as f32, b.y as f32, c.x as f32, c.y as f32, d.x as f32, d.y as f32);
+                pb.cubic_to(
+                    b.x as f32, b.y as f32, c.x as f32, c.y as f32, d.x as f32, d.y as f32,
+                );
                 if let Some(p) = pb.finish() {
                     pm.stroke_path(&p, &paint(stroke.color), &sk_stroke(stroke), id, None);
                 }
@@ -115,7 +126,13 @@ pub fn to_png(fig: &Figure) -> Result<Vec<u8>, String> {
                     pb.line_to(r.x as f32, r.y as f32);
                     pb.close();
                     if let Some(path) = pb.finish() {
-                        pm.fill_path(&path, &paint(stroke.color), tiny_skia::FillRule::Winding, id, None);
+                        pm.fill_path(
+                            &path,
+                            &paint(stroke.color),
+                            tiny_skia::FillRule::Winding,
+                            id,
+                            None,
+                        );
                     }
                 }
             }
@@ -133,7 +150,11 @@ mod tests {
     fn draws_something_where_the_curve_is() {
         let mut f = Figure::new(120.0, 80.0);
         f.grid = false;
-        f.push(Item::Polyline { points: vec![DVec2::ZERO, DVec2::new(1.0, 0.0)], stroke: Stroke::solid(Color::rgb(255, 0, 0), 4.0), closed: false });
+        f.push(Item::Polyline {
+            points: vec![DVec2::ZERO, DVec2::new(1.0, 0.0)],
+            stroke: Stroke::solid(Color::rgb(255, 0, 0), 4.0),
+            closed: false,
+        });
         let bytes = to_png(&f).unwrap();
         let pm = Pixmap::decode_png(&bytes).unwrap();
         let v = f.viewport();

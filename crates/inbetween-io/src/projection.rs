@@ -22,7 +22,10 @@ impl Default for Camera {
     /// Azimuth -60°, elevation 25°: `x` to the right and towards the viewer, `y` away,
     /// `z` up.
     fn default() -> Self {
-        Camera { azimuth: -60.0, elevation: 25.0 }
+        Camera {
+            azimuth: -60.0,
+            elevation: 25.0,
+        }
     }
 }
 
@@ -53,7 +56,10 @@ mod tests {
         assert!((r.length() - 1.0).abs() < 1e-15 && (u.length() - 1.0).abs() < 1e-15);
         assert!(r.dot(u).abs() < 1e-15);
         assert!(cam.project(DVec3::Z).y > 0.9);
-        let front = Camera { azimuth: 0.0, elevation: 0.0 };
+        let front = Camera {
+            azimuth: 0.0,
+            elevation: 0.0,
+        };
         assert_eq!(front.project(DVec3::new(5.0, 1.0, 2.0)), DVec2::new(1.0, 2.0));
     }
 }

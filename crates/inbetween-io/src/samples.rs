@@ -58,20 +58,38 @@ pub fn to_json(samples: &[Sample], dim: usize) -> String {
         dimension: usize,
         samples: &'a [Sample],
     }
-    let mut s = serde_json::to_string_pretty(&Doc { dimension: dim, samples }).expect("finite numbers serialise");
+    let mut s = serde_json::to_string_pretty(&Doc {
+        dimension: dim,
+        samples,
+    })
+    .expect("finite numbers serialise");
     s.push('\n');
     s
 }
 
 /// A plain-text table with right-aligned columns (the course's layout).
 pub fn to_table(header: &[String], rows: &[Vec<f64>]) -> String {
-    let cells: Vec<Vec<String>> = rows.iter().map(|r| r.iter().map(|&v| table_num(v)).collect()).collect();
+    let cells: Vec<Vec<String>> = rows
+        .iter()
+        .map(|r| r.iter().map(|&v| table_num(v)).collect())
+        .collect();
     let widths: Vec<usize> = (0..header.len())
-        .map(|c| cells.iter().map(|r| r[c].len()).chain([header[c].chars().count()]).max().unwrap_or(1))
+        .map(|c| {
+            cells
+                .iter()
+                .map(|r| r[c].len())
+                .chain([header[c].chars().count()])
+                .max()
+                .unwrap_or(1)
+        })
         .collect();
     let mut out = String::new();
     let line = |out: &mut String, items: &[String]| {
-        let parts: Vec<String> = items.iter().zip(&widths).map(|(s, &w)| format!("{s:>w$}")).collect();
+        let parts: Vec<String> = items
+            .iter()
+            .zip(&widths)
+            .map(|(s, &w)| format!("{s:>w$}"))
+            .collect();
         let _ = writeln!(out, "{}", parts.join("  "));
     };
     line(&mut out, header);
@@ -94,7 +112,11 @@ mod tests {
 
     #[test]
     fn csv_header_and_rows() {
-        let s = vec![Sample { t: 0.5, point: vec![1.0, 2.5], derivatives: vec![vec![3.0, 0.0]] }];
+        let s = vec![Sample {
+            t: 0.5,
+            point: vec![1.0, 2.5],
+            derivatives: vec![vec![3.0, 0.0]],
+        }];
         assert_eq!(to_csv(&s, 2), "t,x,y,d1_x,d1_y\n0.5,1,2.5,3,0\n");
         let j: serde_json::Value = serde_json::from_str(&to_json(&s, 2)).unwrap();
         assert_eq!(j["samples"][0]["derivatives"][0][0], 3.0);
@@ -102,7 +124,10 @@ mod tests {
 
     #[test]
     fn table_rounds_like_the_course() {
-        let t = to_table(&["u".into(), "x(u)".into()], &[vec![0.30000000000000004, 2.6850000000000005]]);
+        let t = to_table(
+            &["u".into(), "x(u)".into()],
+            &[vec![0.30000000000000004, 2.6850000000000005]],
+        );
         assert_eq!(t, "  u   x(u)\n0.3  2.685\n");
     }
 }

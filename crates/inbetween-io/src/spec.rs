@@ -36,7 +36,11 @@ impl Point {
 
 impl Serialize for Point {
     fn serialize<S: Serializer>(&self, s: S) -> core::result::Result<S::Ok, S::Error> {
-        if self.0.len() == 1 { s.serialize_f64(self.0[0]) } else { self.0.serialize(s) }
+        if self.0.len() == 1 {
+            s.serialize_f64(self.0[0])
+        } else {
+            self.0.serialize(s)
+        }
     }
 }
 
@@ -220,7 +224,15 @@ pub fn schema() -> String {
 }
 
 /// The curve type names of the format, as written in `"type"`.
-pub const TYPE_NAMES: [&str; 7] = ["line", "polynomial", "cubic", "bezier", "hermite", "sine", "circle"];
+pub const TYPE_NAMES: [&str; 7] = [
+    "line",
+    "polynomial",
+    "cubic",
+    "bezier",
+    "hermite",
+    "sine",
+    "circle",
+];
 
 /// Parses a curve description; `file` names the source in error messages.
 ///
@@ -231,18 +243,32 @@ pub const TYPE_NAMES: [&str; 7] = ["line", "polynomial", "cubic", "bezier", "her
 /// # Errors
 /// [`Error::Format`] with the JSON path of the offending field.
 pub fn parse(text: &str, file: &str) -> Result<CurveSpec> {
-    let fail = |path: &str, message: String| Error::Format { file: file.into(), path: path.into(), message };
+    let fail = |path: &str, message: String| Error::Format {
+        file: file.into(),
+        path: path.into(),
+        message,
+    };
     let value: serde_json::Value = serde_json::from_str(text).map_err(|e| fail(".", e.to_string()))?;
     let serde_json::Value::Object(mut fields) = value else {
-        return Err(fail(".", "expected a curve object such as {\"type\": \"bezier\", \"points\": [...]}".into()));
+        return Err(fail(
+            ".",
+            "expected a curve object such as {\"type\": \"bezier\", \"points\": [...]}".into(),
+        ));
     };
     let ty = match fields.remove("type") {
         Some(serde_json::Value::String(t)) => t,
         Some(_) => return Err(fail("type", "expected a string naming the curve type".into())),
-        None => return Err(fail("type", format!("missing; expected one of {}", TYPE_NAMES.join(", ")))),
+        None => {
+            return Err(fail(
+                "type",
+                format!("missing; expected one of {}", TYPE_NAMES.join(", ")),
+            ));
+        }
     };
     let rest = serde_json::Value::Object(fields);
-    fn typed<T: serde::de::DeserializeOwned>(v: serde_json::Value) -> core::result::Result<T, (String, String)> {
+    fn typed<T: serde::de::DeserializeOwned>(
+        v: serde_json::Value,
+    ) -> core::result::Result<T, (String, String)> {
         serde_path_to_error::deserialize(v).map_err(|e| (e.path().to_string(), e.into_inner().to_string()))
     }
     let spec = match ty.as_str() {
@@ -253,7 +279,15 @@ pub fn parse(text: &str, file: &str) -> Result<CurveSpec> {
         "hermite" => typed(rest).map(CurveSpec::Hermite),
         "sine" => typed(rest).map(CurveSpec::Sine),
         "circle" => typed(rest).map(CurveSpec::Circle),
-        other => return Err(fail("type", format!("unknown curve type `{other}`, expected one of {}", TYPE_NAMES.join(", ")))),
+        other => {
+            return Err(fail(
+                "type",
+                format!(
+                    "unknown curve type `{other}`, expected one of {}",
+                    TYPE_NAMES.join(", ")
+                ),
+            ));
+        }
     };
     spec.map_err(|(path, message)| fail(&path, message))
 }
@@ -346,21 +380,44 @@ impl CurveSpec {
     /// The points of the description with their JSON paths, in order.
     fn fields(&self) -> Vec<(String, &Point)> {
         fn named<'a>(list: &[(&str, &'a Option<Point>)]) -> Vec<(String, &'a Point)> {
-            list.iter().filter_map(|(name, p)| p.as_ref().map(|p| (name.to_string(), p))).collect()
+            list.iter()
+                .filter_map(|(name, p)| p.as_ref().map(|p| (name.to_string(), p)))
+                .collect()
         }
         match self {
             CurveSpec::Line(l) => named(&[("p0", &l.p0), ("p1", &l.p1), ("a", &l.a), ("b", &l.b)]),
-            CurveSpec::Polynomial(p) => {
-                p.coefficients.iter().enumerate().map(|(i, c)| (format!("coefficients[{i}]"), c)).collect()
-            }
-            CurveSpec::Cubic(c) => vec![("a".into(), &c.a), ("b".into(), &c.b), ("c".into(), &c.c), ("d".into(), &c.d)],
-            CurveSpec::Bezier(b) => b.points.iter().enumerate().map(|(i, c)| (format!("points[{i}]"), c)).collect(),
+            CurveSpec::Polynomial(p) => p
+                .coefficients
+                .iter()
+                .enumerate()
+                .map(|(i, c)| (format!("coefficients[{i}]"), c))
+                .collect(),
+            CurveSpec::Cubic(c) => vec![
+                ("a".into(), &c.a),
+                ("b".into(), &c.b),
+                ("c".into(), &c.c),
+                ("d".into(), &c.d),
+            ],
+            CurveSpec::Bezier(b) => b
+                .points
+                .iter()
+                .enumerate()
+                .map(|(i, c)| (format!("points[{i}]"), c))
+                .collect(),
             CurveSpec::Hermite(h) => {
-                vec![("p0".into(), &h.p0), ("p1".into(), &h.p1), ("m0".into(), &h.m0), ("m1".into(), &h.m1)]
+                vec![
+                    ("p0".into(), &h.p0),
+                    ("p1".into(), &h.p1),
+                    ("m0".into(), &h.m0),
+                    ("m1".into(), &h.m1),
+                ]
             }
-            CurveSpec::Sine(s) => {
-                named(&[("min", &s.min), ("max", &s.max), ("center", &s.center), ("amplitude", &s.amplitude)])
-            }
+            CurveSpec::Sine(s) => named(&[
+                ("min", &s.min),
+                ("max", &s.max),
+                ("center", &s.center),
+                ("amplitude", &s.amplitude),
+            ]),
             CurveSpec::Circle(c) => vec![("center".into(), &c.center)],
         }
     }
@@ -371,14 +428,23 @@ impl CurveSpec {
     /// [`Error::Format`] naming the field for mixed dimensions, missing or conflicting
     /// fields and empty lists; [`Error::Curve`] for the kernel's own validation.
     pub fn build(&self, file: &str) -> Result<LoadedCurve> {
-        let fail = |path: &str, message: String| Error::Format { file: file.into(), path: path.into(), message };
+        let fail = |path: &str, message: String| Error::Format {
+            file: file.into(),
+            path: path.into(),
+            message,
+        };
         let fields = self.fields();
         let Some((first_name, first)) = fields.first() else {
             return Err(match self {
-                CurveSpec::Polynomial(_) => fail("coefficients", "needs at least 1 coefficient, got 0".into()),
+                CurveSpec::Polynomial(_) => {
+                    fail("coefficients", "needs at least 1 coefficient, got 0".into())
+                }
                 CurveSpec::Bezier(_) => fail("points", "needs at least 1 control point, got 0".into()),
                 CurveSpec::Line(_) => fail(".", "a line needs either p0 and p1, or a and b".into()),
-                _ => fail(".", "a sine needs either min and max, or center and amplitude".into()),
+                _ => fail(
+                    ".",
+                    "a sine needs either min and max, or center and amplitude".into(),
+                ),
             });
         };
         let dim = first.dim();
@@ -386,14 +452,17 @@ impl CurveSpec {
             if p.dim() != dim {
                 return Err(fail(
                     name,
-                    format!("has {} coordinates, but {first_name} has {dim}; all points of a curve need the same dimension", p.dim()),
+                    format!(
+                        "has {} coordinates, but {first_name} has {dim}; all points of a curve need the same dimension",
+                        p.dim()
+                    ),
                 ));
             }
         }
-        if let CurveSpec::Circle(c) = self {
-            if dim == 2 {
-                return build_circle(c, file).map(LoadedCurve::D2);
-            }
+        if let CurveSpec::Circle(c) = self
+            && dim == 2
+        {
+            return build_circle(c, file).map(LoadedCurve::D2);
         }
         match dim {
             1 => self.build_at::<f64>(file).map(LoadedCurve::D1),
@@ -404,8 +473,18 @@ impl CurveSpec {
     }
 
     fn build_at<P: Coords>(&self, file: &str) -> Result<Loaded<P>> {
-        let fail = |path: &str, message: &str| Error::Format { file: file.into(), path: path.into(), message: message.into() };
-        let curve_err = |path: String| move |source| Error::Curve { file: file.into(), path, source };
+        let fail = |path: &str, message: &str| Error::Format {
+            file: file.into(),
+            path: path.into(),
+            message: message.into(),
+        };
+        let curve_err = |path: String| {
+            move |source| Error::Curve {
+                file: file.into(),
+                path,
+                source,
+            }
+        };
         let pt = |p: &Point| P::from_coords(&p.0);
         let indexed = |field: &'static str| {
             move |e: inbetween::Error| match e {
@@ -419,7 +498,12 @@ impl CurveSpec {
                 _ => ".".to_string(),
             }
         };
-        let loaded = |kind, curve: Box<dyn Differentiable<Point = P>>, bezier, polynomial| Loaded { kind, curve, bezier, polynomial };
+        let loaded = |kind, curve: Box<dyn Differentiable<Point = P>>, bezier, polynomial| Loaded {
+            kind,
+            curve,
+            bezier,
+            polynomial,
+        };
         match self {
             CurveSpec::Line(l) => {
                 let line = match (&l.p0, &l.p1, &l.a, &l.b) {
@@ -436,15 +520,26 @@ impl CurveSpec {
             }
             CurveSpec::Polynomial(p) => {
                 let coeffs: Vec<P> = p.coefficients.iter().map(pt).collect();
-                let poly = Polynomial::new(coeffs).map_err(|e| curve_err(indexed("coefficients")(e.clone()))(e))?;
+                let poly =
+                    Polynomial::new(coeffs).map_err(|e| curve_err(indexed("coefficients")(e.clone()))(e))?;
                 let bez = Some(poly.to_bezier());
-                Ok(loaded(CurveKind::Polynomial, Box::new(poly.clone()), bez, Some(poly)))
+                Ok(loaded(
+                    CurveKind::Polynomial,
+                    Box::new(poly.clone()),
+                    bez,
+                    Some(poly),
+                ))
             }
             CurveSpec::Cubic(c) => {
                 let poly = Polynomial::cubic(pt(&c.a), pt(&c.b), pt(&c.c), pt(&c.d))
                     .map_err(|e| curve_err(named(["a", "b", "c", "d"])(e.clone()))(e))?;
                 let bez = Some(poly.to_bezier());
-                Ok(loaded(CurveKind::Polynomial, Box::new(poly.clone()), bez, Some(poly)))
+                Ok(loaded(
+                    CurveKind::Polynomial,
+                    Box::new(poly.clone()),
+                    bez,
+                    Some(poly),
+                ))
             }
             CurveSpec::Bezier(b) => {
                 let bez = Bezier::new(b.points.iter().map(pt).collect())
@@ -466,7 +561,12 @@ impl CurveSpec {
                         ((lo + hi) * 0.5, (hi - lo) * 0.5)
                     }
                     (None, None, Some(c), Some(a)) => (pt(c), pt(a)),
-                    _ => return Err(fail(".", "a sine needs either min and max, or center and amplitude (not a mix)")),
+                    _ => {
+                        return Err(fail(
+                            ".",
+                            "a sine needs either min and max, or center and amplitude (not a mix)",
+                        ));
+                    }
                 };
                 let sine = Sine::new(center, amplitude, freq, phase).map_err(|e| {
                     let path = match e {
@@ -484,9 +584,17 @@ impl CurveSpec {
 
 /// Circles exist only in the plane; `CurveSpec::build` routes 2-D circles here.
 fn build_circle(c: &CircleSpec, file: &str) -> Result<Loaded<DVec2>> {
-    let circle = Circle::new(DVec2::from_coords(&c.center.0), c.radius)
-        .map_err(|source| Error::Curve { file: file.into(), path: "radius".into(), source })?;
-    Ok(Loaded { kind: CurveKind::Circle, curve: Box::new(circle), bezier: None, polynomial: None })
+    let circle = Circle::new(DVec2::from_coords(&c.center.0), c.radius).map_err(|source| Error::Curve {
+        file: file.into(),
+        path: "radius".into(),
+        source,
+    })?;
+    Ok(Loaded {
+        kind: CurveKind::Circle,
+        curve: Box::new(circle),
+        bezier: None,
+        polynomial: None,
+    })
 }
 
 /// Parses and validates a curve description in one step.
@@ -515,7 +623,10 @@ mod tests {
             (r#"{"type":"bezier","points":[[0,0,0,0],[1,1,1,1]]}"#, 4),
             (r#"{"type":"hermite","p0":0,"p1":1,"m0":0,"m1":0}"#, 1),
             (r#"{"type":"sine","min":-30,"max":60}"#, 1),
-            (r#"{"type":"sine","center":[0,0],"amplitude":[1,2],"frequency":2,"phase":0.5}"#, 2),
+            (
+                r#"{"type":"sine","center":[0,0],"amplitude":[1,2],"frequency":2,"phase":0.5}"#,
+                2,
+            ),
             (r#"{"type":"circle","center":[1,2],"radius":3}"#, 2),
             (r#"{"type":"circle","radius":3}"#, 2),
         ];
@@ -527,29 +638,52 @@ mod tests {
 
     #[test]
     fn cubic_and_polynomial_agree() {
-        let LoadedCurve::D1(a) = load(r#"{"type":"cubic","a":-5,"b":8,"c":-3,"d":3}"#, "x").unwrap() else { panic!() };
-        let LoadedCurve::D1(b) = load(r#"{"type":"polynomial","coefficients":[3,-3,8,-5]}"#, "x").unwrap() else { panic!() };
+        let LoadedCurve::D1(a) = load(r#"{"type":"cubic","a":-5,"b":8,"c":-3,"d":3}"#, "x").unwrap() else {
+            panic!()
+        };
+        let LoadedCurve::D1(b) = load(r#"{"type":"polynomial","coefficients":[3,-3,8,-5]}"#, "x").unwrap()
+        else {
+            panic!()
+        };
         assert_eq!(a.curve.eval(0.3), b.curve.eval(0.3));
         assert!((a.curve.eval(0.3) - 2.685).abs() < 1e-14);
     }
 
     #[test]
     fn errors_name_the_field() {
-        assert_eq!(err(r#"{"type":"bezier","points":[[0,0],[1,"x"]]}"#),
-            "c.json: points[1][1]: invalid type: string \"x\", expected f64");
+        assert_eq!(
+            err(r#"{"type":"bezier","points":[[0,0],[1,"x"]]}"#),
+            "c.json: points[1][1]: invalid type: string \"x\", expected f64"
+        );
         assert_eq!(err(r#"{"type":"bezier"}"#), "c.json: .: missing field `points`");
         assert!(err(r#"[1, 2]"#).starts_with("c.json: .: expected a curve object"));
         assert!(err(r#"{"points": []}"#).starts_with("c.json: type: missing"));
         let e = err(r#"{"type":"bezier","points":[[0,0],[1,1]],"weight":2}"#);
         assert!(e.starts_with("c.json: weight: unknown field `weight`"), "{e}");
-        assert!(err(r#"{"type":"bezier","points":[[0,0],[1,1,1]]}"#).starts_with("c.json: points[1]: has 3 coordinates, but points[0] has 2"));
+        assert!(
+            err(r#"{"type":"bezier","points":[[0,0],[1,1,1]]}"#)
+                .starts_with("c.json: points[1]: has 3 coordinates, but points[0] has 2")
+        );
         assert!(err(r#"{"type":"bezier","points":[]}"#).starts_with("c.json: points: needs at least 1"));
-        assert!(err(r#"{"type":"spline"}"#).starts_with("c.json: type: unknown curve type `spline`, expected one of line,"));
-        assert!(err(r#"{"type":"bezier","points":[[1,2,3,4,5]]}"#).starts_with("c.json: points[0]: invalid length 5"));
-        assert!(err(r#"{"type":"bezier","points":[[1]]}"#).starts_with("c.json: points[0]: invalid length 1"));
+        assert!(
+            err(r#"{"type":"spline"}"#)
+                .starts_with("c.json: type: unknown curve type `spline`, expected one of line,")
+        );
+        assert!(
+            err(r#"{"type":"bezier","points":[[1,2,3,4,5]]}"#)
+                .starts_with("c.json: points[0]: invalid length 5")
+        );
+        assert!(
+            err(r#"{"type":"bezier","points":[[1]]}"#).starts_with("c.json: points[0]: invalid length 1")
+        );
         assert!(err(r#"{"type":"line","p0":[0,0],"a":[1,1]}"#).contains("either p0 and p1, or a and b"));
-        assert!(err(r#"{"type":"circle","center":[0,0,0],"radius":1}"#).starts_with("c.json: center: a circle needs a 2-D centre"));
-        assert!(err(r#"{"type":"circle","radius":-1}"#).starts_with("c.json: radius: radius must be positive"));
+        assert!(
+            err(r#"{"type":"circle","center":[0,0,0],"radius":1}"#)
+                .starts_with("c.json: center: a circle needs a 2-D centre")
+        );
+        assert!(
+            err(r#"{"type":"circle","radius":-1}"#).starts_with("c.json: radius: radius must be positive")
+        );
         assert!(err(r#"{"type":"bezier","points":[[1e999,0]]}"#).contains("number out of range"));
         assert!(err(r#"{"type":"bezier","points":[[0,0]"#).contains("EOF"));
     }
@@ -557,7 +691,15 @@ mod tests {
     #[test]
     fn schema_lists_every_type() {
         let s = schema();
-        for name in ["line", "polynomial", "cubic", "bezier", "hermite", "sine", "circle"] {
+        for name in [
+            "line",
+            "polynomial",
+            "cubic",
+            "bezier",
+            "hermite",
+            "sine",
+            "circle",
+        ] {
             assert!(s.contains(&format!("\"{name}\"")), "schema lacks {name}");
         }
         let v: serde_json::Value = serde_json::from_str(&s).unwrap();

@@ -8,7 +8,10 @@ use crate::figure::{Anchor, Figure, Item, Stroke, Viewport, nice_step, palette};
 
 /// Escapes text for XML content and attribute values.
 pub fn escape(text: &str) -> String {
-    text.replace('&', "&amp;").replace('<', "&lt;").replace('>', "&gt;").replace('"', "&quot;")
+    text.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
 }
 
 fn stroke_attrs(s: &Stroke) -> String {
@@ -47,14 +50,25 @@ pub fn to_svg(fig: &Figure) -> String {
     }
     for item in &fig.items {
         match item {
-            Item::Polyline { points, stroke, closed } => {
+            Item::Polyline {
+                points,
+                stroke,
+                closed,
+            } => {
                 let tag = if *closed { "polygon" } else { "polyline" };
                 let pts: Vec<String> = points.iter().map(|&p| pt(&v, p)).collect();
-                let _ = writeln!(s, r#"<{tag} points="{}" {}/>"#, pts.join(" "), stroke_attrs(stroke));
+                let _ = writeln!(
+                    s,
+                    r#"<{tag} points="{}" {}/>"#,
+                    pts.join(" "),
+                    stroke_attrs(stroke)
+                );
             }
             Item::Polygon { points, fill, stroke } => {
                 let pts: Vec<String> = points.iter().map(|&p| pt(&v, p)).collect();
-                let outline = stroke.map(|st| stroke_attrs(&st).replacen(r#"fill="none" "#, "", 1)).unwrap_or_default();
+                let outline = stroke
+                    .map(|st| stroke_attrs(&st).replacen(r#"fill="none" "#, "", 1))
+                    .unwrap_or_default();
                 let _ = writeln!(
                     s,
                     r#"<polygon points="{}" fill="{}" fill-opacity="{:.3}" {outline}/>"#,
@@ -69,7 +83,13 @@ pub fn to_svg(fig: &Figure) -> String {
             }
             Item::Dot { at, radius, fill } => {
                 let q = v.to_px(*at);
-                let _ = writeln!(s, r#"<circle cx="{:.2}" cy="{:.2}" r="{radius}" fill="{}"/>"#, q.x, q.y, fill.hex());
+                let _ = writeln!(
+                    s,
+                    r#"<circle cx="{:.2}" cy="{:.2}" r="{radius}" fill="{}"/>"#,
+                    q.x,
+                    q.y,
+                    fill.hex()
+                );
             }
             Item::Arrow { from, to, stroke } => {
                 let (a, b) = (v.to_px(*from), v.to_px(*to));
@@ -97,8 +117,22 @@ pub fn to_svg(fig: &Figure) -> String {
                     );
                 }
             }
-            Item::Text { at, offset, text, size, color, anchor } => {
-                let q = keep_on_canvas(v.to_px(*at) + *offset, text, *size, *anchor, fig.width, fig.height);
+            Item::Text {
+                at,
+                offset,
+                text,
+                size,
+                color,
+                anchor,
+            } => {
+                let q = keep_on_canvas(
+                    v.to_px(*at) + *offset,
+                    text,
+                    *size,
+                    *anchor,
+                    fig.width,
+                    fig.height,
+                );
                 let anchor = match anchor {
                     Anchor::Start => "start",
                     Anchor::Middle => "middle",
@@ -156,8 +190,18 @@ fn write_grid(s: &mut String, fig: &Figure, v: &Viewport) {
         let a = v.to_px(DVec2::new(x, lo.y));
         let b = v.to_px(DVec2::new(x, hi.y));
         let w = if x.abs() < 1e-9 * step.x { 1.5 } else { 1.0 };
-        let _ = writeln!(s, r#"<line x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="{grid}" stroke-width="{w}"/>"#, a.x, a.y, b.x, b.y);
-        let _ = writeln!(s, r#"<text x="{:.2}" y="{:.2}" font-size="10" fill="{label}" text-anchor="middle">{}</text>"#, a.x, fig.height - 10.0, fmt_tick(x, step.x));
+        let _ = writeln!(
+            s,
+            r#"<line x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="{grid}" stroke-width="{w}"/>"#,
+            a.x, a.y, b.x, b.y
+        );
+        let _ = writeln!(
+            s,
+            r#"<text x="{:.2}" y="{:.2}" font-size="10" fill="{label}" text-anchor="middle">{}</text>"#,
+            a.x,
+            fig.height - 10.0,
+            fmt_tick(x, step.x)
+        );
         x += step.x;
     }
     let mut y = (lo.y / step.y).ceil() * step.y;
@@ -165,8 +209,18 @@ fn write_grid(s: &mut String, fig: &Figure, v: &Viewport) {
         let a = v.to_px(DVec2::new(lo.x, y));
         let b = v.to_px(DVec2::new(hi.x, y));
         let w = if y.abs() < 1e-9 * step.y { 1.5 } else { 1.0 };
-        let _ = writeln!(s, r#"<line x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="{grid}" stroke-width="{w}"/>"#, a.x, a.y, b.x, b.y);
-        let _ = writeln!(s, r#"<text x="{:.2}" y="{:.2}" font-size="10" fill="{label}" text-anchor="end">{}</text>"#, 30.0, a.y + 3.5, fmt_tick(y, step.y));
+        let _ = writeln!(
+            s,
+            r#"<line x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="{grid}" stroke-width="{w}"/>"#,
+            a.x, a.y, b.x, b.y
+        );
+        let _ = writeln!(
+            s,
+            r#"<text x="{:.2}" y="{:.2}" font-size="10" fill="{label}" text-anchor="end">{}</text>"#,
+            30.0,
+            a.y + 3.5,
+            fmt_tick(y, step.y)
+        );
         y += step.y;
     }
 }
@@ -186,8 +240,18 @@ mod tests {
     #[test]
     fn svg_has_exact_cubic_path_and_escaped_text() {
         let mut f = Figure::new(200.0, 100.0);
-        f.push(Item::Cubic { points: [DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::Y], stroke: Stroke::solid(palette::CURVE, 2.0) });
-        f.push(Item::Text { at: DVec2::ZERO, offset: DVec2::ZERO, text: "a < b & c".into(), size: 12.0, color: Color::rgb(0, 0, 0), anchor: Anchor::Start });
+        f.push(Item::Cubic {
+            points: [DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::Y],
+            stroke: Stroke::solid(palette::CURVE, 2.0),
+        });
+        f.push(Item::Text {
+            at: DVec2::ZERO,
+            offset: DVec2::ZERO,
+            text: "a < b & c".into(),
+            size: 12.0,
+            color: Color::rgb(0, 0, 0),
+            anchor: Anchor::Start,
+        });
         let s = to_svg(&f);
         assert!(s.starts_with("<svg"));
         assert!(s.contains(r#"<path d="M"#) && s.contains(" C"));

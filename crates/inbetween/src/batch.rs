@@ -16,9 +16,9 @@
 
 use crate::curve::Curve;
 use crate::curves::CubicPoly;
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 /// Number of interleaved difference chains in [`forward_difference`] (fits the 16
 /// SSE2 registers of the default x86-64 target).
@@ -103,8 +103,8 @@ fn forward_difference_chains<P: Vector, const L: usize>(q: &CubicPoly<P>, out: &
     }
     let full = n / L;
     for chunk in out[..full * L].chunks_exact_mut(L) {
+        chunk.copy_from_slice(&p);
         for lane in 0..L {
-            chunk[lane] = p[lane];
             p[lane] += d1[lane];
             d1[lane] += d2[lane];
             d2[lane] += d3;
@@ -126,7 +126,11 @@ fn forward_difference_chains<P: Vector, const L: usize>(q: &CubicPoly<P>, out: &
 /// # Panics
 /// If `out.len() != curves.len() * points_per_curve`.
 pub fn eval_uniform_many<P: Vector>(curves: &[CubicPoly<P>], points_per_curve: usize, out: &mut [P]) {
-    assert_eq!(out.len(), curves.len() * points_per_curve, "output slice has the wrong length");
+    assert_eq!(
+        out.len(),
+        curves.len() * points_per_curve,
+        "output slice has the wrong length"
+    );
     if points_per_curve == 0 {
         return;
     }
@@ -150,7 +154,11 @@ pub fn eval_uniform_many<P: Vector>(curves: &[CubicPoly<P>], points_per_curve: u
 /// # Panics
 /// If `out.len() != curves.len() * points_per_curve`.
 pub fn forward_difference_many<P: Vector>(curves: &[CubicPoly<P>], points_per_curve: usize, out: &mut [P]) {
-    assert_eq!(out.len(), curves.len() * points_per_curve, "output slice has the wrong length");
+    assert_eq!(
+        out.len(),
+        curves.len() * points_per_curve,
+        "output slice has the wrong length"
+    );
     if points_per_curve == 0 {
         return;
     }
@@ -200,7 +208,12 @@ mod tests {
 
     #[test]
     fn all_strategies_agree() {
-        let q = CubicPoly::new(DVec2::new(-5.0, 1.0), DVec2::new(8.0, -2.0), DVec2::new(-3.0, 0.5), DVec2::new(3.0, 1.0));
+        let q = CubicPoly::new(
+            DVec2::new(-5.0, 1.0),
+            DVec2::new(8.0, -2.0),
+            DVec2::new(-3.0, 0.5),
+            DVec2::new(3.0, 1.0),
+        );
         for n in [1, 2, 3, 7, 8, 9, 64, 65, 1000] {
             let mut h = vec![DVec2::ZERO; n];
             let mut f = vec![DVec2::ZERO; n];
@@ -212,7 +225,12 @@ mod tests {
                 let u = if n == 1 { 0.0 } else { i as f64 / (n - 1) as f64 };
                 let exact = q.eval(u);
                 assert!((h[i] - exact).length() < 1e-13, "horner n={n} i={i}");
-                assert!((f[i] - exact).length() < 1e-11, "fd n={n} i={i}: {} vs {}", f[i], exact);
+                assert!(
+                    (f[i] - exact).length() < 1e-11,
+                    "fd n={n} i={i}: {} vs {}",
+                    f[i],
+                    exact
+                );
                 assert!((wide[i] - exact).length() < 1e-11, "fd many n={n} i={i}");
             }
         }
@@ -223,7 +241,12 @@ mod tests {
         let curves: Vec<CubicPoly<Vec2>> = (0..5)
             .map(|k| {
                 let k = k as f32;
-                CubicPoly::new(Vec2::new(k, 1.0), Vec2::new(-k, 2.0), Vec2::new(0.5, k), Vec2::new(k * k, 0.0))
+                CubicPoly::new(
+                    Vec2::new(k, 1.0),
+                    Vec2::new(-k, 2.0),
+                    Vec2::new(0.5, k),
+                    Vec2::new(k * k, 0.0),
+                )
             })
             .collect();
         let mut out = vec![Vec2::ZERO; 5 * 17];

@@ -18,9 +18,9 @@
 use crate::error::{Error, Result};
 use crate::measure::Aabb;
 use crate::transform::AffineMap;
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 /// The scalar type of a curve's points (and of its parameter).
 pub type ScalarOf<C> = <<C as Curve>::Point as Vector>::Scalar;

@@ -2,9 +2,9 @@
 //! and the Frenet frame.
 
 use crate::curve::{Differentiable, ScalarOf};
-use crate::vector::{Scalar, Vector, Vector2, Vector3};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector, Vector2, Vector3};
 
 /// What a differentiable curve in the plane adds: a normal and signed curvature.
 ///
@@ -61,7 +61,9 @@ where
     /// The unit binormal `(Q' × Q'') / |Q' × Q''|`; `None` where the curve is locally
     /// straight (`Q' × Q'' = 0`).
     fn binormal(&self, t: ScalarOf<Self>) -> Option<Self::Point> {
-        self.derivative(t, 1).cross(self.derivative(t, 2)).normalize_or_none()
+        self.derivative(t, 1)
+            .cross(self.derivative(t, 2))
+            .normalize_or_none()
     }
 
     /// The principal normal `B × T`; `None` where the binormal is.
@@ -117,15 +119,17 @@ mod tests {
     fn helix_has_known_curvature_and_torsion() {
         // (r cos t, r sin t, c t): κ = r/(r²+c²), τ = c/(r²+c²).
         let (r, c) = (2.0, 0.5);
-        let helix = FnCurve::new((0.0, 10.0), move |t: f64| DVec3::new(r * t.cos(), r * t.sin(), c * t))
-            .unwrap()
-            .with_derivatives(move |t: f64, k| match k {
-                0 => DVec3::new(r * t.cos(), r * t.sin(), c * t),
-                1 => DVec3::new(-r * t.sin(), r * t.cos(), c),
-                2 => DVec3::new(-r * t.cos(), -r * t.sin(), 0.0),
-                3 => DVec3::new(r * t.sin(), -r * t.cos(), 0.0),
-                _ => unreachable!(),
-            });
+        let helix = FnCurve::new((0.0, 10.0), move |t: f64| {
+            DVec3::new(r * t.cos(), r * t.sin(), c * t)
+        })
+        .unwrap()
+        .with_derivatives(move |t: f64, k| match k {
+            0 => DVec3::new(r * t.cos(), r * t.sin(), c * t),
+            1 => DVec3::new(-r * t.sin(), r * t.cos(), c),
+            2 => DVec3::new(-r * t.cos(), -r * t.sin(), 0.0),
+            3 => DVec3::new(r * t.sin(), -r * t.cos(), 0.0),
+            _ => unreachable!(),
+        });
         let f = helix.frenet_frame(1.3).unwrap();
         let d = r * r + c * c;
         assert!((f.curvature - r / d).abs() < 1e-14);

@@ -42,7 +42,9 @@ pub mod transform;
 pub mod vector;
 
 pub use curve::{BoundingBox, ControlPoints, Curve, Differentiable, Hodograph, ScalarOf, Split, Transform};
-pub use curves::{Bezier, Circle, CubicBez, CubicHermite, CubicPoly, DeCasteljau, FnCurve, Line, Polynomial, QuadBez, Sine};
+pub use curves::{
+    Bezier, Circle, CubicBez, CubicHermite, CubicPoly, DeCasteljau, FnCurve, Line, Polynomial, QuadBez, Sine,
+};
 pub use error::{Error, Result};
 pub use frame::{FrenetFrame, PlaneCurve, SpaceCurve};
 pub use measure::{Aabb, ConvexHull2, ConvexHull3};
@@ -52,7 +54,9 @@ pub use vector::{Scalar, Vector, Vector2, Vector3};
 /// The traits and types most programs use, for a glob import.
 pub mod prelude {
     pub use crate::curve::{BoundingBox, ControlPoints, Curve, Differentiable, Hodograph, Split, Transform};
-    pub use crate::curves::{Bezier, Circle, CubicBez, CubicHermite, CubicPoly, FnCurve, Line, Polynomial, QuadBez, Sine};
+    pub use crate::curves::{
+        Bezier, Circle, CubicBez, CubicHermite, CubicPoly, FnCurve, Line, Polynomial, QuadBez, Sine,
+    };
     pub use crate::frame::{PlaneCurve, SpaceCurve};
     pub use crate::measure::{Aabb, ConvexHull2, ConvexHull3};
     pub use crate::transform::{AffineMap, Transformed};

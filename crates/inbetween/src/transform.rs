@@ -8,9 +8,9 @@
 use glam::{Affine2, Affine3A, DAffine2, DAffine3, DVec2, DVec3, Vec2, Vec3, Vec3A};
 
 use crate::curve::{Curve, Differentiable, ScalarOf};
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 /// An affine map on values of type `P`.
 pub trait AffineMap<P> {

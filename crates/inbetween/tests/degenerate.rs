@@ -1,12 +1,17 @@
 //! Degenerate and bad input: defined answers, never NaN, typed errors.
 
 use glam::{DVec2, DVec3};
-use inbetween::prelude::*;
 use inbetween::Error;
+use inbetween::prelude::*;
 
 #[test]
 fn zero_length_start_tangent_falls_back_to_second_derivative() {
-    let c = CubicBez::new(DVec2::ZERO, DVec2::ZERO, DVec2::new(1.0, 1.0), DVec2::new(2.0, 0.0));
+    let c = CubicBez::new(
+        DVec2::ZERO,
+        DVec2::ZERO,
+        DVec2::new(1.0, 1.0),
+        DVec2::new(2.0, 0.0),
+    );
     assert_eq!(c.derivative(0.0, 1), DVec2::ZERO);
     let t = c.unit_tangent(0.0).unwrap();
     // Q''(0) = 6 (P2 - 2P1 + P0) = 6 (1, 1): the direction of travel.
@@ -21,7 +26,12 @@ fn zero_length_start_tangent_falls_back_to_second_derivative() {
 #[test]
 fn zero_length_end_tangent_points_along_travel() {
     // P3 = P2: at u = 1 the tangent comes from -Q''(1), pointing from P1 towards P2.
-    let c = CubicBez::new(DVec2::ZERO, DVec2::new(1.0, 0.0), DVec2::new(2.0, 1.0), DVec2::new(2.0, 1.0));
+    let c = CubicBez::new(
+        DVec2::ZERO,
+        DVec2::new(1.0, 0.0),
+        DVec2::new(2.0, 1.0),
+        DVec2::new(2.0, 1.0),
+    );
     let t = c.unit_tangent(1.0).unwrap();
     assert!((t - DVec2::new(1.0, 1.0).normalize()).length() < 1e-15, "{t}");
     let near = c.unit_tangent(1.0 - 1e-9).unwrap();
@@ -40,7 +50,12 @@ fn double_degenerate_end_uses_third_derivative() {
 #[test]
 fn cusp_has_a_tangent_from_the_right_and_no_curvature() {
     // A cubic with a cusp at u = 0.5: P = (0,0), (1,1), (0,1), (1,0).
-    let c = CubicBez::new(DVec2::ZERO, DVec2::new(1.0, 1.0), DVec2::new(0.0, 1.0), DVec2::new(1.0, 0.0));
+    let c = CubicBez::new(
+        DVec2::ZERO,
+        DVec2::new(1.0, 1.0),
+        DVec2::new(0.0, 1.0),
+        DVec2::new(1.0, 0.0),
+    );
     assert!(c.derivative(0.5, 1).length() < 1e-15);
     assert_eq!(c.curvature(0.5), None);
     let t = c.unit_tangent(0.5).unwrap();
@@ -68,24 +83,57 @@ fn all_control_points_coincident() {
 #[test]
 fn nan_parameters_are_rejected_by_try_eval_and_propagate_in_eval() {
     let c = CubicBez::new(0.0f64, 1.0, 2.0, 3.0);
-    assert!(matches!(c.try_eval(f64::NAN), Err(Error::NonFiniteParameter { .. })));
-    assert!(matches!(c.try_eval(f64::INFINITY), Err(Error::NonFiniteParameter { .. })));
+    assert!(matches!(
+        c.try_eval(f64::NAN),
+        Err(Error::NonFiniteParameter { .. })
+    ));
+    assert!(matches!(
+        c.try_eval(f64::INFINITY),
+        Err(Error::NonFiniteParameter { .. })
+    ));
     assert!(c.eval(f64::NAN).is_nan());
     assert_eq!(c.try_eval(0.5), Ok(1.5));
 }
 
 #[test]
 fn constructors_reject_bad_input() {
-    assert!(matches!(Bezier::<DVec2>::new(vec![]), Err(Error::TooFewPoints { needed: 1, got: 0 })));
-    assert!(matches!(Bezier::new(vec![DVec2::ZERO, DVec2::new(0.0, f64::INFINITY)]), Err(Error::NonFinitePoint { index: 1 })));
-    assert!(matches!(Polynomial::new(vec![1.0, f64::NAN]), Err(Error::NonFinitePoint { index: 1 })));
-    assert!(matches!(CubicHermite::try_new(0.0, 1.0, 0.0, f64::NAN), Err(Error::NonFinitePoint { index: 3 })));
-    assert!(matches!(Line::try_new(DVec2::NAN, DVec2::ZERO), Err(Error::NonFinitePoint { index: 0 })));
-    assert!(matches!(QuadBez::try_new(0.0, f64::NEG_INFINITY, 0.0), Err(Error::NonFinitePoint { index: 1 })));
-    assert!(matches!(Sine::between(0.0, f64::NAN), Err(Error::NonFinitePoint { index: 1 })));
-    assert!(matches!(Circle::new(DVec2::ZERO, f64::NAN), Err(Error::NonFiniteValue { name: "radius" })));
+    assert!(matches!(
+        Bezier::<DVec2>::new(vec![]),
+        Err(Error::TooFewPoints { needed: 1, got: 0 })
+    ));
+    assert!(matches!(
+        Bezier::new(vec![DVec2::ZERO, DVec2::new(0.0, f64::INFINITY)]),
+        Err(Error::NonFinitePoint { index: 1 })
+    ));
+    assert!(matches!(
+        Polynomial::new(vec![1.0, f64::NAN]),
+        Err(Error::NonFinitePoint { index: 1 })
+    ));
+    assert!(matches!(
+        CubicHermite::try_new(0.0, 1.0, 0.0, f64::NAN),
+        Err(Error::NonFinitePoint { index: 3 })
+    ));
+    assert!(matches!(
+        Line::try_new(DVec2::NAN, DVec2::ZERO),
+        Err(Error::NonFinitePoint { index: 0 })
+    ));
+    assert!(matches!(
+        QuadBez::try_new(0.0, f64::NEG_INFINITY, 0.0),
+        Err(Error::NonFinitePoint { index: 1 })
+    ));
+    assert!(matches!(
+        Sine::between(0.0, f64::NAN),
+        Err(Error::NonFinitePoint { index: 1 })
+    ));
+    assert!(matches!(
+        Circle::new(DVec2::ZERO, f64::NAN),
+        Err(Error::NonFiniteValue { name: "radius" })
+    ));
     // Error messages name the problem.
-    assert_eq!(Error::NonFinitePoint { index: 2 }.to_string(), "point 2 is not finite (NaN or infinite component)");
+    assert_eq!(
+        Error::NonFinitePoint { index: 2 }.to_string(),
+        "point 2 is not finite (NaN or infinite component)"
+    );
 }
 
 #[test]
@@ -106,7 +154,10 @@ fn evaluation_outside_the_unit_interval_extrapolates() {
 fn split_at_the_ends_is_defined() {
     let c = CubicBez::new(DVec2::ZERO, DVec2::X, DVec2::ONE, DVec2::Y);
     let (l, r) = c.split(0.0);
-    assert_eq!(l, CubicBez::new(DVec2::ZERO, DVec2::ZERO, DVec2::ZERO, DVec2::ZERO));
+    assert_eq!(
+        l,
+        CubicBez::new(DVec2::ZERO, DVec2::ZERO, DVec2::ZERO, DVec2::ZERO)
+    );
     assert_eq!(r, c);
     let (l, r) = c.split(1.0);
     assert_eq!(l, c);

@@ -62,15 +62,27 @@ fn check_eval(points: Vec<DVec3>, u: f64) {
     for axis in 0..3 {
         let coords: Vec<f64> = points.iter().map(|p| p[axis]).collect();
         let exact = exact_bezier(&coords, u);
-        assert!(error(curve.eval(u)[axis], &exact) <= tol, "de Casteljau axis {axis}");
-        assert!(error(curve.eval_bernstein(u)[axis], &exact) <= tol, "Bernstein axis {axis}");
+        assert!(
+            error(curve.eval(u)[axis], &exact) <= tol,
+            "de Casteljau axis {axis}"
+        );
+        assert!(
+            error(curve.eval_bernstein(u)[axis], &exact) <= tol,
+            "Bernstein axis {axis}"
+        );
         match points.len() {
             4 => {
                 let c = CubicBez::new(points[0], points[1], points[2], points[3]);
                 assert!(error(c.eval(u)[axis], &exact) <= tol, "cubic axis {axis}");
                 assert!(error(c.eval_matrix(u)[axis], &exact) <= tol, "matrix axis {axis}");
-                assert!(error(c.to_poly().eval(u)[axis], &exact) <= tol, "Horner axis {axis}");
-                assert!(error(c.to_hermite().eval(u)[axis], &exact) <= tol, "Hermite axis {axis}");
+                assert!(
+                    error(c.to_poly().eval(u)[axis], &exact) <= tol,
+                    "Horner axis {axis}"
+                );
+                assert!(
+                    error(c.to_hermite().eval(u)[axis], &exact) <= tol,
+                    "Hermite axis {axis}"
+                );
             }
             3 => {
                 let c = QuadBez::new(points[0], points[1], points[2]);
@@ -79,7 +91,10 @@ fn check_eval(points: Vec<DVec3>, u: f64) {
             2 => {
                 let l = Line::new(points[0], points[1]);
                 assert!(error(l.eval(u)[axis], &exact) <= tol, "line axis {axis}");
-                assert!(error(l.eval_coefficients(u)[axis], &exact) <= tol, "line a t + b axis {axis}");
+                assert!(
+                    error(l.eval_coefficients(u)[axis], &exact) <= tol,
+                    "line a t + b axis {axis}"
+                );
             }
             _ => {}
         }
@@ -88,13 +103,19 @@ fn check_eval(points: Vec<DVec3>, u: f64) {
         for k in 1..=n {
             let exact_d = exact_derivative(&coords, u, k);
             let dscale: f64 = (0..k).map(|j| 2.0 * (n - j) as f64).product::<f64>() * scale;
-            assert!(error(curve.derivative(u, k)[axis], &exact_d) <= 1e-12 * dscale, "derivative {k} axis {axis}");
+            assert!(
+                error(curve.derivative(u, k)[axis], &exact_d) <= 1e-12 * dscale,
+                "derivative {k} axis {axis}"
+            );
         }
     }
 }
 
 fn cases() -> ProptestConfig {
-    ProptestConfig { cases: 48, ..ProptestConfig::default() }
+    ProptestConfig {
+        cases: 48,
+        ..ProptestConfig::default()
+    }
 }
 
 proptest! {
@@ -128,7 +149,9 @@ proptest! {
 fn course_table_is_exact() {
     // x(u) = -5u³ + 8u² - 3u + 3 at u = 0, 0.1, ..., 1 (the course's table), checked
     // first exactly in rationals, then against the f64 Horner evaluation.
-    let published = ["3", "2.775", "2.68", "2.685", "2.76", "2.875", "3", "3.105", "3.16", "3.135", "3"];
+    let published = [
+        "3", "2.775", "2.68", "2.685", "2.76", "2.875", "3", "3.105", "3.16", "3.135", "3",
+    ];
     let x = Polynomial::cubic(-5.0, 8.0, -3.0, 3.0).unwrap();
     for (i, text) in published.iter().enumerate() {
         let u = BigRational::new(BigInt::from(i), BigInt::from(10));
@@ -138,7 +161,10 @@ fn course_table_is_exact() {
             + BigRational::from_integer(BigInt::from(3));
         let want: f64 = text.parse().unwrap();
         assert_eq!(val.to_f64().unwrap(), want, "exact value at u = {i}/10");
-        assert!((x.eval(i as f64 / 10.0) - want).abs() <= 1e-15 * 4.0, "f64 at u = {i}/10");
+        assert!(
+            (x.eval(i as f64 / 10.0) - want).abs() <= 1e-15 * 4.0,
+            "f64 at u = {i}/10"
+        );
     }
 }
 
@@ -149,12 +175,21 @@ fn points_of_every_dimension() {
     let b32 = Bezier::new(vec![0.0f32, 1.0, 3.0, 2.0]).unwrap();
     let exact = exact_bezier(&[0.0, 1.0, 3.0, 2.0], 0.3);
     assert!(error(b64.eval(0.3), &exact) < 1e-15);
-    assert!(error(b32.eval(0.3f32 as f64 as f32) as f64, &exact_bezier(&[0.0, 1.0, 3.0, 2.0], 0.3f32 as f64)) < 1e-6);
-    let mid = Bezier::new(vec![glam::Vec3A::ZERO, glam::Vec3A::ONE]).unwrap().sample_uniform(3)[1];
+    assert!(
+        error(
+            b32.eval(0.3f32 as f64 as f32) as f64,
+            &exact_bezier(&[0.0, 1.0, 3.0, 2.0], 0.3f32 as f64)
+        ) < 1e-6
+    );
+    let mid = Bezier::new(vec![glam::Vec3A::ZERO, glam::Vec3A::ONE])
+        .unwrap()
+        .sample_uniform(3)[1];
     assert_eq!(mid, glam::Vec3A::splat(0.5));
-    let mid = CubicBez::new(glam::Vec4::ZERO, glam::Vec4::X, glam::Vec4::Y, glam::Vec4::ONE).sample_uniform(3)[1];
+    let mid =
+        CubicBez::new(glam::Vec4::ZERO, glam::Vec4::X, glam::Vec4::Y, glam::Vec4::ONE).sample_uniform(3)[1];
     assert_eq!(mid, glam::Vec4::new(0.5, 0.5, 0.125, 0.125));
-    let mid = CubicBez::new(glam::Vec2::ZERO, glam::Vec2::X, glam::Vec2::Y, glam::Vec2::ONE).sample_uniform(3)[1];
+    let mid =
+        CubicBez::new(glam::Vec2::ZERO, glam::Vec2::X, glam::Vec2::Y, glam::Vec2::ONE).sample_uniform(3)[1];
     assert_eq!(mid, glam::Vec2::new(0.5, 0.5));
     let mid = QuadBez::new(glam::DVec4::ZERO, glam::DVec4::X, glam::DVec4::ONE).sample_uniform(3)[1];
     assert_eq!(mid, glam::DVec4::new(0.75, 0.25, 0.25, 0.25));

@@ -10,7 +10,10 @@ use inbetween::{Affine1, AffineMap};
 use proptest::prelude::*;
 
 fn config() -> ProptestConfig {
-    ProptestConfig { cases: 128, ..ProptestConfig::default() }
+    ProptestConfig {
+        cases: 128,
+        ..ProptestConfig::default()
+    }
 }
 
 /// All four evaluation methods of a Bezier agree; de Casteljau and Bernstein to a few
@@ -44,8 +47,15 @@ fn split_reproduces<P: TestPoint>(points: Vec<P>, s: f64, t: f64) {
     let tol = 1e-13 * scale_of(q.points());
     let (left, right) = q.split(s);
     assert_eq!(left.points()[left.degree()], right.points()[0]);
-    let got = if t <= s { left.eval(t / s) } else { right.eval((t - s) / (1.0 - s)) };
-    assert!((got - q.eval(t)).max_abs_component() <= tol, "split at {s}, t={t}");
+    let got = if t <= s {
+        left.eval(t / s)
+    } else {
+        right.eval((t - s) / (1.0 - s))
+    };
+    assert!(
+        (got - q.eval(t)).max_abs_component() <= tol,
+        "split at {s}, t={t}"
+    );
     let sub = q.subsegment(s, t);
     assert!((sub.eval(0.5) - q.eval(0.5 * (s + t))).max_abs_component() <= tol);
     let rev = q.reverse();
@@ -63,10 +73,16 @@ fn derivatives_match_finite_differences<P: TestPoint>(points: Vec<P>, u: f64) {
         let f = |t: f64| q.derivative(t, order - 1);
         let fd = (f(u - 2.0 * h) - f(u - h) * 8.0 + f(u + h) * 8.0 - f(u + 2.0 * h)) / (12.0 * h);
         // Truncation h⁴ f⁽⁵⁾/30 plus rounding; derivatives grow like n!/(n-k)! 2ᵏ.
-        let growth: f64 = (0..order).map(|k| 2.0 * (q.degree().saturating_sub(k)) as f64).product::<f64>().max(1.0);
+        let growth: f64 = (0..order)
+            .map(|k| 2.0 * (q.degree().saturating_sub(k)) as f64)
+            .product::<f64>()
+            .max(1.0);
         let tol = 1e-7 * scale * growth * 2f64.powi(q.degree() as i32);
         let exact = q.derivative(u, order);
-        assert!((exact - fd).max_abs_component() <= tol, "order {order}: {exact:?} vs {fd:?}");
+        assert!(
+            (exact - fd).max_abs_component() <= tol,
+            "order {order}: {exact:?} vs {fd:?}"
+        );
         // The hodograph gives the same first derivative.
         if order == 1 {
             let hod = q.hodograph().eval(u);
@@ -106,7 +122,11 @@ fn hull_contains_curve_2d(points: Vec<DVec2>, u: f64) {
     let q = Bezier::new(points).unwrap();
     let hull = ConvexHull2::new(q.points());
     let p = q.eval(u);
-    assert!(hull.contains(p, 1e-12 * scale_of(q.points())), "{p} outside hull {:?}", hull.vertices());
+    assert!(
+        hull.contains(p, 1e-12 * scale_of(q.points())),
+        "{p} outside hull {:?}",
+        hull.vertices()
+    );
 }
 
 fn hull_contains_curve_3d(points: Vec<DVec3>, u: f64) {

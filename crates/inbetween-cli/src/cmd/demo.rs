@@ -69,7 +69,11 @@ fn entries() -> Vec<Entry> {
 
 fn dots(fig: &mut Figure, points: &[DVec2], color: Color, radius: f64) {
     for &p in points {
-        fig.push(Item::Dot { at: p, radius, fill: color });
+        fig.push(Item::Dot {
+            at: p,
+            radius,
+            fill: color,
+        });
     }
 }
 
@@ -77,15 +81,37 @@ fn line_figure() -> Entry {
     let line = Line::new(DVec2::new(1.0, 1.0), DVec2::new(5.0, 3.0));
     let (a, b) = line.coefficients();
     let mut fig = Figure::new(W, H);
-    fig.push(Item::Arrow { from: DVec2::ZERO, to: b, stroke: Stroke::dashed(palette::CONTROL, 1.5, 4.0) });
+    fig.push(Item::Arrow {
+        from: DVec2::ZERO,
+        to: b,
+        stroke: Stroke::dashed(palette::CONTROL, 1.5, 4.0),
+    });
     fig.push(label(b * 0.5, "b = P0", DVec2::new(8.0, 4.0), Anchor::Start));
-    fig.push(Item::Polyline { points: vec![line.p0, line.p1], stroke: Stroke::solid(palette::CURVE, 3.0), closed: false });
-    add_arrow(&mut fig, b + DVec2::new(0.0, 1.2), b + DVec2::new(0.0, 1.2) + a, "a = P1 − P0");
+    fig.push(Item::Polyline {
+        points: vec![line.p0, line.p1],
+        stroke: Stroke::solid(palette::CURVE, 3.0),
+        closed: false,
+    });
+    add_arrow(
+        &mut fig,
+        b + DVec2::new(0.0, 1.2),
+        b + DVec2::new(0.0, 1.2) + a,
+        "a = P1 − P0",
+    );
     for i in 0..=4 {
         let t = i as f64 / 4.0;
         let p = line.eval(t);
-        fig.push(Item::Dot { at: p, radius: 4.0, fill: palette::CURVE });
-        fig.push(label(p, &format!("t = {t}"), DVec2::new(6.0, 16.0), Anchor::Start));
+        fig.push(Item::Dot {
+            at: p,
+            radius: 4.0,
+            fill: palette::CURVE,
+        });
+        fig.push(label(
+            p,
+            &format!("t = {t}"),
+            DVec2::new(6.0, 16.0),
+            Anchor::Start,
+        ));
     }
     fig.push(label(line.p0, "P0", DVec2::new(-8.0, -8.0), Anchor::End));
     fig.push(label(line.p1, "P1", DVec2::new(8.0, -8.0), Anchor::Start));
@@ -106,12 +132,25 @@ fn cubic_table_figure() -> Entry {
     let rows = x.table(10);
     let mut fig = Figure::new(W, H);
     fig.equal_axes = false;
-    let curve: Vec<DVec2> = (0..=200).map(|i| i as f64 / 200.0).map(|u| DVec2::new(u, x.eval(u))).collect();
-    fig.push(Item::Polyline { points: curve, stroke: Stroke::solid(palette::CURVE, 2.5), closed: false });
+    let curve: Vec<DVec2> = (0..=200)
+        .map(|i| i as f64 / 200.0)
+        .map(|u| DVec2::new(u, x.eval(u)))
+        .collect();
+    fig.push(Item::Polyline {
+        points: curve,
+        stroke: Stroke::solid(palette::CURVE, 2.5),
+        closed: false,
+    });
     let table_pts: Vec<DVec2> = rows.iter().map(|(p, v)| DVec2::new(p[0], *v)).collect();
     dots(&mut fig, &table_pts, palette::CURVE2, 4.0);
-    fig.push(label(DVec2::new(0.5, 2.6), "x(u) = −5u³ + 8u² − 3u + 3", DVec2::ZERO, Anchor::Middle));
-    let mut html = String::from("<table><thead><tr><th>u</th><th>u²</th><th>u³</th><th>x(u)</th></tr></thead><tbody>");
+    fig.push(label(
+        DVec2::new(0.5, 2.6),
+        "x(u) = −5u³ + 8u² − 3u + 3",
+        DVec2::ZERO,
+        Anchor::Middle,
+    ));
+    let mut html =
+        String::from("<table><thead><tr><th>u</th><th>u²</th><th>u³</th><th>x(u)</th></tr></thead><tbody>");
     for (powers, value) in &rows {
         let cell = |v: f64| format!("{}", (v * 1e12).round() / 1e12);
         html.push_str(&format!(
@@ -138,15 +177,43 @@ fn sine_figure() -> Entry {
     let mut fig = Figure::new(W, H);
     fig.equal_axes = false;
     for (v, name) in [(lo, "min −30°"), (hi, "max 60°")] {
-        fig.push(Item::Polyline { points: vec![DVec2::new(0.0, v), DVec2::new(1.0, v)], stroke: Stroke::dashed(palette::CONTROL, 1.2, 5.0), closed: false });
-        fig.push(label(DVec2::new(1.0, v), name, DVec2::new(-4.0, if v > 0.0 { -6.0 } else { 16.0 }), Anchor::End));
+        fig.push(Item::Polyline {
+            points: vec![DVec2::new(0.0, v), DVec2::new(1.0, v)],
+            stroke: Stroke::dashed(palette::CONTROL, 1.2, 5.0),
+            closed: false,
+        });
+        fig.push(label(
+            DVec2::new(1.0, v),
+            name,
+            DVec2::new(-4.0, if v > 0.0 { -6.0 } else { 16.0 }),
+            Anchor::End,
+        ));
     }
-    let pts: Vec<DVec2> = (0..=200).map(|i| i as f64 / 200.0).map(|t| DVec2::new(t, swing.eval(t))).collect();
-    fig.push(Item::Polyline { points: pts, stroke: Stroke::solid(palette::CURVE, 2.5), closed: false });
+    let pts: Vec<DVec2> = (0..=200)
+        .map(|i| i as f64 / 200.0)
+        .map(|t| DVec2::new(t, swing.eval(t)))
+        .collect();
+    fig.push(Item::Polyline {
+        points: pts,
+        stroke: Stroke::solid(palette::CURVE, 2.5),
+        closed: false,
+    });
     let unit = Sine::unit(45.0).expect("finite");
-    let pts: Vec<DVec2> = (0..=200).map(|i| i as f64 / 200.0).map(|t| DVec2::new(t, unit.eval(t))).collect();
-    fig.push(Item::Polyline { points: pts, stroke: Stroke::dashed(palette::CURVE2, 1.5, 3.0), closed: false });
-    fig.push(label(DVec2::new(0.02, 45.0), "45° · sin 2πt", DVec2::new(4.0, -8.0), Anchor::Start));
+    let pts: Vec<DVec2> = (0..=200)
+        .map(|i| i as f64 / 200.0)
+        .map(|t| DVec2::new(t, unit.eval(t)))
+        .collect();
+    fig.push(Item::Polyline {
+        points: pts,
+        stroke: Stroke::dashed(palette::CURVE2, 1.5, 3.0),
+        closed: false,
+    });
+    fig.push(label(
+        DVec2::new(0.02, 45.0),
+        "45° · sin 2πt",
+        DVec2::new(4.0, -8.0),
+        Anchor::Start,
+    ));
     Entry {
         file: "sine.svg",
         title: "Sine oscillator",
@@ -160,19 +227,52 @@ fn circle_figure() -> Entry {
     let c = Circle::new(DVec2::new(1.0, 2.0), 2.0).expect("finite");
     let mut fig = Figure::new(W, H);
     let pts = c.sample_uniform(200);
-    fig.push(Item::Polyline { points: pts, stroke: Stroke::solid(palette::CURVE, 2.5), closed: true });
-    fig.push(Item::Dot { at: c.center, radius: 4.0, fill: palette::CONTROL });
-    fig.push(label(c.center, "(a, b) = (1, 2)", DVec2::new(8.0, 16.0), Anchor::Start));
+    fig.push(Item::Polyline {
+        points: pts,
+        stroke: Stroke::solid(palette::CURVE, 2.5),
+        closed: true,
+    });
+    fig.push(Item::Dot {
+        at: c.center,
+        radius: 4.0,
+        fill: palette::CONTROL,
+    });
+    fig.push(label(
+        c.center,
+        "(a, b) = (1, 2)",
+        DVec2::new(8.0, 16.0),
+        Anchor::Start,
+    ));
     for k in 0..8 {
         let t = k as f64 * std::f64::consts::FRAC_PI_4;
         let p = c.eval(t);
-        fig.push(Item::Dot { at: p, radius: 3.5, fill: palette::CURVE2 });
+        fig.push(Item::Dot {
+            at: p,
+            radius: 3.5,
+            fill: palette::CURVE2,
+        });
         let out = (p - c.center).normalize() * 16.0;
         let names = ["t = 0", "π/4", "π/2", "3π/4", "π", "5π/4", "3π/2", "7π/4"];
-        fig.push(label(p, names[k], DVec2::new(out.x, -out.y + 4.0), if out.x < -1.0 { Anchor::End } else if out.x > 1.0 { Anchor::Start } else { Anchor::Middle }));
+        fig.push(label(
+            p,
+            names[k],
+            DVec2::new(out.x, -out.y + 4.0),
+            if out.x < -1.0 {
+                Anchor::End
+            } else if out.x > 1.0 {
+                Anchor::Start
+            } else {
+                Anchor::Middle
+            },
+        ));
     }
     let start = c.eval(0.0);
-    add_arrow(&mut fig, start, start + c.unit_tangent(0.0).expect("moving") * 1.2, "Q′(0)");
+    add_arrow(
+        &mut fig,
+        start,
+        start + c.unit_tangent(0.0).expect("moving") * 1.2,
+        "Q′(0)",
+    );
     Entry {
         file: "circle.svg",
         title: "Circle",
@@ -183,7 +283,12 @@ fn circle_figure() -> Entry {
 }
 
 fn demo_cubic() -> CubicBez<DVec2> {
-    CubicBez::new(DVec2::new(0.0, 0.0), DVec2::new(1.0, 2.5), DVec2::new(3.5, 3.0), DVec2::new(4.5, 0.5))
+    CubicBez::new(
+        DVec2::new(0.0, 0.0),
+        DVec2::new(1.0, 2.5),
+        DVec2::new(3.5, 3.0),
+        DVec2::new(4.5, 0.5),
+    )
 }
 
 fn bezier_figure() -> Entry {
@@ -192,11 +297,26 @@ fn bezier_figure() -> Entry {
     add_hull(&mut fig, &q.points());
     add_control_polygon(&mut fig, &q.points(), true);
     add_bezier(&mut fig, &q.to_bezier(), palette::CURVE, 100);
-    add_arrow(&mut fig, q.p0, q.p0 + q.start_tangent() * 0.15, "Q′(0) = 3(P1 − P0)");
-    add_arrow(&mut fig, q.p3, q.p3 + q.end_tangent() * 0.15, "Q′(1) = 3(P3 − P2)");
+    add_arrow(
+        &mut fig,
+        q.p0,
+        q.p0 + q.start_tangent() * 0.15,
+        "Q′(0) = 3(P1 − P0)",
+    );
+    add_arrow(
+        &mut fig,
+        q.p3,
+        q.p3 + q.end_tangent() * 0.15,
+        "Q′(1) = 3(P3 − P2)",
+    );
     let b = q.bounding_box();
     fig.push(Item::Polyline {
-        points: vec![b.min, DVec2::new(b.max.x, b.min.y), b.max, DVec2::new(b.min.x, b.max.y)],
+        points: vec![
+            b.min,
+            DVec2::new(b.max.x, b.min.y),
+            b.max,
+            DVec2::new(b.min.x, b.max.y),
+        ],
         stroke: Stroke::dashed(palette::CURVE3, 1.0, 2.0),
         closed: true,
     });
@@ -213,22 +333,53 @@ fn bernstein_figure() -> Entry {
     let mut fig = Figure::new(W, H);
     fig.equal_axes = false;
     let colors = [palette::CURVE, palette::CURVE2, palette::CURVE3, palette::CURVE4];
-    let names = ["B₀(u) = (1−u)³", "B₁(u) = 3u(1−u)²", "B₂(u) = 3u²(1−u)", "B₃(u) = u³"];
+    let names = [
+        "B₀(u) = (1−u)³",
+        "B₁(u) = 3u(1−u)²",
+        "B₂(u) = 3u²(1−u)",
+        "B₃(u) = u³",
+    ];
     let peaks = [0.0, 1.0 / 3.0, 2.0 / 3.0, 1.0];
     for i in 0..4 {
-        let pts: Vec<DVec2> = (0..=200).map(|k| k as f64 / 200.0).map(|u| DVec2::new(u, bernstein(3, i, u))).collect();
-        fig.push(Item::Polyline { points: pts, stroke: Stroke::solid(colors[i], 2.5), closed: false });
+        let pts: Vec<DVec2> = (0..=200)
+            .map(|k| k as f64 / 200.0)
+            .map(|u| DVec2::new(u, bernstein(3, i, u)))
+            .collect();
+        fig.push(Item::Polyline {
+            points: pts,
+            stroke: Stroke::solid(colors[i], 2.5),
+            closed: false,
+        });
         let at = DVec2::new(peaks[i], bernstein(3, i, peaks[i]));
         let (dx, anchor) = match i {
             0 => (8.0, Anchor::Start),
             3 => (-8.0, Anchor::End),
             _ => (0.0, Anchor::Middle),
         };
-        fig.push(Item::Text { at, offset: DVec2::new(dx, -8.0), text: names[i].into(), size: 12.0, color: colors[i], anchor });
+        fig.push(Item::Text {
+            at,
+            offset: DVec2::new(dx, -8.0),
+            text: names[i].into(),
+            size: 12.0,
+            color: colors[i],
+            anchor,
+        });
     }
-    let sum: Vec<DVec2> = (0..=50).map(|k| k as f64 / 50.0).map(|u| DVec2::new(u, (0..4).map(|i| bernstein(3, i, u)).sum())).collect();
-    fig.push(Item::Polyline { points: sum, stroke: Stroke::dashed(palette::CONTROL, 1.5, 4.0), closed: false });
-    fig.push(label(DVec2::new(0.5, 1.0), "Σ Bᵢ(u) = 1", DVec2::new(0.0, -8.0), Anchor::Middle));
+    let sum: Vec<DVec2> = (0..=50)
+        .map(|k| k as f64 / 50.0)
+        .map(|u| DVec2::new(u, (0..4).map(|i| bernstein(3, i, u)).sum()))
+        .collect();
+    fig.push(Item::Polyline {
+        points: sum,
+        stroke: Stroke::dashed(palette::CONTROL, 1.5, 4.0),
+        closed: false,
+    });
+    fig.push(label(
+        DVec2::new(0.5, 1.0),
+        "Σ Bᵢ(u) = 1",
+        DVec2::new(0.0, -8.0),
+        Anchor::Middle,
+    ));
     Entry {
         file: "bernstein.svg",
         title: "Bernstein basis functions",
@@ -248,11 +399,29 @@ fn de_casteljau_figure() -> Entry {
     let colors = [palette::CURVE3, palette::CURVE2];
     for (k, row) in tri.rows.iter().enumerate().skip(1) {
         if row.len() >= 2 {
-            fig.push(Item::Polyline { points: row.clone(), stroke: Stroke::solid(colors[(k - 1) % 2], 1.8), closed: false });
+            fig.push(Item::Polyline {
+                points: row.clone(),
+                stroke: Stroke::solid(colors[(k - 1) % 2], 1.8),
+                closed: false,
+            });
         }
-        dots(&mut fig, row, if row.len() == 1 { palette::TANGENT } else { colors[(k - 1) % 2] }, if row.len() == 1 { 5.5 } else { 4.0 });
+        dots(
+            &mut fig,
+            row,
+            if row.len() == 1 {
+                palette::TANGENT
+            } else {
+                colors[(k - 1) % 2]
+            },
+            if row.len() == 1 { 5.5 } else { 4.0 },
+        );
     }
-    fig.push(label(tri.point(), "Q(0.5)", DVec2::new(0.0, 20.0), Anchor::Middle));
+    fig.push(label(
+        tri.point(),
+        "Q(0.5)",
+        DVec2::new(0.0, 20.0),
+        Anchor::Middle,
+    ));
     Entry {
         file: "de-casteljau.svg",
         title: "de Casteljau construction at u = 0.5",
@@ -263,7 +432,12 @@ fn de_casteljau_figure() -> Entry {
 }
 
 fn hermite_figure() -> Entry {
-    let h = CubicHermite::new(DVec2::new(0.0, 0.0), DVec2::new(4.0, 1.0), DVec2::new(3.0, 6.0), DVec2::new(6.0, -3.0));
+    let h = CubicHermite::new(
+        DVec2::new(0.0, 0.0),
+        DVec2::new(4.0, 1.0),
+        DVec2::new(3.0, 6.0),
+        DVec2::new(6.0, -3.0),
+    );
     let mut fig = Figure::new(W, H);
     let b = h.to_bezier();
     add_control_polygon(&mut fig, &b.points(), false);
@@ -282,7 +456,12 @@ fn hermite_figure() -> Entry {
 }
 
 fn demo_cubic_3d() -> CubicBez<DVec3> {
-    CubicBez::new(DVec3::new(0.0, 0.0, 0.0), DVec3::new(3.0, 0.5, 2.5), DVec3::new(0.5, 3.0, 3.0), DVec3::new(3.0, 3.0, 0.5))
+    CubicBez::new(
+        DVec3::new(0.0, 0.0, 0.0),
+        DVec3::new(3.0, 0.5, 2.5),
+        DVec3::new(0.5, 3.0, 3.0),
+        DVec3::new(3.0, 3.0, 0.5),
+    )
 }
 
 fn bezier_3d_figure() -> Entry {
@@ -295,15 +474,35 @@ fn bezier_3d_figure() -> Entry {
     let control: Vec<DVec2> = q.points().iter().map(|&p| cam.project(p)).collect();
     add_hull(&mut fig, &control);
     add_control_polygon(&mut fig, &control, true);
-    let pts: Vec<DVec2> = q.sample_uniform(200).into_iter().map(|p| cam.project(p)).collect();
-    fig.push(Item::Polyline { points: pts, stroke: Stroke::solid(palette::CURVE, 2.5), closed: false });
+    let pts: Vec<DVec2> = q
+        .sample_uniform(200)
+        .into_iter()
+        .map(|p| cam.project(p))
+        .collect();
+    fig.push(Item::Polyline {
+        points: pts,
+        stroke: Stroke::solid(palette::CURVE, 2.5),
+        closed: false,
+    });
     // Shadow on the floor of the box, to read depth.
-    let shadow: Vec<DVec2> = q.sample_uniform(100).into_iter().map(|p| cam.project(DVec3::new(p.x, p.y, bx.min.z))).collect();
-    fig.push(Item::Polyline { points: shadow, stroke: Stroke::dashed(palette::CURVE.alpha(90), 1.2, 3.0), closed: false });
+    let shadow: Vec<DVec2> = q
+        .sample_uniform(100)
+        .into_iter()
+        .map(|p| cam.project(DVec3::new(p.x, p.y, bx.min.z)))
+        .collect();
+    fig.push(Item::Polyline {
+        points: shadow,
+        stroke: Stroke::dashed(palette::CURVE.alpha(90), 1.2, 3.0),
+        closed: false,
+    });
     for (axis, name) in [(DVec3::X, "x"), (DVec3::Y, "y"), (DVec3::Z, "z")] {
         let a = cam.project(bx.min);
         let b = cam.project(bx.min + axis * 0.8);
-        fig.push(Item::Arrow { from: a, to: b, stroke: Stroke::solid(palette::CONTROL, 1.2) });
+        fig.push(Item::Arrow {
+            from: a,
+            to: b,
+            stroke: Stroke::solid(palette::CONTROL, 1.2),
+        });
         fig.push(label(b, name, DVec2::new(4.0, -4.0), Anchor::Start));
     }
     Entry {
@@ -328,10 +527,19 @@ fn affine_figure() -> Entry {
     add_control_polygon(&mut fig, &moved.points(), false);
     add_bezier(&mut fig, &moved.to_bezier(), palette::CURVE2, 100);
     // Transformed samples of the original fall on the curve of transformed control points.
-    let mapped: Vec<DVec2> = q.sample_uniform(11).into_iter().map(|p| a.transform_point2(p)).collect();
+    let mapped: Vec<DVec2> = q
+        .sample_uniform(11)
+        .into_iter()
+        .map(|p| a.transform_point2(p))
+        .collect();
     dots(&mut fig, &mapped, palette::TANGENT, 3.5);
     fig.push(label(q.p0, "original", DVec2::new(-6.0, 16.0), Anchor::Start));
-    fig.push(label(moved.p0, "A(P0 … P3)", DVec2::new(10.0, 4.0), Anchor::Start));
+    fig.push(label(
+        moved.p0,
+        "A(P0 … P3)",
+        DVec2::new(10.0, 4.0),
+        Anchor::Start,
+    ));
     Entry {
         file: "affine.svg",
         title: "Affine transform",

@@ -40,7 +40,10 @@ pub fn run(args: Args) -> Result<(), String> {
         return Err("plot: give --svg FILE and/or --png FILE".into());
     }
     if !(16..=8192).contains(&args.width) || !(16..=8192).contains(&args.height) {
-        return Err(format!("--width/--height: must be 16 to 8192 pixels, got {}×{}", args.width, args.height));
+        return Err(format!(
+            "--width/--height: must be 16 to 8192 pixels, got {}×{}",
+            args.width, args.height
+        ));
     }
     if !(2..=1_000_000).contains(&args.samples) {
         return Err(format!("--samples: must be 2 to 1000000, got {}", args.samples));
@@ -52,7 +55,10 @@ pub fn run(args: Args) -> Result<(), String> {
     let opts = PlotOptions {
         width: args.width as f64,
         height: args.height as f64,
-        camera: Camera { azimuth: args.azimuth, elevation: args.elevation },
+        camera: Camera {
+            azimuth: args.azimuth,
+            elevation: args.elevation,
+        },
         samples: args.samples,
     };
     let fig = figures::curve_figure(&curve, &opts)?;

@@ -45,17 +45,23 @@ enum Format {
 /// Runs the subcommand.
 pub fn run(args: Args) -> Result<(), String> {
     const MAX_STEPS: usize = 10_000_000;
-    if let Some(n) = args.steps {
-        if n == 0 || n > MAX_STEPS {
-            return Err(format!("--steps: must be between 1 and {MAX_STEPS}, got {n}"));
-        }
+    if let Some(n) = args.steps
+        && (n == 0 || n > MAX_STEPS)
+    {
+        return Err(format!("--steps: must be between 1 and {MAX_STEPS}, got {n}"));
     }
     if args.derivatives > 16 {
-        return Err(format!("--derivatives: at most 16 orders, got {}", args.derivatives));
+        return Err(format!(
+            "--derivatives: at most 16 orders, got {}",
+            args.derivatives
+        ));
     }
     let mut at = Vec::with_capacity(args.at.len());
     for (i, text) in args.at.iter().enumerate() {
-        let t: f64 = text.trim().parse().map_err(|_| format!("--at: value {} `{text}` is not a number", i + 1))?;
+        let t: f64 = text
+            .trim()
+            .parse()
+            .map_err(|_| format!("--at: value {} `{text}` is not a number", i + 1))?;
         if !t.is_finite() {
             return Err(format!("--at: value {} `{text}` is not finite", i + 1));
         }
@@ -78,7 +84,13 @@ fn parameters(domain: (f64, f64), steps: Option<usize>, at: &[f64]) -> Vec<f64> 
     }
     let n = steps.unwrap_or(10);
     (0..=n)
-        .map(|i| if i == n { domain.1 } else { domain.0 + (domain.1 - domain.0) * i as f64 / n as f64 })
+        .map(|i| {
+            if i == n {
+                domain.1
+            } else {
+                domain.0 + (domain.1 - domain.0) * i as f64 / n as f64
+            }
+        })
         .collect()
 }
 
@@ -92,7 +104,9 @@ fn render<P: Coords>(c: &Loaded<P>, args: &Args, at: &[f64]) -> String {
         .map(|&t| Sample {
             t,
             point: c.curve.eval(t).coords(),
-            derivatives: (1..=args.derivatives).map(|k| c.curve.derivative(t, k).coords()).collect(),
+            derivatives: (1..=args.derivatives)
+                .map(|k| c.curve.derivative(t, k).coords())
+                .collect(),
         })
         .collect();
     match args.format {
@@ -128,5 +142,8 @@ fn table<P: Coords>(c: &Loaded<P>, ts: &[f64]) -> String {
 
 fn superscript(k: usize) -> String {
     const DIGITS: [char; 10] = ['⁰', '¹', '²', '³', '⁴', '⁵', '⁶', '⁷', '⁸', '⁹'];
-    k.to_string().chars().map(|c| DIGITS[c.to_digit(10).unwrap_or(0) as usize]).collect()
+    k.to_string()
+        .chars()
+        .map(|c| DIGITS[c.to_digit(10).unwrap_or(0) as usize])
+        .collect()
 }

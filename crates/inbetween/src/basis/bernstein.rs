@@ -48,7 +48,11 @@ pub fn bernstein_derivative<S: Scalar>(n: usize, i: usize, u: S) -> S {
     if n == 0 {
         return S::ZERO;
     }
-    let left = if i == 0 { S::ZERO } else { bernstein(n - 1, i - 1, u) };
+    let left = if i == 0 {
+        S::ZERO
+    } else {
+        bernstein(n - 1, i - 1, u)
+    };
     S::from_usize(n) * (left - bernstein(n - 1, i, u))
 }
 

@@ -9,9 +9,9 @@
 //!
 //! `M · G` are the power-basis coefficients `[a b c d]` of `a u³ + b u² + c u + d`.
 
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 /// A 4×4 basis matrix, row-major, rows multiplying `[u³ u² u 1]`.
 pub type Matrix4 = [[f64; 4]; 4];
@@ -101,7 +101,6 @@ pub const BEZIER_TO_HERMITE: Matrix4 = [
     [0.0, 0.0, -3.0, 3.0],
 ];
 
-
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -109,7 +108,10 @@ mod tests {
     #[test]
     fn conversion_matrices_are_consistent() {
         // M_B · (M_B⁻¹ M_H) = M_H
-        assert_eq!(multiply(&BEZIER, &HERMITE_TO_BEZIER).map(|r| r.map(|x| (x * 3.0).round() / 3.0)), HERMITE);
+        assert_eq!(
+            multiply(&BEZIER, &HERMITE_TO_BEZIER).map(|r| r.map(|x| (x * 3.0).round() / 3.0)),
+            HERMITE
+        );
         // M_H · (M_H⁻¹ M_B) = M_B
         assert_eq!(multiply(&HERMITE, &BEZIER_TO_HERMITE), BEZIER);
         // The two conversions are inverse.

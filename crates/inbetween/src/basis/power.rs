@@ -9,9 +9,9 @@
 //!
 //! Coefficients are stored in ascending order, `c[k]` multiplies `uᵏ`.
 
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 /// Power-basis coefficients (ascending) of the Bezier curve with control points `points`.
 ///
@@ -93,7 +93,6 @@ pub fn horner_derivative<P: Vector>(coeffs: &[P], u: P::Scalar, order: usize) ->
     }
     acc
 }
-
 
 #[cfg(test)]
 mod tests {

@@ -5,9 +5,9 @@ use crate::curve::{BoundingBox, ControlPoints, Curve, Differentiable, Hodograph,
 use crate::error::{Result, check_finite};
 use crate::measure::{Aabb, roots};
 use crate::transform::{AffineMap, map_points};
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 use super::Polynomial;
 
@@ -107,7 +107,10 @@ impl<P: Vector> Bezier<P> {
     /// `NonFinitePoint` when `p` is not finite; `TooFewPoints` when `i` is out of range.
     pub fn set_point(&mut self, i: usize, p: P) -> Result<()> {
         if i >= self.points.len() {
-            return Err(crate::Error::TooFewPoints { needed: i + 1, got: self.points.len() });
+            return Err(crate::Error::TooFewPoints {
+                needed: i + 1,
+                got: self.points.len(),
+            });
         }
         if !p.is_finite() {
             return Err(crate::Error::NonFinitePoint { index: i });
@@ -208,7 +211,9 @@ impl<P: Vector> Bezier<P> {
     pub fn hodograph(&self) -> Bezier<P> {
         let n = self.degree();
         if n == 0 {
-            return Bezier { points: vec![P::ZERO] };
+            return Bezier {
+                points: vec![P::ZERO],
+            };
         }
         let scale = P::Scalar::from_usize(n);
         Bezier {
@@ -315,7 +320,9 @@ impl<P: Vector> ControlPoints for Bezier<P> {
 
 impl<P: Vector, A: AffineMap<P>> Transform<A> for Bezier<P> {
     fn transform(&self, affine: &A) -> Self {
-        Bezier { points: map_points(&self.points, affine) }
+        Bezier {
+            points: map_points(&self.points, affine),
+        }
     }
 }
 
@@ -369,8 +376,12 @@ pub(crate) fn bounding_box_of_power<P: Vector>(coeffs: &[P], eval: impl Fn(P::Sc
         for u in roots::roots_in(&axis_coeffs, P::Scalar::ZERO, P::Scalar::ONE) {
             let q = eval(u);
             // Only this coordinate has an extremum here; the others are inside already.
-            bbox.min = bbox.min.with_component(axis, bbox.min.component(axis).min(q.component(axis)));
-            bbox.max = bbox.max.with_component(axis, bbox.max.component(axis).max(q.component(axis)));
+            bbox.min = bbox
+                .min
+                .with_component(axis, bbox.min.component(axis).min(q.component(axis)));
+            bbox.max = bbox
+                .max
+                .with_component(axis, bbox.max.component(axis).max(q.component(axis)));
         }
     }
     bbox
@@ -394,7 +405,10 @@ mod tests {
 
     #[test]
     fn rejects_empty_and_non_finite() {
-        assert_eq!(Bezier::<f64>::new(vec![]), Err(crate::Error::TooFewPoints { needed: 1, got: 0 }));
+        assert_eq!(
+            Bezier::<f64>::new(vec![]),
+            Err(crate::Error::TooFewPoints { needed: 1, got: 0 })
+        );
         assert_eq!(
             Bezier::new(vec![DVec2::ZERO, DVec2::new(f64::NAN, 0.0)]),
             Err(crate::Error::NonFinitePoint { index: 1 })

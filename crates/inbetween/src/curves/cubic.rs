@@ -5,9 +5,9 @@ use crate::curve::{BoundingBox, ControlPoints, Curve, Differentiable, Hodograph,
 use crate::error::{Result, check_finite};
 use crate::measure::Aabb;
 use crate::transform::AffineMap;
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 use super::bezier::bounding_box_of_power;
 use super::{Bezier, CubicHermite, CubicPoly, QuadBez};
@@ -93,7 +93,12 @@ impl<P: Vector> CubicBez<P> {
     /// The Hermite form: end points and end tangents `R0 = 3(P1 - P0)`, `R1 = 3(P3 - P2)`.
     pub fn to_hermite(&self) -> CubicHermite<P> {
         let three = P::Scalar::from_f64(3.0);
-        CubicHermite::new(self.p0, self.p3, (self.p1 - self.p0) * three, (self.p3 - self.p2) * three)
+        CubicHermite::new(
+            self.p0,
+            self.p3,
+            (self.p1 - self.p0) * three,
+            (self.p3 - self.p2) * three,
+        )
     }
 
     /// The Bezier form of a Hermite segment: `P1 = P0 + R0/3`, `P2 = P3 - R1/3`.
@@ -139,7 +144,10 @@ impl<P: Vector> CubicBez<P> {
 
     /// The axis-aligned box of the control points (contains the curve on `[0, 1]`).
     pub fn control_box(&self) -> Aabb<P> {
-        Aabb::from_point(self.p0).including(self.p1).including(self.p2).including(self.p3)
+        Aabb::from_point(self.p0)
+            .including(self.p1)
+            .including(self.p2)
+            .including(self.p3)
     }
 }
 
@@ -151,7 +159,8 @@ impl<P: Vector> Curve for CubicBez<P> {
     fn eval(&self, u: P::Scalar) -> P {
         let mt = P::Scalar::ONE - u;
         let three = P::Scalar::from_f64(3.0);
-        self.p0 * (mt * mt * mt) + (self.p1 * (mt * mt * three) + (self.p2 * (mt * three) + self.p3 * u) * u) * u
+        self.p0 * (mt * mt * mt)
+            + (self.p1 * (mt * mt * three) + (self.p2 * (mt * three) + self.p3 * u) * u) * u
     }
 }
 
@@ -186,7 +195,11 @@ impl<P: Vector> Hodograph for CubicBez<P> {
     /// The quadratic Bezier with control points `3(P1-P0), 3(P2-P1), 3(P3-P2)`.
     fn hodograph(&self) -> QuadBez<P> {
         let three = P::Scalar::from_f64(3.0);
-        QuadBez::new((self.p1 - self.p0) * three, (self.p2 - self.p1) * three, (self.p3 - self.p2) * three)
+        QuadBez::new(
+            (self.p1 - self.p0) * three,
+            (self.p2 - self.p1) * three,
+            (self.p3 - self.p2) * three,
+        )
     }
 }
 
@@ -225,7 +238,12 @@ impl<P: Vector> Split for CubicBez<P> {
         let scale = (u1 - u0) / three;
         let q0 = self.eval(u0);
         let q1 = self.eval(u1);
-        CubicBez::new(q0, q0 + self.derivative(u0, 1) * scale, q1 - self.derivative(u1, 1) * scale, q1)
+        CubicBez::new(
+            q0,
+            q0 + self.derivative(u0, 1) * scale,
+            q1 - self.derivative(u1, 1) * scale,
+            q1,
+        )
     }
 
     fn reverse(&self) -> Self {
@@ -246,7 +264,12 @@ mod tests {
     use glam::DVec2;
 
     fn curve() -> CubicBez<DVec2> {
-        CubicBez::new(DVec2::new(0.0, 0.0), DVec2::new(1.0, 2.0), DVec2::new(3.0, 2.0), DVec2::new(4.0, 0.0))
+        CubicBez::new(
+            DVec2::new(0.0, 0.0),
+            DVec2::new(1.0, 2.0),
+            DVec2::new(3.0, 2.0),
+            DVec2::new(4.0, 0.0),
+        )
     }
 
     #[test]

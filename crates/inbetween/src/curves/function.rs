@@ -4,9 +4,9 @@ use core::marker::PhantomData;
 
 use crate::curve::{Curve, Differentiable, ScalarOf};
 use crate::error::{Error, Result};
-use crate::vector::{Scalar, Vector, Vector2};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector, Vector2};
 
 /// A sine oscillator: `Q(t) = centre + amplitude · sin(2π f t + φ)` for `0 ≤ t ≤ 1`.
 ///
@@ -61,7 +61,12 @@ impl<P: Vector> Sine<P> {
         if !phase.is_finite() {
             return Err(Error::NonFiniteValue { name: "phase" });
         }
-        Ok(Sine { center, amplitude, frequency, phase })
+        Ok(Sine {
+            center,
+            amplitude,
+            frequency,
+            phase,
+        })
     }
 
     /// One cycle of `sin 2πt`: `0 ≤ t ≤ 1` onto `0 ≤ θ ≤ 2π`, values in `[-1, 1]` (scaled
@@ -80,7 +85,12 @@ impl<P: Vector> Sine<P> {
     pub fn between(min: P, max: P) -> Result<Self> {
         let half = P::Scalar::from_f64(0.5);
         crate::error::check_finite(&[min, max])?;
-        Self::new((min + max) * half, (max - min) * half, P::Scalar::ONE, P::Scalar::ZERO)
+        Self::new(
+            (min + max) * half,
+            (max - min) * half,
+            P::Scalar::ONE,
+            P::Scalar::ZERO,
+        )
     }
 
     /// The angular frequency `ω = 2π f`.
@@ -152,7 +162,10 @@ impl<P: Vector2> Circle<P> {
             return Err(Error::NonFiniteValue { name: "radius" });
         }
         if radius < P::Scalar::ZERO {
-            return Err(Error::NotPositive { name: "radius", value: radius.to_f64() });
+            return Err(Error::NotPositive {
+                name: "radius",
+                value: radius.to_f64(),
+            });
         }
         Ok(Circle { center, radius })
     }
@@ -219,14 +232,27 @@ impl<P: Vector, F: Fn(P::Scalar) -> P> FnCurve<P, F, ()> {
     pub fn new(domain: (P::Scalar, P::Scalar), f: F) -> Result<Self> {
         let (a, b) = domain;
         if !(a.is_finite() && b.is_finite() && a <= b) {
-            return Err(Error::InvalidRange { start: a.to_f64(), end: b.to_f64() });
+            return Err(Error::InvalidRange {
+                start: a.to_f64(),
+                end: b.to_f64(),
+            });
         }
-        Ok(FnCurve { domain, f, derivatives: (), _point: PhantomData })
+        Ok(FnCurve {
+            domain,
+            f,
+            derivatives: (),
+            _point: PhantomData,
+        })
     }
 
     /// Adds the derivative function `(t, order) ↦ dᵏQ/dtᵏ` (order 0 is the point).
     pub fn with_derivatives<D: Fn(P::Scalar, usize) -> P>(self, derivatives: D) -> FnCurve<P, F, D> {
-        FnCurve { domain: self.domain, f: self.f, derivatives, _point: PhantomData }
+        FnCurve {
+            domain: self.domain,
+            f: self.f,
+            derivatives,
+            _point: PhantomData,
+        }
     }
 }
 
@@ -242,7 +268,11 @@ impl<P: Vector, F: Fn(P::Scalar) -> P, D> Curve for FnCurve<P, F, D> {
 
 impl<P: Vector, F: Fn(P::Scalar) -> P, D: Fn(P::Scalar, usize) -> P> Differentiable for FnCurve<P, F, D> {
     fn derivative(&self, t: P::Scalar, order: usize) -> P {
-        if order == 0 { (self.f)(t) } else { (self.derivatives)(t, order) }
+        if order == 0 {
+            (self.f)(t)
+        } else {
+            (self.derivatives)(t, order)
+        }
     }
 }
 
@@ -270,7 +300,13 @@ mod tests {
             assert!((c.speed(t) - 1.5).abs() < 1e-14);
             assert!((c.curvature(t).unwrap() - 1.0 / 1.5).abs() < 1e-14);
         }
-        assert_eq!(Circle::new(DVec2::ZERO, -1.0), Err(Error::NotPositive { name: "radius", value: -1.0 }));
+        assert_eq!(
+            Circle::new(DVec2::ZERO, -1.0),
+            Err(Error::NotPositive {
+                name: "radius",
+                value: -1.0
+            })
+        );
         assert!(Circle::new(DVec2::ZERO, f64::INFINITY).is_err());
     }
 

@@ -5,9 +5,9 @@ use crate::curve::{BoundingBox, Curve, Differentiable, Hodograph, Split, Transfo
 use crate::error::{Result, check_finite};
 use crate::measure::Aabb;
 use crate::transform::AffineMap;
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 use super::{CubicBez, CubicPoly, QuadBez};
 
@@ -82,7 +82,12 @@ impl<P: Vector> CubicHermite<P> {
         let three = P::Scalar::from_f64(3.0);
         let u2 = u * u;
         let u3 = u2 * u;
-        [two * u3 - three * u2 + one, three * u2 - two * u3, u3 - two * u2 + u, u3 - u2]
+        [
+            two * u3 - three * u2 + one,
+            three * u2 - two * u3,
+            u3 - two * u2 + u,
+            u3 - u2,
+        ]
     }
 }
 
@@ -113,7 +118,12 @@ impl<P: Vector> Hodograph for CubicHermite<P> {
 impl<P: Vector, A: AffineMap<P>> Transform<A> for CubicHermite<P> {
     /// End points map as points, tangents as vectors.
     fn transform(&self, a: &A) -> Self {
-        CubicHermite::new(a.apply_point(self.p0), a.apply_point(self.p1), a.apply_vector(self.m0), a.apply_vector(self.m1))
+        CubicHermite::new(
+            a.apply_point(self.p0),
+            a.apply_point(self.p1),
+            a.apply_vector(self.m0),
+            a.apply_vector(self.m1),
+        )
     }
 }
 

@@ -4,9 +4,9 @@ use crate::curve::{BoundingBox, ControlPoints, Curve, Differentiable, Split, Tra
 use crate::error::{Result, check_finite};
 use crate::measure::Aabb;
 use crate::transform::AffineMap;
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 /// A line segment, `Q(t) = P0 (1 - t) + P1 t` (point form), equivalently
 /// `Q(t) = a t + b` (coefficient form) with `a = P1 - P0`, `b = P0`.

@@ -5,9 +5,9 @@ use crate::curve::{BoundingBox, Curve, Differentiable, Hodograph, Transform};
 use crate::error::{Error, Result, check_finite};
 use crate::measure::Aabb;
 use crate::transform::AffineMap;
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 use super::Bezier;
 use super::bezier::bounding_box_of_power;
@@ -79,7 +79,9 @@ impl<P: Vector> Polynomial<P> {
     /// `NonFinitePoint` (index 0 is `a`, as written).
     pub fn quadratic(a: P, b: P, c: P) -> Result<Self> {
         check_finite(&[a, b, c])?;
-        Ok(Polynomial { coeffs: vec![c, b, a] })
+        Ok(Polynomial {
+            coeffs: vec![c, b, a],
+        })
     }
 
     /// The cubic `a u³ + b u² + c u + d`.
@@ -88,7 +90,9 @@ impl<P: Vector> Polynomial<P> {
     /// `NonFinitePoint` (index 0 is `a`, as written).
     pub fn cubic(a: P, b: P, c: P, d: P) -> Result<Self> {
         check_finite(&[a, b, c, d])?;
-        Ok(Polynomial { coeffs: vec![d, c, b, a] })
+        Ok(Polynomial {
+            coeffs: vec![d, c, b, a],
+        })
     }
 
     /// The ascending coefficients `[c₀, ..., cₙ]`.
@@ -103,7 +107,9 @@ impl<P: Vector> Polynomial<P> {
 
     /// The derivative polynomial `Σ k cₖ uᵏ⁻¹`.
     pub fn derivative_polynomial(&self) -> Polynomial<P> {
-        Polynomial { coeffs: power::derivative_coeffs(&self.coeffs) }
+        Polynomial {
+            coeffs: power::derivative_coeffs(&self.coeffs),
+        }
     }
 
     /// The same curve as a Bezier of the same degree (exact up to rounding).
@@ -155,7 +161,13 @@ impl<P: Vector, A: AffineMap<P>> Transform<A> for Polynomial<P> {
             .coeffs
             .iter()
             .enumerate()
-            .map(|(k, &c)| if k == 0 { affine.apply_point(c) } else { affine.apply_vector(c) })
+            .map(|(k, &c)| {
+                if k == 0 {
+                    affine.apply_point(c)
+                } else {
+                    affine.apply_vector(c)
+                }
+            })
             .collect();
         Polynomial { coeffs }
     }
@@ -201,7 +213,9 @@ impl<P: Vector> CubicPoly<P> {
 
     /// As a general [`Polynomial`].
     pub fn to_polynomial(&self) -> Polynomial<P> {
-        Polynomial { coeffs: vec![self.d, self.c, self.b, self.a] }
+        Polynomial {
+            coeffs: vec![self.d, self.c, self.b, self.a],
+        }
     }
 }
 
@@ -259,8 +273,14 @@ mod tests {
         assert_eq!(p.coeffs(), &[3.0, 2.0, 1.0]);
         assert_eq!(p.eval(2.0), 4.0 + 4.0 + 3.0);
         assert_eq!(Polynomial::linear(2.0, 1.0).unwrap().eval(3.0), 7.0);
-        assert_eq!(Polynomial::cubic(f64::NAN, 0.0, 0.0, 0.0), Err(Error::NonFinitePoint { index: 0 }));
-        assert_eq!(Polynomial::<f64>::new(vec![]), Err(Error::TooFewPoints { needed: 1, got: 0 }));
+        assert_eq!(
+            Polynomial::cubic(f64::NAN, 0.0, 0.0, 0.0),
+            Err(Error::NonFinitePoint { index: 0 })
+        );
+        assert_eq!(
+            Polynomial::<f64>::new(vec![]),
+            Err(Error::TooFewPoints { needed: 1, got: 0 })
+        );
     }
 
     #[test]

@@ -4,9 +4,9 @@ use crate::curve::{BoundingBox, ControlPoints, Curve, Differentiable, Hodograph,
 use crate::error::{Result, check_finite};
 use crate::measure::Aabb;
 use crate::transform::AffineMap;
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 use super::bezier::bounding_box_of_power;
 use super::{Bezier, CubicBez, Line};
@@ -59,7 +59,12 @@ impl<P: Vector> QuadBez<P> {
     pub fn elevate(&self) -> CubicBez<P> {
         let third = P::Scalar::ONE / P::Scalar::from_f64(3.0);
         let two = P::Scalar::from_f64(2.0);
-        CubicBez::new(self.p0, (self.p0 + self.p1 * two) * third, (self.p1 * two + self.p2) * third, self.p2)
+        CubicBez::new(
+            self.p0,
+            (self.p0 + self.p1 * two) * third,
+            (self.p1 * two + self.p2) * third,
+            self.p2,
+        )
     }
 
     /// As a general [`Bezier`].
@@ -70,7 +75,11 @@ impl<P: Vector> QuadBez<P> {
     /// Power coefficients ascending: `[P0, 2(P1-P0), P0 - 2P1 + P2]`.
     pub fn power_coeffs(&self) -> [P; 3] {
         let two = P::Scalar::from_f64(2.0);
-        [self.p0, (self.p1 - self.p0) * two, self.p0 - self.p1 * two + self.p2]
+        [
+            self.p0,
+            (self.p1 - self.p0) * two,
+            self.p0 - self.p1 * two + self.p2,
+        ]
     }
 }
 
@@ -115,7 +124,11 @@ impl<P: Vector> ControlPoints for QuadBez<P> {
 
 impl<P: Vector, A: AffineMap<P>> Transform<A> for QuadBez<P> {
     fn transform(&self, a: &A) -> Self {
-        QuadBez::new(a.apply_point(self.p0), a.apply_point(self.p1), a.apply_point(self.p2))
+        QuadBez::new(
+            a.apply_point(self.p0),
+            a.apply_point(self.p1),
+            a.apply_point(self.p2),
+        )
     }
 }
 

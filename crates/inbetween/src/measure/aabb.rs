@@ -1,6 +1,6 @@
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 /// An axis-aligned bounding box `[min, max]` in any dimension (for 3-D, the course's
 /// axis-aligned parallelepiped).

@@ -1,6 +1,6 @@
-use crate::vector::{Scalar, Vector, Vector2, Vector3};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector, Vector2, Vector3};
 
 /// The convex hull of a set of 2-D points (Andrew's monotone chain, `O(n log n)`).
 ///
@@ -155,7 +155,11 @@ impl<P: Vector3> ConvexHull3<P> {
             _ if !(scale > P::Scalar::ZERO) => HullKind::Point,
             _ => HullKind::Solid,
         };
-        let mut hull = ConvexHull3 { planes: Vec::new(), points: pts, kind };
+        let mut hull = ConvexHull3 {
+            planes: Vec::new(),
+            points: pts,
+            kind,
+        };
         if kind != HullKind::Solid {
             return hull;
         }
@@ -197,10 +201,9 @@ impl<P: Vector3> ConvexHull3<P> {
     }
 
     fn push_plane(&mut self, normal: P, d: P::Scalar, eps: P::Scalar) {
-        let dup = self
-            .planes
-            .iter()
-            .any(|&(m, e)| (m - normal).max_abs_component() <= P::Scalar::from_f64(1e-12) && (e - d).abs() <= eps);
+        let dup = self.planes.iter().any(|&(m, e)| {
+            (m - normal).max_abs_component() <= P::Scalar::from_f64(1e-12) && (e - d).abs() <= eps
+        });
         if !dup {
             self.planes.push((normal, d));
         }
@@ -239,8 +242,16 @@ impl<P: Vector3> ConvexHull3<P> {
                 // Collinear: the segment between the two extreme points.
                 let dir = self.points[1] - self.points[0];
                 let proj = |q: P| (q - self.points[0]).dot(dir);
-                let lo = self.points.iter().copied().fold(self.points[0], |m, q| if proj(q) < proj(m) { q } else { m });
-                let hi = self.points.iter().copied().fold(self.points[0], |m, q| if proj(q) > proj(m) { q } else { m });
+                let lo = self
+                    .points
+                    .iter()
+                    .copied()
+                    .fold(self.points[0], |m, q| if proj(q) < proj(m) { q } else { m });
+                let hi = self
+                    .points
+                    .iter()
+                    .copied()
+                    .fold(self.points[0], |m, q| if proj(q) > proj(m) { q } else { m });
                 distance_to_segment(p, lo, hi) <= tolerance
             }
             HullKind::Solid => self.planes.iter().all(|&(n, d)| n.dot(p) - d <= tolerance),

@@ -105,7 +105,11 @@ fn solve_monotone<S: Scalar>(coeffs: &[S], deriv: &[S], mut a: S, mut b: S, fa: 
         let mid = a + (b - a) * half;
         if !(mid > a && mid < b) {
             // The bracket is down to adjacent floats.
-            return if eval(coeffs, a).abs() <= eval(coeffs, b).abs() { a } else { b };
+            return if eval(coeffs, a).abs() <= eval(coeffs, b).abs() {
+                a
+            } else {
+                b
+            };
         }
         let dfx = eval(deriv, x);
         let newton = x - fx / dfx;

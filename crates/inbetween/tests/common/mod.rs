@@ -38,5 +38,9 @@ pub fn polygon<P: TestPoint>(min: usize, max: usize, scale: f64) -> impl Strateg
 
 /// The largest coordinate magnitude of a set of points (the "control-point scale").
 pub fn scale_of<P: Vector<Scalar = f64>>(points: &[P]) -> f64 {
-    points.iter().map(|p| p.max_abs_component()).fold(0.0, f64::max).max(f64::MIN_POSITIVE)
+    points
+        .iter()
+        .map(|p| p.max_abs_component())
+        .fold(0.0, f64::max)
+        .max(f64::MIN_POSITIVE)
 }
