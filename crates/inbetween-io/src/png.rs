@@ -1,4 +1,4 @@
-//! PNG output of a [`Figure`](crate::figure::Figure), anti-aliased by tiny-skia.
+//! PNG output of a [`Figure`], anti-aliased by tiny-skia.
 //!
 //! Text labels are SVG-only (tiny-skia has no font rasteriser); everything else is drawn
 //! the same as in the SVG.

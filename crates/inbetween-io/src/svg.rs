@@ -1,4 +1,4 @@
-//! SVG output of a [`Figure`](crate::figure::Figure).
+//! SVG output of a [`Figure`].
 
 use std::fmt::Write;
 
