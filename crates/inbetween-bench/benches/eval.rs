@@ -2,17 +2,72 @@
 //!
 //! 10,000 random 2-D cubics × 64 points each (u = i/63), as in the issue. Throughput is
 //! reported in points per second. Run with
-//! `cargo bench -p inbetween-bench --bench eval`.
+//! `cargo bench -p inbetween-bench --bench eval`, then `scripts/bench-summary`.
 
 use std::hint::black_box;
 
-use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use criterion::measurement::WallTime;
+use criterion::{BenchmarkGroup, Criterion, Throughput, criterion_group, criterion_main};
 use glam::{DVec2, Vec2};
-use inbetween::{CubicBez, CubicPoly, Curve, batch};
+use inbetween::{CubicBez, CubicPoly, Curve, Scalar, Vector, batch};
 use inbetween_bench::random_cubics;
 
 const CURVES: usize = 10_000;
 const POINTS: usize = 64;
+
+/// The same five inbetween strategies for any point type.
+fn bench_inbetween<P: Vector>(g: &mut BenchmarkGroup<'_, WallTime>, ours: &[CubicBez<P>], out: &mut [P]) {
+    let polys: Vec<CubicPoly<P>> = ours.iter().map(|c| c.to_poly()).collect();
+    let step = P::Scalar::ONE / P::Scalar::from_usize(POINTS - 1);
+    g.bench_function("inbetween CubicBez::eval (single point)", |b| {
+        b.iter(|| {
+            for (curve, chunk) in ours.iter().zip(out.chunks_exact_mut(POINTS)) {
+                for (i, o) in chunk.iter_mut().enumerate() {
+                    *o = curve.eval(P::Scalar::from_usize(i) * step);
+                }
+            }
+            black_box(&*out);
+        })
+    });
+    g.bench_function("inbetween CubicPoly::eval (single point)", |b| {
+        b.iter(|| {
+            for (q, chunk) in polys.iter().zip(out.chunks_exact_mut(POINTS)) {
+                for (i, o) in chunk.iter_mut().enumerate() {
+                    *o = q.eval(P::Scalar::from_usize(i) * step);
+                }
+            }
+            black_box(&*out);
+        })
+    });
+    g.bench_function("inbetween batch::eval_uniform (Horner)", |b| {
+        b.iter(|| {
+            for (q, chunk) in polys.iter().zip(out.chunks_exact_mut(POINTS)) {
+                batch::eval_uniform(q, chunk);
+            }
+            black_box(&*out);
+        })
+    });
+    g.bench_function("inbetween batch::eval_uniform_many (AVX2 dispatch)", |b| {
+        b.iter(|| {
+            batch::eval_uniform_many(&polys, POINTS, out);
+            black_box(&*out);
+        })
+    });
+    g.bench_function("inbetween batch::forward_difference", |b| {
+        b.iter(|| {
+            for (q, chunk) in polys.iter().zip(out.chunks_exact_mut(POINTS)) {
+                batch::forward_difference(q, chunk);
+            }
+            black_box(&*out);
+        })
+    });
+    g.bench_function("inbetween batch::forward_difference_many (AVX2 dispatch)", |b| {
+        b.iter(|| {
+            batch::forward_difference_many(&polys, POINTS, out);
+            black_box(&*out);
+        })
+    });
+}
 
 fn bench_f64(c: &mut Criterion) {
     let raw = random_cubics(CURVES, 42);
@@ -31,7 +86,6 @@ fn bench_f64(c: &mut Criterion) {
         .iter()
         .map(|p| CubicBez::new(p[0], p[1], p[2], p[3]))
         .collect();
-    let polys: Vec<CubicPoly<DVec2>> = ours.iter().map(|c| c.to_poly()).collect();
     let mut out = vec![DVec2::ZERO; CURVES * POINTS];
     let mut kout = vec![kurbo::Point::ZERO; CURVES * POINTS];
     let step = 1.0 / (POINTS - 1) as f64;
@@ -49,63 +103,22 @@ fn bench_f64(c: &mut Criterion) {
             black_box(&kout);
         })
     });
-    g.bench_function("inbetween CubicBez::eval (single point)", |b| {
-        b.iter(|| {
-            for (curve, chunk) in ours.iter().zip(out.chunks_exact_mut(POINTS)) {
-                for (i, o) in chunk.iter_mut().enumerate() {
-                    *o = curve.eval(i as f64 * step);
-                }
-            }
-            black_box(&out);
-        })
-    });
-    g.bench_function("inbetween batch::eval_uniform (Horner)", |b| {
-        b.iter(|| {
-            for (q, chunk) in polys.iter().zip(out.chunks_exact_mut(POINTS)) {
-                batch::eval_uniform(q, chunk);
-            }
-            black_box(&out);
-        })
-    });
-    g.bench_function("inbetween batch::forward_difference", |b| {
-        b.iter(|| {
-            for (q, chunk) in polys.iter().zip(out.chunks_exact_mut(POINTS)) {
-                batch::forward_difference(q, chunk);
-            }
-            black_box(&out);
-        })
-    });
-    g.bench_function("inbetween batch::eval_uniform_many (AVX2 dispatch)", |b| {
-        b.iter(|| {
-            batch::eval_uniform_many(&polys, POINTS, &mut out);
-            black_box(&out);
-        })
-    });
-    g.bench_function("inbetween batch::forward_difference_many (AVX2 dispatch)", |b| {
-        b.iter(|| {
-            batch::forward_difference_many(&polys, POINTS, &mut out);
-            black_box(&out);
-        })
-    });
+    bench_inbetween(&mut g, &ours, &mut out);
     g.finish();
 }
 
 fn bench_f32(c: &mut Criterion) {
+    use bevy_curve::cubic_splines::{CubicBezier, CubicGenerator, CubicSegment};
     let raw = random_cubics(CURVES, 42);
     let pts32: Vec<[Vec2; 4]> = raw.iter().map(|p| p.map(|v| v.as_vec2())).collect();
-    let bevy_curves: Vec<bevy_curve::cubic_splines::CubicSegment<Vec2>> = pts32
+    let bevy_curves: Vec<CubicSegment<Vec2>> = pts32
         .iter()
-        .map(|p| {
-            use bevy_curve::cubic_splines::CubicGenerator;
-            let bez = bevy_curve::cubic_splines::CubicBezier::new([*p]);
-            bez.to_curve().expect("one segment").segments()[0]
-        })
+        .map(|p| CubicBezier::new([*p]).to_curve().expect("one segment").segments()[0])
         .collect();
     let ours: Vec<CubicBez<Vec2>> = pts32
         .iter()
         .map(|p| CubicBez::new(p[0], p[1], p[2], p[3]))
         .collect();
-    let polys: Vec<CubicPoly<Vec2>> = ours.iter().map(|c| c.to_poly()).collect();
     let mut out = vec![Vec2::ZERO; CURVES * POINTS];
     let step = 1.0 / (POINTS - 1) as f32;
 
@@ -121,50 +134,16 @@ fn bench_f32(c: &mut Criterion) {
             black_box(&out);
         })
     });
-    g.bench_function("inbetween CubicBez::eval (single point)", |b| {
-        b.iter(|| {
-            for (curve, chunk) in ours.iter().zip(out.chunks_exact_mut(POINTS)) {
-                for (i, o) in chunk.iter_mut().enumerate() {
-                    *o = curve.eval(i as f32 * step);
-                }
-            }
-            black_box(&out);
-        })
-    });
-    g.bench_function("inbetween batch::eval_uniform (Horner)", |b| {
-        b.iter(|| {
-            for (q, chunk) in polys.iter().zip(out.chunks_exact_mut(POINTS)) {
-                batch::eval_uniform(q, chunk);
-            }
-            black_box(&out);
-        })
-    });
-    g.bench_function("inbetween batch::forward_difference", |b| {
-        b.iter(|| {
-            for (q, chunk) in polys.iter().zip(out.chunks_exact_mut(POINTS)) {
-                batch::forward_difference(q, chunk);
-            }
-            black_box(&out);
-        })
-    });
-    g.bench_function("inbetween batch::eval_uniform_many (AVX2 dispatch)", |b| {
-        b.iter(|| {
-            batch::eval_uniform_many(&polys, POINTS, &mut out);
-            black_box(&out);
-        })
-    });
-    g.bench_function("inbetween batch::forward_difference_many (AVX2 dispatch)", |b| {
-        b.iter(|| {
-            batch::forward_difference_many(&polys, POINTS, &mut out);
-            black_box(&out);
-        })
-    });
+    bench_inbetween(&mut g, &ours, &mut out);
     g.finish();
 }
 
 criterion_group! {
     name = benches;
-    config = Criterion::default().sample_size(30).warm_up_time(std::time::Duration::from_secs(1)).measurement_time(std::time::Duration::from_secs(3));
+    config = Criterion::default()
+        .sample_size(30)
+        .warm_up_time(std::time::Duration::from_secs(1))
+        .measurement_time(std::time::Duration::from_secs(3));
     targets = bench_f64, bench_f32
 }
 criterion_main!(benches);

@@ -17,7 +17,9 @@ fn run(args: &[&str], stdin: Option<&str>) -> Output {
         .spawn()
         .expect("binary runs");
     if let Some(text) = stdin {
-        child.stdin.take().unwrap().write_all(text.as_bytes()).unwrap();
+        // The command may exit (on a bad argument) before reading its input: a broken
+        // pipe here is expected, not a failure.
+        let _ = child.stdin.take().unwrap().write_all(text.as_bytes());
     } else {
         drop(child.stdin.take());
     }

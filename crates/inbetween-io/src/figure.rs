@@ -278,6 +278,29 @@ impl Figure {
     }
 }
 
+impl Viewport {
+    /// The round world values where grid lines go, `(xs, ys)`, about six across and
+    /// five up.
+    pub fn grid_lines(&self) -> (Vec<f64>, Vec<f64>) {
+        let lines = |lo: f64, hi: f64, target: f64| {
+            let step = nice_step(hi - lo, target);
+            let first = (lo / step).ceil() as i64;
+            let last = (hi / step + 1e-9).floor() as i64;
+            (first..=last).map(|k| k as f64 * step).collect::<Vec<_>>()
+        };
+        (
+            lines(self.world_min.x, self.world_max.x, 6.0),
+            lines(self.world_min.y, self.world_max.y, 5.0),
+        )
+    }
+
+    /// The grid spacing along x and y.
+    pub fn grid_steps(&self) -> DVec2 {
+        let size = self.world_max - self.world_min;
+        DVec2::new(nice_step(size.x, 6.0), nice_step(size.y, 5.0))
+    }
+}
+
 /// Round grid spacing (1, 2 or 5 times a power of ten) giving about `target` lines.
 pub fn nice_step(extent: f64, target: f64) -> f64 {
     if !(extent > 0.0) || !extent.is_finite() {

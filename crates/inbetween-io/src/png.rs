@@ -6,7 +6,7 @@
 use glam::DVec2;
 use tiny_skia::{Paint, PathBuilder, Pixmap, Stroke as SkStroke, StrokeDash, Transform};
 
-use crate::figure::{Color, Figure, Item, Stroke, Viewport, nice_step, palette};
+use crate::figure::{Color, Figure, Item, Stroke, Viewport, palette};
 use crate::svg::arrow_head;
 
 fn paint(c: Color) -> Paint<'static> {
@@ -58,21 +58,16 @@ pub fn to_png(fig: &Figure) -> Result<Vec<u8>, String> {
     let id = Transform::identity();
     if fig.grid {
         let (lo, hi) = (v.world_min, v.world_max);
-        let step = DVec2::new(nice_step(hi.x - lo.x, 6.0), nice_step(hi.y - lo.y, 5.0));
         let grid = Stroke::solid(palette::GRID, 1.0);
-        let mut x = (lo.x / step.x).ceil() * step.x;
-        while x <= hi.x + 1e-9 * step.x {
-            if let Some(p) = polyline(&v, &[DVec2::new(x, lo.y), DVec2::new(x, hi.y)], false) {
+        let (xs, ys) = v.grid_lines();
+        let segments = xs
+            .iter()
+            .map(|&x| [DVec2::new(x, lo.y), DVec2::new(x, hi.y)])
+            .chain(ys.iter().map(|&y| [DVec2::new(lo.x, y), DVec2::new(hi.x, y)]));
+        for seg in segments {
+            if let Some(p) = polyline(&v, &seg, false) {
                 pm.stroke_path(&p, &paint(grid.color), &sk_stroke(&grid), id, None);
             }
-            x += step.x;
-        }
-        let mut y = (lo.y / step.y).ceil() * step.y;
-        while y <= hi.y + 1e-9 * step.y {
-            if let Some(p) = polyline(&v, &[DVec2::new(lo.x, y), DVec2::new(hi.x, y)], false) {
-                pm.stroke_path(&p, &paint(grid.color), &sk_stroke(&grid), id, None);
-            }
-            y += step.y;
         }
     }
     for item in &fig.items {

@@ -4,7 +4,7 @@ use std::fmt::Write;
 
 use glam::DVec2;
 
-use crate::figure::{Anchor, Figure, Item, Stroke, Viewport, nice_step, palette};
+use crate::figure::{Anchor, Figure, Item, Stroke, Viewport, palette};
 
 /// Escapes text for XML content and attribute values.
 pub fn escape(text: &str) -> String {
@@ -177,24 +177,26 @@ pub fn arrow_head(a: DVec2, b: DVec2, width: f64) -> Option<[DVec2; 3]> {
     Some([b, base + side, base - side])
 }
 
-/// Grid lines at round values inside the visible world box, labelled along the edges.
+/// Grid lines at round values inside the visible world box, labelled along the edges;
+/// the lines through zero are drawn heavier.
 fn write_grid(s: &mut String, fig: &Figure, v: &Viewport) {
-    let lo = v.world_min;
-    let hi = v.world_max;
-    let extent = hi - lo;
-    let step = DVec2::new(nice_step(extent.x, 6.0), nice_step(extent.y, 5.0));
+    let (lo, hi) = (v.world_min, v.world_max);
+    let step = v.grid_steps();
+    let (xs, ys) = v.grid_lines();
     let grid = palette::GRID.hex();
     let label = palette::CONTROL.hex();
-    let mut x = (lo.x / step.x).ceil() * step.x;
-    while x <= hi.x + 1e-9 * step.x {
-        let a = v.to_px(DVec2::new(x, lo.y));
-        let b = v.to_px(DVec2::new(x, hi.y));
-        let w = if x.abs() < 1e-9 * step.x { 1.5 } else { 1.0 };
+    let line = |s: &mut String, a: DVec2, b: DVec2, value: f64, step: f64| {
+        let (a, b) = (v.to_px(a), v.to_px(b));
+        let w = if value.abs() < 1e-9 * step { 1.5 } else { 1.0 };
         let _ = writeln!(
             s,
             r#"<line x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="{grid}" stroke-width="{w}"/>"#,
             a.x, a.y, b.x, b.y
         );
+        (a, b)
+    };
+    for x in xs {
+        let (a, _) = line(s, DVec2::new(x, lo.y), DVec2::new(x, hi.y), x, step.x);
         let _ = writeln!(
             s,
             r#"<text x="{:.2}" y="{:.2}" font-size="10" fill="{label}" text-anchor="middle">{}</text>"#,
@@ -202,26 +204,15 @@ fn write_grid(s: &mut String, fig: &Figure, v: &Viewport) {
             fig.height - 10.0,
             fmt_tick(x, step.x)
         );
-        x += step.x;
     }
-    let mut y = (lo.y / step.y).ceil() * step.y;
-    while y <= hi.y + 1e-9 * step.y {
-        let a = v.to_px(DVec2::new(lo.x, y));
-        let b = v.to_px(DVec2::new(hi.x, y));
-        let w = if y.abs() < 1e-9 * step.y { 1.5 } else { 1.0 };
+    for y in ys {
+        let (a, _) = line(s, DVec2::new(lo.x, y), DVec2::new(hi.x, y), y, step.y);
         let _ = writeln!(
             s,
-            r#"<line x1="{:.2}" y1="{:.2}" x2="{:.2}" y2="{:.2}" stroke="{grid}" stroke-width="{w}"/>"#,
-            a.x, a.y, b.x, b.y
-        );
-        let _ = writeln!(
-            s,
-            r#"<text x="{:.2}" y="{:.2}" font-size="10" fill="{label}" text-anchor="end">{}</text>"#,
-            30.0,
+            r#"<text x="30" y="{:.2}" font-size="10" fill="{label}" text-anchor="end">{}</text>"#,
             a.y + 3.5,
             fmt_tick(y, step.y)
         );
-        y += step.y;
     }
 }
 

@@ -126,23 +126,7 @@ fn forward_difference_chains<P: Vector, const L: usize>(q: &CubicPoly<P>, out: &
 /// # Panics
 /// If `out.len() != curves.len() * points_per_curve`.
 pub fn eval_uniform_many<P: Vector>(curves: &[CubicPoly<P>], points_per_curve: usize, out: &mut [P]) {
-    assert_eq!(
-        out.len(),
-        curves.len() * points_per_curve,
-        "output slice has the wrong length"
-    );
-    if points_per_curve == 0 {
-        return;
-    }
-    #[cfg(target_arch = "x86_64")]
-    {
-        if std::arch::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports AVX2, checked just above.
-            unsafe { eval_many_avx2(curves, points_per_curve, out) };
-            return;
-        }
-    }
-    eval_many_portable(curves, points_per_curve, out);
+    many(curves, points_per_curve, out, Method::Horner);
 }
 
 /// Forward differencing of every curve at `points_per_curve` equal steps (see
@@ -154,51 +138,48 @@ pub fn eval_uniform_many<P: Vector>(curves: &[CubicPoly<P>], points_per_curve: u
 /// # Panics
 /// If `out.len() != curves.len() * points_per_curve`.
 pub fn forward_difference_many<P: Vector>(curves: &[CubicPoly<P>], points_per_curve: usize, out: &mut [P]) {
-    assert_eq!(
-        out.len(),
-        curves.len() * points_per_curve,
-        "output slice has the wrong length"
-    );
-    if points_per_curve == 0 {
+    many(curves, points_per_curve, out, Method::ForwardDifference);
+}
+
+/// How the `_many` functions evaluate each curve.
+#[derive(Clone, Copy)]
+enum Method {
+    Horner,
+    ForwardDifference,
+}
+
+/// Checks the output length and dispatches to AVX2 code where the processor has it.
+fn many<P: Vector>(curves: &[CubicPoly<P>], m: usize, out: &mut [P], method: Method) {
+    assert_eq!(out.len(), curves.len() * m, "output slice has the wrong length");
+    if m == 0 {
         return;
     }
     #[cfg(target_arch = "x86_64")]
     {
         if std::arch::is_x86_feature_detected!("avx2") {
             // SAFETY: the CPU supports AVX2, checked just above.
-            unsafe { fd_many_avx2(curves, points_per_curve, out) };
+            unsafe { many_avx2(curves, m, out, method) };
             return;
         }
     }
-    fd_many_portable(curves, points_per_curve, out);
+    many_with::<P, LANES>(curves, m, out, method);
 }
 
 #[inline(always)]
-fn fd_many_portable<P: Vector>(curves: &[CubicPoly<P>], m: usize, out: &mut [P]) {
+fn many_with<P: Vector, const L: usize>(curves: &[CubicPoly<P>], m: usize, out: &mut [P], method: Method) {
     for (q, chunk) in curves.iter().zip(out.chunks_exact_mut(m)) {
-        forward_difference(q, chunk);
+        match method {
+            Method::Horner => eval_uniform(q, chunk),
+            Method::ForwardDifference => forward_difference_chains::<P, L>(q, chunk),
+        }
     }
 }
 
+/// The same loops compiled for AVX2 (wider registers, so more difference chains).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
-unsafe fn fd_many_avx2<P: Vector>(curves: &[CubicPoly<P>], m: usize, out: &mut [P]) {
-    for (q, chunk) in curves.iter().zip(out.chunks_exact_mut(m)) {
-        forward_difference_chains::<P, AVX2_LANES>(q, chunk);
-    }
-}
-
-#[inline(always)]
-fn eval_many_portable<P: Vector>(curves: &[CubicPoly<P>], m: usize, out: &mut [P]) {
-    for (q, chunk) in curves.iter().zip(out.chunks_exact_mut(m)) {
-        eval_uniform(q, chunk);
-    }
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn eval_many_avx2<P: Vector>(curves: &[CubicPoly<P>], m: usize, out: &mut [P]) {
-    eval_many_portable(curves, m, out);
+unsafe fn many_avx2<P: Vector>(curves: &[CubicPoly<P>], m: usize, out: &mut [P], method: Method) {
+    many_with::<P, AVX2_LANES>(curves, m, out, method);
 }
 
 #[cfg(test)]
