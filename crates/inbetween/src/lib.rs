@@ -38,6 +38,7 @@ pub mod curves;
 mod error;
 pub mod frame;
 pub mod measure;
+pub mod spline;
 pub mod transform;
 pub mod vector;
 

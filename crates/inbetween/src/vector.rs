@@ -44,7 +44,7 @@ use core::iter::Sum;
 use core::ops::{Add, AddAssign, Div, DivAssign, Mul, MulAssign, Neg, Sub, SubAssign};
 
 use glam::{DVec2, DVec3, DVec4, Vec2, Vec3, Vec3A, Vec4};
-pub use num_traits::{Float, FloatConst};
+pub use num_traits::{Float, FloatConst, ToPrimitive};
 
 /// A floating-point scalar: `f32` or `f64`.
 ///

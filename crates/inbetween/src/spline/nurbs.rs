@@ -1,0 +1,280 @@
+//! NURBS: rational B-splines, exact circles, arcs and conics.
+
+use core::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
+
+use crate::basis::binomial;
+use crate::curve::{Curve, Differentiable};
+use crate::error::{Error, Result};
+use crate::vector::{Scalar, Vector, Vector2};
+#[allow(unused_imports)]
+use crate::vector::{Float, FloatConst, ToPrimitive};
+
+use super::BSpline;
+
+/// A point in homogeneous coordinates `(w·P, w)`: the control points of a NURBS are
+/// these, and the curve is the ordinary B-spline of them, projected by dividing by `w`.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Homogeneous<P: Vector> {
+    /// The weighted point `w·P`.
+    pub wp: P,
+    /// The weight `w`.
+    pub w: P::Scalar,
+}
+
+impl<P: Vector> Homogeneous<P> {
+    /// `(w·p, w)`.
+    pub fn new(p: P, w: P::Scalar) -> Self {
+        Homogeneous { wp: p * w, w }
+    }
+    /// The projected point `wp / w`.
+    pub fn project(self) -> P {
+        self.wp / self.w
+    }
+}
+
+impl<P: Vector> Add for Homogeneous<P> {
+    type Output = Self;
+    fn add(self, o: Self) -> Self {
+        Homogeneous { wp: self.wp + o.wp, w: self.w + o.w }
+    }
+}
+impl<P: Vector> Sub for Homogeneous<P> {
+    type Output = Self;
+    fn sub(self, o: Self) -> Self {
+        Homogeneous { wp: self.wp - o.wp, w: self.w - o.w }
+    }
+}
+impl<P: Vector> Neg for Homogeneous<P> {
+    type Output = Self;
+    fn neg(self) -> Self {
+        Homogeneous { wp: -self.wp, w: -self.w }
+    }
+}
+impl<P: Vector> Mul<P::Scalar> for Homogeneous<P> {
+    type Output = Self;
+    fn mul(self, s: P::Scalar) -> Self {
+        Homogeneous { wp: self.wp * s, w: self.w * s }
+    }
+}
+impl<P: Vector> Div<P::Scalar> for Homogeneous<P> {
+    type Output = Self;
+    fn div(self, s: P::Scalar) -> Self {
+        Homogeneous { wp: self.wp / s, w: self.w / s }
+    }
+}
+impl<P: Vector> AddAssign for Homogeneous<P> {
+    fn add_assign(&mut self, o: Self) {
+        *self = *self + o;
+    }
+}
+impl<P: Vector> SubAssign for Homogeneous<P> {
+    fn sub_assign(&mut self, o: Self) {
+        *self = *self - o;
+    }
+}
+
+impl<P: Vector> Vector for Homogeneous<P> {
+    type Scalar = P::Scalar;
+    const DIM: usize = P::DIM + 1;
+    const ZERO: Self = Homogeneous { wp: P::ZERO, w: <P::Scalar as Scalar>::ZERO };
+    fn component(self, axis: usize) -> P::Scalar {
+        if axis < P::DIM { self.wp.component(axis) } else { self.w }
+    }
+    fn with_component(mut self, axis: usize, value: P::Scalar) -> Self {
+        if axis < P::DIM {
+            self.wp = self.wp.with_component(axis, value);
+        } else {
+            self.w = value;
+        }
+        self
+    }
+}
+
+/// A NURBS curve `C(t) = Σ Nᵢ,ₚ(t) wᵢ Pᵢ / Σ Nᵢ,ₚ(t) wᵢ`: a B-spline of homogeneous
+/// points `(wᵢPᵢ, wᵢ)` divided by its weight. Positive weights keep the curve in the
+/// convex hull of its control points; raising a weight pulls the curve towards its
+/// point.
+///
+/// # Interpolation
+/// As the underlying B-spline (clamped knots interpolate the end points).
+/// # Tangency
+/// `C' = (A' - w' C)/w` with `A = Σ Nᵢ wᵢPᵢ`, `w = Σ Nᵢ wᵢ`; higher orders by
+/// `C⁽ᵏ⁾ = (A⁽ᵏ⁾ - Σᵢ₌₁ᵏ C(k,i) w⁽ⁱ⁾ C⁽ᵏ⁻ⁱ⁾)/w`.
+/// # Continuity
+/// As the B-spline: `C^(p-m)` at a knot of multiplicity `m`.
+/// # Usage
+/// ```
+/// use inbetween::{Curve, spline::Nurbs};
+/// use glam::DVec2;
+/// let circle = Nurbs::circle(DVec2::new(1.0, 2.0), 3.0).unwrap();
+/// for i in 0..=16 {
+///     let p = circle.eval(i as f64 / 16.0);
+///     assert!((p.distance(DVec2::new(1.0, 2.0)) - 3.0).abs() < 1e-12);
+/// }
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Nurbs<P: Vector> {
+    curve: BSpline<Homogeneous<P>>,
+}
+
+impl<P: Vector> Nurbs<P> {
+    /// A NURBS from degree, control points, weights and knots.
+    ///
+    /// # Errors
+    /// As [`BSpline::new`], plus `WrongCount` for a weight list of the wrong length,
+    /// `NonFiniteAt` and `NonPositiveWeight` naming the weight.
+    pub fn new(degree: usize, control: Vec<P>, weights: Vec<P::Scalar>, knots: Vec<P::Scalar>) -> Result<Self> {
+        if weights.len() != control.len() {
+            return Err(Error::WrongCount { name: "weights", expected: control.len(), got: weights.len() });
+        }
+        for (index, &w) in weights.iter().enumerate() {
+            if !w.is_finite() {
+                return Err(Error::NonFiniteAt { name: "weight", index });
+            }
+            if !(w > P::Scalar::ZERO) {
+                return Err(Error::NonPositiveWeight { index, value: w.to_f64() });
+            }
+        }
+        crate::error::check_finite(&control)?;
+        let h = control.iter().zip(&weights).map(|(&p, &w)| Homogeneous::new(p, w)).collect();
+        Ok(Nurbs { curve: BSpline::new(degree, h, knots)? })
+    }
+
+    /// The conic arc from `p0` to `p2` with middle control point `p1` and middle weight
+    /// `w` (a rational quadratic Bezier): an ellipse for `w < 1`, a parabola for `w = 1`,
+    /// a hyperbola for `w > 1`.
+    ///
+    /// # Errors
+    /// `NonPositiveWeight` / `NonFiniteAt` for `w`, `NonFinitePoint` for a point.
+    pub fn conic(p0: P, p1: P, p2: P, w: P::Scalar) -> Result<Self> {
+        let (z, o) = (P::Scalar::ZERO, P::Scalar::ONE);
+        Self::new(2, vec![p0, p1, p2], vec![o, w, o], vec![z, z, z, o, o, o])
+    }
+
+    /// The degree.
+    pub fn degree(&self) -> usize {
+        self.curve.degree()
+    }
+
+    /// The control points (projected).
+    pub fn control(&self) -> Vec<P> {
+        self.curve.control().iter().map(|h| h.project()).collect()
+    }
+
+    /// The weights.
+    pub fn weights(&self) -> Vec<P::Scalar> {
+        self.curve.control().iter().map(|h| h.w).collect()
+    }
+
+    /// The knot vector.
+    pub fn knots(&self) -> &[P::Scalar] {
+        self.curve.knots()
+    }
+
+    /// Changes weight `i`, keeping its control point.
+    ///
+    /// # Errors
+    /// `OutOfRange`, `NonFiniteAt` or `NonPositiveWeight`.
+    pub fn set_weight(&mut self, i: usize, w: P::Scalar) -> Result<()> {
+        if !w.is_finite() {
+            return Err(Error::NonFiniteAt { name: "weight", index: i });
+        }
+        if !(w > P::Scalar::ZERO) {
+            return Err(Error::NonPositiveWeight { index: i, value: w.to_f64() });
+        }
+        let p = self.curve.control().get(i).ok_or(Error::OutOfRange { name: "weight", index: i, len: self.curve.control().len() })?.project();
+        self.curve.set_control(i, Homogeneous::new(p, w))
+    }
+
+    /// The homogeneous B-spline `(Σ Nᵢ wᵢPᵢ, Σ Nᵢ wᵢ)`.
+    pub fn homogeneous(&self) -> &BSpline<Homogeneous<P>> {
+        &self.curve
+    }
+}
+
+impl<P: Vector2> Nurbs<P> {
+    /// The full circle of `radius` about `center` as a degree-2 NURBS with 9 control
+    /// points on a square, corner weights `√2/2` and knots
+    /// `0,0,0,¼,¼,½,½,¾,¾,1,1,1`. Starts at `center + (r, 0)`, counter-clockwise,
+    /// domain `[0, 1]`. Every point is at distance `r` exactly (to rounding).
+    ///
+    /// # Errors
+    /// `NonFinitePoint`, `NonFiniteValue` or `NotPositive` for bad input.
+    pub fn circle(center: P, radius: P::Scalar) -> Result<Self> {
+        Self::arc(center, radius, P::Scalar::ZERO, P::Scalar::TAU())
+    }
+
+    /// The circular arc of `radius` about `center` from angle `start` sweeping `sweep`
+    /// radians (negative for clockwise, at most a full turn), split into as many
+    /// quadratic pieces of at most 90° as needed, each with middle weight `cos(Δ/2)`.
+    ///
+    /// # Errors
+    /// `NonFinitePoint` / `NonFiniteValue`, `NotPositive` for the radius, `InvalidRange`
+    /// for a zero or more than full-turn sweep.
+    pub fn arc(center: P, radius: P::Scalar, start: P::Scalar, sweep: P::Scalar) -> Result<Self> {
+        crate::error::check_finite(&[center])?;
+        if !radius.is_finite() || !start.is_finite() || !sweep.is_finite() {
+            return Err(Error::NonFiniteValue { name: "radius/start/sweep" });
+        }
+        if !(radius > P::Scalar::ZERO) {
+            return Err(Error::NotPositive { name: "radius", value: radius.to_f64() });
+        }
+        let tau = P::Scalar::TAU();
+        if sweep == P::Scalar::ZERO || sweep.abs() > tau * (P::Scalar::ONE + P::Scalar::epsilon() * P::Scalar::from_f64(4.0)) {
+            return Err(Error::InvalidRange { start: start.to_f64(), end: (start + sweep).to_f64() });
+        }
+        let pieces = (sweep.abs() / P::Scalar::FRAC_PI_2() - P::Scalar::from_f64(1e-9)).ceil().max(P::Scalar::ONE);
+        let n = pieces.to_usize().unwrap_or(4).max(1);
+        let delta = sweep / P::Scalar::from_usize(n);
+        let w_mid = (delta / P::Scalar::from_f64(2.0)).cos();
+        let on = |a: P::Scalar| center + P::new(a.cos(), a.sin()) * radius;
+        let mut control = vec![on(start)];
+        let mut weights = vec![P::Scalar::ONE];
+        let (z, o) = (P::Scalar::ZERO, P::Scalar::ONE);
+        let mut knots = vec![z, z, z];
+        for i in 0..n {
+            let a0 = start + delta * P::Scalar::from_usize(i);
+            let mid = a0 + delta / P::Scalar::from_f64(2.0);
+            control.push(center + P::new(mid.cos(), mid.sin()) * (radius / w_mid));
+            weights.push(w_mid);
+            control.push(on(a0 + delta));
+            weights.push(o);
+            if i + 1 < n {
+                let k = P::Scalar::from_usize(i + 1) / P::Scalar::from_usize(n);
+                knots.extend([k, k]);
+            }
+        }
+        knots.extend([o, o, o]);
+        Self::new(2, control, weights, knots)
+    }
+}
+
+impl<P: Vector> Curve for Nurbs<P> {
+    type Point = P;
+    fn eval(&self, t: P::Scalar) -> P {
+        self.curve.eval(t).project()
+    }
+    fn domain(&self) -> (P::Scalar, P::Scalar) {
+        self.curve.domain()
+    }
+}
+
+impl<P: Vector> Differentiable for Nurbs<P> {
+    fn derivative(&self, t: P::Scalar, order: usize) -> P {
+        // Derivatives of the homogeneous curve, then the rational quotient rule.
+        let h: Vec<Homogeneous<P>> = (0..=order).map(|k| self.curve.derivative(t, k)).collect();
+        let w = h[0].w;
+        let mut c: Vec<P> = Vec::with_capacity(order + 1);
+        for k in 0..=order {
+            let mut v = h[k].wp;
+            for i in 1..=k {
+                v -= c[k - i] * (binomial::<P::Scalar>(k, i) * h[i].w);
+            }
+            c.push(v / w);
+        }
+        c[order]
+    }
+    fn max_derivative_order(&self) -> usize {
+        self.curve.degree() * 2 + 2
+    }
+}
