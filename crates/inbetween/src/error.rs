@@ -141,7 +141,10 @@ pub(crate) fn check_increasing<S: crate::Scalar>(knots: &[S], name: &'static str
             return Err(Error::NonFiniteAt { name, index });
         }
         if index > 0 && !(k > knots[index - 1]) {
-            return Err(Error::UnsortedKnots { index, value: k.to_f64() });
+            return Err(Error::UnsortedKnots {
+                index,
+                value: k.to_f64(),
+            });
         }
     }
     Ok(())

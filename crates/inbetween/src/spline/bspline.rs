@@ -4,9 +4,9 @@ use crate::curve::{ControlPoints, Curve, Differentiable, Transform};
 use crate::curves::Bezier;
 use crate::error::{Error, Result, check_finite};
 use crate::transform::{AffineMap, map_points};
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 use super::Spline;
 
@@ -54,33 +54,58 @@ impl<P: Vector> BSpline<P> {
     /// an empty domain.
     pub fn new(degree: usize, control: Vec<P>, knots: Vec<P::Scalar>) -> Result<Self> {
         if control.len() < degree + 1 {
-            return Err(Error::TooFewPoints { needed: degree + 1, got: control.len() });
+            return Err(Error::TooFewPoints {
+                needed: degree + 1,
+                got: control.len(),
+            });
         }
         check_finite(&control)?;
         let expected = control.len() + degree + 1;
         if knots.len() != expected {
-            return Err(Error::WrongCount { name: "knots", expected, got: knots.len() });
+            return Err(Error::WrongCount {
+                name: "knots",
+                expected,
+                got: knots.len(),
+            });
         }
         let mut run_start = 0;
         for (i, &k) in knots.iter().enumerate() {
             if !k.is_finite() {
-                return Err(Error::NonFiniteAt { name: "knot", index: i });
+                return Err(Error::NonFiniteAt {
+                    name: "knot",
+                    index: i,
+                });
             }
             if i > 0 && k < knots[i - 1] {
-                return Err(Error::DecreasingKnots { index: i, value: k.to_f64() });
+                return Err(Error::DecreasingKnots {
+                    index: i,
+                    value: k.to_f64(),
+                });
             }
             if i > 0 && k != knots[i - 1] {
                 run_start = i;
             }
             if i + 1 - run_start > degree + 1 {
-                return Err(Error::KnotMultiplicity { index: run_start, value: k.to_f64(), multiplicity: i + 1 - run_start, max: degree + 1 });
+                return Err(Error::KnotMultiplicity {
+                    index: run_start,
+                    value: k.to_f64(),
+                    multiplicity: i + 1 - run_start,
+                    max: degree + 1,
+                });
             }
         }
         let n = control.len();
         if !(knots[n] > knots[degree]) {
-            return Err(Error::InvalidRange { start: knots[degree].to_f64(), end: knots[n].to_f64() });
+            return Err(Error::InvalidRange {
+                start: knots[degree].to_f64(),
+                end: knots[n].to_f64(),
+            });
         }
-        Ok(BSpline { degree, control, knots })
+        Ok(BSpline {
+            degree,
+            control,
+            knots,
+        })
     }
 
     /// Clamped (open) uniform knots `0,…,0, 1, 2, …, n-p, …,n-p` (end multiplicity
@@ -90,7 +115,10 @@ impl<P: Vector> BSpline<P> {
     /// As [`new`](BSpline::new).
     pub fn clamped(degree: usize, control: Vec<P>) -> Result<Self> {
         if control.len() < degree + 1 {
-            return Err(Error::TooFewPoints { needed: degree + 1, got: control.len() });
+            return Err(Error::TooFewPoints {
+                needed: degree + 1,
+                got: control.len(),
+            });
         }
         let spans = control.len() - degree;
         let mut knots = vec![P::Scalar::ZERO; degree + 1];
@@ -105,7 +133,9 @@ impl<P: Vector> BSpline<P> {
     /// # Errors
     /// As [`new`](BSpline::new).
     pub fn uniform(degree: usize, control: Vec<P>) -> Result<Self> {
-        let knots = (0..control.len() + degree + 1).map(P::Scalar::from_usize).collect();
+        let knots = (0..control.len() + degree + 1)
+            .map(P::Scalar::from_usize)
+            .collect();
         Self::new(degree, control, knots)
     }
 
@@ -118,7 +148,10 @@ impl<P: Vector> BSpline<P> {
     /// [`new`](BSpline::new).
     pub fn periodic(degree: usize, control: Vec<P>) -> Result<Self> {
         if control.len() < degree + 1 {
-            return Err(Error::TooFewPoints { needed: degree + 1, got: control.len() });
+            return Err(Error::TooFewPoints {
+                needed: degree + 1,
+                got: control.len(),
+            });
         }
         let mut wrapped = control.clone();
         wrapped.extend_from_slice(&control[..degree]);
@@ -146,7 +179,11 @@ impl<P: Vector> BSpline<P> {
     /// `OutOfRange` or `NonFinitePoint`.
     pub fn set_control(&mut self, i: usize, p: P) -> Result<()> {
         if i >= self.control.len() {
-            return Err(Error::OutOfRange { name: "control point", index: i, len: self.control.len() });
+            return Err(Error::OutOfRange {
+                name: "control point",
+                index: i,
+                len: self.control.len(),
+            });
         }
         if !p.is_finite() {
             return Err(Error::NonFinitePoint { index: i });
@@ -213,10 +250,18 @@ impl<P: Vector> BSpline<P> {
         let control = (0..self.control.len() - 1)
             .map(|i| {
                 let d = self.knots[i + p + 1] - self.knots[i + 1];
-                if d > P::Scalar::ZERO { (self.control[i + 1] - self.control[i]) * (scale / d) } else { P::ZERO }
+                if d > P::Scalar::ZERO {
+                    (self.control[i + 1] - self.control[i]) * (scale / d)
+                } else {
+                    P::ZERO
+                }
             })
             .collect();
-        Some(BSpline { degree: p - 1, control, knots: self.knots[1..self.knots.len() - 1].to_vec() })
+        Some(BSpline {
+            degree: p - 1,
+            control,
+            knots: self.knots[1..self.knots.len() - 1].to_vec(),
+        })
     }
 
     /// Inserts the knot `u` once (Boehm's algorithm) without changing the curve.
@@ -227,15 +272,27 @@ impl<P: Vector> BSpline<P> {
     pub fn insert_knot(&mut self, u: P::Scalar) -> Result<()> {
         let (a, b) = self.domain();
         if !(u >= a && u <= b) {
-            return Err(Error::InvalidRange { start: u.to_f64(), end: u.to_f64() });
+            return Err(Error::InvalidRange {
+                start: u.to_f64(),
+                end: u.to_f64(),
+            });
         }
         let p = self.degree;
         let mult = self.knots.iter().filter(|&&k| k == u).count();
         if mult >= p + 1 {
             let index = self.knots.iter().position(|&k| k == u).unwrap_or(0);
-            return Err(Error::KnotMultiplicity { index, value: u.to_f64(), multiplicity: mult + 1, max: p + 1 });
+            return Err(Error::KnotMultiplicity {
+                index,
+                value: u.to_f64(),
+                multiplicity: mult + 1,
+                max: p + 1,
+            });
         }
-        let k = if u == b { self.span(u) } else { self.knots.partition_point(|&x| x <= u) - 1 };
+        let k = if u == b {
+            self.span(u)
+        } else {
+            self.knots.partition_point(|&x| x <= u) - 1
+        };
         let mut q = Vec::with_capacity(self.control.len() + 1);
         for i in 0..=self.control.len() {
             let v = if i + p <= k {
@@ -264,7 +321,8 @@ impl<P: Vector> BSpline<P> {
         distinct.dedup();
         for &u in &distinct {
             while work.knots.iter().filter(|&&k| k == u).count() < p {
-                work.insert_knot(u).expect("inside the domain and below full multiplicity");
+                work.insert_knot(u)
+                    .expect("inside the domain and below full multiplicity");
             }
         }
         let mut segments = Vec::new();
@@ -325,6 +383,10 @@ impl<P: Vector> ControlPoints for BSpline<P> {
 
 impl<P: Vector, A: AffineMap<P>> Transform<A> for BSpline<P> {
     fn transform(&self, a: &A) -> Self {
-        BSpline { degree: self.degree, control: map_points(&self.control, a), knots: self.knots.clone() }
+        BSpline {
+            degree: self.degree,
+            control: map_points(&self.control, a),
+            knots: self.knots.clone(),
+        }
     }
 }

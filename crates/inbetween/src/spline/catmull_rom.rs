@@ -6,9 +6,9 @@
 
 use crate::curves::CubicBez;
 use crate::error::{Error, Result, check_finite};
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 use super::{BezierSpline, Spline};
 
@@ -62,7 +62,10 @@ pub struct Tcb<S> {
 fn extended<P: Vector>(points: &[P], ends: EndCondition) -> Result<Vec<P>> {
     let needed = if ends == EndCondition::Closed { 3 } else { 2 };
     if points.len() < needed {
-        return Err(Error::TooFewPoints { needed, got: points.len() });
+        return Err(Error::TooFewPoints {
+            needed,
+            got: points.len(),
+        });
     }
     check_finite(points)?;
     let n = points.len();
@@ -86,7 +89,12 @@ fn extended<P: Vector>(points: &[P], ends: EndCondition) -> Result<Vec<P>> {
 
 /// Builds the Bezier spline from points, knots and tangents (w.r.t. the knots) at both
 /// ends of each segment.
-fn assemble<P: Vector>(ext: &[P], knots: &[P::Scalar], out_tangent: &[P], in_tangent: &[P]) -> Result<BezierSpline<P>> {
+fn assemble<P: Vector>(
+    ext: &[P],
+    knots: &[P::Scalar],
+    out_tangent: &[P],
+    in_tangent: &[P],
+) -> Result<BezierSpline<P>> {
     let segments = (0..knots.len() - 1)
         .map(|i| {
             let h = (knots[i + 1] - knots[i]) / P::Scalar::from_f64(3.0);
@@ -125,19 +133,35 @@ fn assemble<P: Vector>(ext: &[P], knots: &[P::Scalar], out_tangent: &[P], in_tan
 /// # Errors
 /// `TooFewPoints` (2 needed, 3 for closed), `NonFinitePoint`, and `CoincidentPoints`
 /// for repeated consecutive points when `α > 0`.
-pub fn catmull_rom<P: Vector>(points: &[P], param: Parameterization<P::Scalar>, ends: EndCondition) -> Result<BezierSpline<P>> {
+pub fn catmull_rom<P: Vector>(
+    points: &[P],
+    param: Parameterization<P::Scalar>,
+    ends: EndCondition,
+) -> Result<BezierSpline<P>> {
     let alpha = param.alpha();
     if !(alpha >= P::Scalar::ZERO) || !alpha.is_finite() {
-        return Err(Error::NotPositive { name: "alpha", value: alpha.to_f64() });
+        return Err(Error::NotPositive {
+            name: "alpha",
+            value: alpha.to_f64(),
+        });
     }
     let ext = extended(points, ends)?;
     // Knots over the extended list; ext[1] (= P₀) sits at t = 0.
     let mut t = vec![P::Scalar::ZERO; ext.len()];
     for k in 1..ext.len() {
         let d = ext[k].distance(ext[k - 1]);
-        let step = if alpha == P::Scalar::ZERO { P::Scalar::ONE } else { d.powf(alpha) };
+        let step = if alpha == P::Scalar::ZERO {
+            P::Scalar::ONE
+        } else {
+            d.powf(alpha)
+        };
         if !(step > P::Scalar::ZERO) {
-            let index = (k + points.len() - 2) % points.len();
+            // ext[k] is P_(k-1); a zero phantom step means P0 = P1 (or the last two).
+            let n = points.len();
+            let index = match ends {
+                EndCondition::Clamped => k.saturating_sub(2).min(n - 2),
+                EndCondition::Closed => (k + n - 2) % n,
+            };
             let method = match param {
                 Parameterization::Centripetal => "centripetal",
                 Parameterization::Chordal => "chordal",
@@ -167,7 +191,8 @@ pub fn catmull_rom<P: Vector>(points: &[P], param: Parameterization<P::Scalar>, 
 /// interpolations over the knots `t0 < t1 < t2 < t3`, at `t ∈ [t1, t2]`. The reference
 /// for [`catmull_rom`]'s Bezier conversion.
 pub fn barry_goldman<P: Vector>(p: [P; 4], k: [P::Scalar; 4], t: P::Scalar) -> P {
-    let lerp = |a: P, b: P, ta: P::Scalar, tb: P::Scalar| a * ((tb - t) / (tb - ta)) + b * ((t - ta) / (tb - ta));
+    let lerp =
+        |a: P, b: P, ta: P::Scalar, tb: P::Scalar| a * ((tb - t) / (tb - ta)) + b * ((t - ta) / (tb - ta));
     let a1 = lerp(p[0], p[1], k[0], k[1]);
     let a2 = lerp(p[1], p[2], k[1], k[2]);
     let a3 = lerp(p[2], p[3], k[2], k[3]);
@@ -185,7 +210,11 @@ pub fn cardinal<P: Vector>(points: &[P], tension: P::Scalar, ends: EndCondition)
     if !tension.is_finite() {
         return Err(Error::NonFiniteValue { name: "tension" });
     }
-    let tcb = Tcb { tension, continuity: P::Scalar::ZERO, bias: P::Scalar::ZERO };
+    let tcb = Tcb {
+        tension,
+        continuity: P::Scalar::ZERO,
+        bias: P::Scalar::ZERO,
+    };
     kochanek_bartels(points, &[tcb], ends)
 }
 
@@ -197,12 +226,25 @@ pub fn cardinal<P: Vector>(points: &[P], tension: P::Scalar, ends: EndCondition)
 /// # Errors
 /// `TooFewPoints`, `NonFinitePoint`, `WrongCount` when `keys` is neither 1 nor one per
 /// point, `NonFiniteValue` for a non-finite parameter.
-pub fn kochanek_bartels<P: Vector>(points: &[P], keys: &[Tcb<P::Scalar>], ends: EndCondition) -> Result<BezierSpline<P>> {
+pub fn kochanek_bartels<P: Vector>(
+    points: &[P],
+    keys: &[Tcb<P::Scalar>],
+    ends: EndCondition,
+) -> Result<BezierSpline<P>> {
     if keys.len() != 1 && keys.len() != points.len() {
-        return Err(Error::WrongCount { name: "tcb keys", expected: points.len(), got: keys.len() });
+        return Err(Error::WrongCount {
+            name: "tcb keys",
+            expected: points.len(),
+            got: keys.len(),
+        });
     }
-    if keys.iter().any(|k| !(k.tension.is_finite() && k.continuity.is_finite() && k.bias.is_finite())) {
-        return Err(Error::NonFiniteValue { name: "tension/continuity/bias" });
+    if keys
+        .iter()
+        .any(|k| !(k.tension.is_finite() && k.continuity.is_finite() && k.bias.is_finite()))
+    {
+        return Err(Error::NonFiniteValue {
+            name: "tension/continuity/bias",
+        });
     }
     let ext = extended(points, ends)?;
     let n = points.len();
@@ -210,10 +252,16 @@ pub fn kochanek_bartels<P: Vector>(points: &[P], keys: &[Tcb<P::Scalar>], ends: 
     let half = P::Scalar::from_f64(0.5);
     let one = P::Scalar::ONE;
     let tangents = |i: usize| {
-        let Tcb { tension: t, continuity: c, bias: b } = key(i);
+        let Tcb {
+            tension: t,
+            continuity: c,
+            bias: b,
+        } = key(i);
         let (back, fwd) = (ext[i] - ext[i - 1], ext[i + 1] - ext[i]);
-        let out = back * ((one - t) * (one + b) * (one + c) * half) + fwd * ((one - t) * (one - b) * (one - c) * half);
-        let inc = back * ((one - t) * (one + b) * (one - c) * half) + fwd * ((one - t) * (one - b) * (one + c) * half);
+        let out = back * ((one - t) * (one + b) * (one + c) * half)
+            + fwd * ((one - t) * (one - b) * (one - c) * half);
+        let inc = back * ((one - t) * (one + b) * (one - c) * half)
+            + fwd * ((one - t) * (one - b) * (one + c) * half);
         (out, inc)
     };
     let segments = ext.len() - 3;

@@ -2,9 +2,9 @@
 
 use crate::curves::CubicBez;
 use crate::error::{Error, Result};
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 use super::Spline;
 
@@ -43,14 +43,25 @@ impl<P: Vector> Spline<CubicBez<P>> {
     /// 3n + 1, `NonFinitePoint` naming a bad point.
     pub fn from_points(points: &[P]) -> Result<Self> {
         if points.len() < 4 {
-            return Err(Error::TooFewPoints { needed: 4, got: points.len() });
+            return Err(Error::TooFewPoints {
+                needed: 4,
+                got: points.len(),
+            });
         }
         if (points.len() - 1) % 3 != 0 {
             let n = (points.len() - 1) / 3;
-            return Err(Error::WrongCount { name: "points (3n + 1 for n segments)", expected: 3 * n + 1, got: points.len() });
+            return Err(Error::WrongCount {
+                name: "points (3n + 1 for n segments)",
+                expected: 3 * n + 1,
+                got: points.len(),
+            });
         }
         crate::error::check_finite(points)?;
-        let segments = points.windows(4).step_by(3).map(|w| CubicBez::new(w[0], w[1], w[2], w[3])).collect();
+        let segments = points
+            .windows(4)
+            .step_by(3)
+            .map(|w| CubicBez::new(w[0], w[1], w[2], w[3]))
+            .collect();
         Spline::new(segments)
     }
 
@@ -77,7 +88,11 @@ impl<P: Vector> Spline<CubicBez<P>> {
 
     fn check_joint(&self, j: usize) -> Result<()> {
         if j > self.len() {
-            return Err(Error::OutOfRange { name: "joint", index: j, len: self.len() + 1 });
+            return Err(Error::OutOfRange {
+                name: "joint",
+                index: j,
+                len: self.len() + 1,
+            });
         }
         Ok(())
     }
@@ -116,7 +131,11 @@ impl<P: Vector> Spline<CubicBez<P>> {
         self.check_joint(j)?;
         let n = self.len();
         if (side == Side::In && j == 0) || (side == Side::Out && j == n) {
-            return Err(Error::OutOfRange { name: "handle of joint", index: j, len: n + 1 });
+            return Err(Error::OutOfRange {
+                name: "handle of joint",
+                index: j,
+                len: n + 1,
+            });
         }
         if !to.is_finite() {
             return Err(Error::NonFinitePoint { index: j });
@@ -201,7 +220,11 @@ impl<P: Vector> Spline<CubicBez<P>> {
 
     fn check_inner(&self, j: usize) -> Result<()> {
         if j == 0 || j >= self.len() {
-            return Err(Error::OutOfRange { name: "inner joint", index: j, len: self.len().saturating_sub(1) });
+            return Err(Error::OutOfRange {
+                name: "inner joint",
+                index: j,
+                len: self.len().saturating_sub(1),
+            });
         }
         Ok(())
     }
@@ -218,7 +241,12 @@ impl<P: Vector> Spline<CubicBez<P>> {
         let (h_a, h_b) = (knots[j] - knots[j - 1], knots[j + 1] - knots[j]);
         let total = h_a + h_b;
         let (a, b) = (self.segments()[j - 1], self.segments()[j]);
-        let merged = CubicBez::new(a.p0, a.p0 + (a.p1 - a.p0) * (total / h_a), b.p3 - (b.p3 - b.p2) * (total / h_b), b.p3);
+        let merged = CubicBez::new(
+            a.p0,
+            a.p0 + (a.p1 - a.p0) * (total / h_a),
+            b.p3 - (b.p3 - b.p2) * (total / h_b),
+            b.p3,
+        );
         let mut segments = self.segments().to_vec();
         segments[j - 1] = merged;
         segments.remove(j);

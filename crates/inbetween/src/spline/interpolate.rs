@@ -13,9 +13,9 @@ use core::ops::{Div, Mul, Sub, SubAssign};
 use crate::curve::{Curve, Differentiable};
 use crate::curves::CubicHermite;
 use crate::error::{Error, Result, check_finite, check_increasing};
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 use super::{Parameterization, Spline};
 
@@ -56,7 +56,11 @@ impl<P: Vector> Interpolant<P> {
             })
             .collect();
         let spline = Spline::with_knots(segments, times.to_vec()).expect("validated keys");
-        Interpolant { spline, slopes, periodic }
+        Interpolant {
+            spline,
+            slopes,
+            periodic,
+        }
     }
 
     /// A Hermite interpolant with the given slopes at the keys.
@@ -66,7 +70,11 @@ impl<P: Vector> Interpolant<P> {
     pub fn hermite(times: &[P::Scalar], values: &[P], slopes: Vec<P>) -> Result<Self> {
         validate(times, values, 2)?;
         if slopes.len() != values.len() {
-            return Err(Error::WrongCount { name: "slopes", expected: values.len(), got: slopes.len() });
+            return Err(Error::WrongCount {
+                name: "slopes",
+                expected: values.len(),
+                got: slopes.len(),
+            });
         }
         check_finite(&slopes)?;
         Ok(Self::from_slopes(times, values, slopes, false))
@@ -119,10 +127,17 @@ impl<P: Vector> Differentiable for Interpolant<P> {
 
 fn validate<P: Vector>(times: &[P::Scalar], values: &[P], needed: usize) -> Result<()> {
     if times.len() != values.len() {
-        return Err(Error::WrongCount { name: "values (one per time)", expected: times.len(), got: values.len() });
+        return Err(Error::WrongCount {
+            name: "values (one per time)",
+            expected: times.len(),
+            got: values.len(),
+        });
     }
     if times.len() < needed {
-        return Err(Error::TooFewPoints { needed, got: times.len() });
+        return Err(Error::TooFewPoints {
+            needed,
+            got: times.len(),
+        });
     }
     check_increasing(times, "time")?;
     check_finite(values)
@@ -160,7 +175,12 @@ where
 
 /// Solves a cyclic tridiagonal system (corners `lower₀` at column `n-1` and
 /// `upperₙ₋₁` at column 0) by the Sherman-Morrison formula on two tridiagonal solves.
-fn solve_cyclic<P: Vector>(lower: &[P::Scalar], diag: &[P::Scalar], upper: &[P::Scalar], rhs: &[P]) -> Vec<P> {
+fn solve_cyclic<P: Vector>(
+    lower: &[P::Scalar],
+    diag: &[P::Scalar],
+    upper: &[P::Scalar],
+    rhs: &[P],
+) -> Vec<P> {
     let n = diag.len();
     let (alpha, beta) = (upper[n - 1], lower[0]);
     let gamma = -diag[0];
@@ -193,7 +213,11 @@ fn solve_cyclic<P: Vector>(lower: &[P::Scalar], diag: &[P::Scalar], upper: &[P::
 /// `WrongCount` (one value per time), `TooFewPoints` (2), `UnsortedKnots` or
 /// `NonFiniteAt` for the times, `NonFinitePoint` for the values or clamped slopes,
 /// `PeriodicMismatch` for periodic data whose ends differ.
-pub fn cubic_spline<P: Vector>(times: &[P::Scalar], values: &[P], end: CubicEnd<P>) -> Result<Interpolant<P>> {
+pub fn cubic_spline<P: Vector>(
+    times: &[P::Scalar],
+    values: &[P],
+    end: CubicEnd<P>,
+) -> Result<Interpolant<P>> {
     validate(times, values, 2)?;
     if let CubicEnd::Clamped(a, b) = end {
         check_finite(&[a, b])?;
@@ -204,7 +228,9 @@ pub fn cubic_spline<P: Vector>(times: &[P::Scalar], values: &[P], end: CubicEnd<
     let two = P::Scalar::from_f64(2.0);
     if let CubicEnd::Periodic = end {
         let (first, last) = (values[0], values[n - 1]);
-        let scale = P::Scalar::ONE.max(first.max_abs_component()).max(last.max_abs_component());
+        let scale = P::Scalar::ONE
+            .max(first.max_abs_component())
+            .max(last.max_abs_component());
         if (first - last).max_abs_component() > P::Scalar::from_f64(1e-15) * scale {
             return Err(Error::PeriodicMismatch);
         }
@@ -230,8 +256,12 @@ pub fn cubic_spline<P: Vector>(times: &[P::Scalar], values: &[P], end: CubicEnd<
         }
         CubicEnd::Periodic => {
             let m = n - 1;
-            let (mut lower, mut diag, mut upper, mut rhs) =
-                (vec![P::Scalar::ZERO; m], vec![P::Scalar::ZERO; m], vec![P::Scalar::ZERO; m], vec![P::ZERO; m]);
+            let (mut lower, mut diag, mut upper, mut rhs) = (
+                vec![P::Scalar::ZERO; m],
+                vec![P::Scalar::ZERO; m],
+                vec![P::Scalar::ZERO; m],
+                vec![P::ZERO; m],
+            );
             for i in 0..m {
                 let (hp, hc) = (h[(i + m - 1) % m], h[i]);
                 let (dp, dc) = (d[(i + m - 1) % m], d[i]);
@@ -245,8 +275,12 @@ pub fn cubic_spline<P: Vector>(times: &[P::Scalar], values: &[P], end: CubicEnd<
             s
         }
         _ => {
-            let (mut lower, mut diag, mut upper, mut rhs) =
-                (vec![P::Scalar::ZERO; n], vec![P::Scalar::ZERO; n], vec![P::Scalar::ZERO; n], vec![P::ZERO; n]);
+            let (mut lower, mut diag, mut upper, mut rhs) = (
+                vec![P::Scalar::ZERO; n],
+                vec![P::Scalar::ZERO; n],
+                vec![P::Scalar::ZERO; n],
+                vec![P::ZERO; n],
+            );
             for i in 1..n - 1 {
                 lower[i] = h[i];
                 diag[i] = two * (h[i - 1] + h[i]);
@@ -262,7 +296,9 @@ pub fn cubic_spline<P: Vector>(times: &[P::Scalar], values: &[P], end: CubicEnd<
                     let de = times[n - 1] - times[n - 3];
                     diag[n - 1] = h[n - 3];
                     lower[n - 1] = de;
-                    rhs[n - 1] = (d[n - 3] * (h[n - 2] * h[n - 2]) + d[n - 2] * ((two * de + h[n - 2]) * h[n - 3])) / de;
+                    rhs[n - 1] = (d[n - 3] * (h[n - 2] * h[n - 2])
+                        + d[n - 2] * ((two * de + h[n - 2]) * h[n - 3]))
+                        / de;
                 }
                 CubicEnd::Natural => {
                     diag[0] = two;
@@ -285,7 +321,12 @@ pub fn cubic_spline<P: Vector>(times: &[P::Scalar], values: &[P], end: CubicEnd<
             solve_tridiagonal(&lower, &diag, &upper, &rhs)
         }
     };
-    Ok(Interpolant::from_slopes(times, values, slopes, matches!(end, CubicEnd::Periodic)))
+    Ok(Interpolant::from_slopes(
+        times,
+        values,
+        slopes,
+        matches!(end, CubicEnd::Periodic),
+    ))
 }
 
 fn sign<S: Scalar>(x: S) -> i8 {
@@ -435,9 +476,16 @@ pub fn parameterize<P: Vector>(points: &[P], param: Parameterization<P::Scalar>)
     let alpha = param.alpha();
     let mut t = vec![P::Scalar::ZERO];
     for (i, w) in points.windows(2).enumerate() {
-        let step = if alpha == P::Scalar::ZERO { P::Scalar::ONE } else { w[1].distance(w[0]).powf(alpha) };
+        let step = if alpha == P::Scalar::ZERO {
+            P::Scalar::ONE
+        } else {
+            w[1].distance(w[0]).powf(alpha)
+        };
         if !(step > P::Scalar::ZERO) {
-            return Err(Error::CoincidentPoints { index: i, method: "chordal or centripetal" });
+            return Err(Error::CoincidentPoints {
+                index: i,
+                method: "chordal or centripetal",
+            });
         }
         t.push(t[i] + step);
     }
@@ -448,7 +496,11 @@ pub fn parameterize<P: Vector>(points: &[P], param: Parameterization<P::Scalar>)
 ///
 /// # Errors
 /// As [`parameterize`] and [`cubic_spline`].
-pub fn interpolate_points<P: Vector>(points: &[P], param: Parameterization<P::Scalar>, end: CubicEnd<P>) -> Result<Interpolant<P>> {
+pub fn interpolate_points<P: Vector>(
+    points: &[P],
+    param: Parameterization<P::Scalar>,
+    end: CubicEnd<P>,
+) -> Result<Interpolant<P>> {
     let t = parameterize(points, param)?;
     cubic_spline(&t, points, end)
 }

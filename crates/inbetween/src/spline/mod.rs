@@ -9,8 +9,12 @@ mod nurbs;
 mod piecewise;
 
 pub use bspline::BSpline;
-pub use catmull_rom::{EndCondition, Parameterization, Tcb, barry_goldman, cardinal, catmull_rom, kochanek_bartels};
+pub use catmull_rom::{
+    EndCondition, Parameterization, Tcb, barry_goldman, cardinal, catmull_rom, kochanek_bartels,
+};
 pub use edit::{BezierSpline, HandleMode, Side};
-pub use interpolate::{CubicEnd, Interpolant, akima, catmull_rom_keys, cubic_spline, interpolate_points, parameterize, pchip};
+pub use interpolate::{
+    CubicEnd, Interpolant, akima, catmull_rom_keys, cubic_spline, interpolate_points, parameterize, pchip,
+};
 pub use nurbs::{Homogeneous, Nurbs};
 pub use piecewise::{JointContinuity, Spline, SplineCursor};

@@ -5,9 +5,9 @@ use core::ops::{Add, AddAssign, Div, Mul, Neg, Sub, SubAssign};
 use crate::basis::binomial;
 use crate::curve::{Curve, Differentiable};
 use crate::error::{Error, Result};
-use crate::vector::{Scalar, Vector, Vector2};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst, ToPrimitive};
+use crate::vector::{Scalar, Vector, Vector2};
 
 use super::BSpline;
 
@@ -35,31 +35,46 @@ impl<P: Vector> Homogeneous<P> {
 impl<P: Vector> Add for Homogeneous<P> {
     type Output = Self;
     fn add(self, o: Self) -> Self {
-        Homogeneous { wp: self.wp + o.wp, w: self.w + o.w }
+        Homogeneous {
+            wp: self.wp + o.wp,
+            w: self.w + o.w,
+        }
     }
 }
 impl<P: Vector> Sub for Homogeneous<P> {
     type Output = Self;
     fn sub(self, o: Self) -> Self {
-        Homogeneous { wp: self.wp - o.wp, w: self.w - o.w }
+        Homogeneous {
+            wp: self.wp - o.wp,
+            w: self.w - o.w,
+        }
     }
 }
 impl<P: Vector> Neg for Homogeneous<P> {
     type Output = Self;
     fn neg(self) -> Self {
-        Homogeneous { wp: -self.wp, w: -self.w }
+        Homogeneous {
+            wp: -self.wp,
+            w: -self.w,
+        }
     }
 }
 impl<P: Vector> Mul<P::Scalar> for Homogeneous<P> {
     type Output = Self;
     fn mul(self, s: P::Scalar) -> Self {
-        Homogeneous { wp: self.wp * s, w: self.w * s }
+        Homogeneous {
+            wp: self.wp * s,
+            w: self.w * s,
+        }
     }
 }
 impl<P: Vector> Div<P::Scalar> for Homogeneous<P> {
     type Output = Self;
     fn div(self, s: P::Scalar) -> Self {
-        Homogeneous { wp: self.wp / s, w: self.w / s }
+        Homogeneous {
+            wp: self.wp / s,
+            w: self.w / s,
+        }
     }
 }
 impl<P: Vector> AddAssign for Homogeneous<P> {
@@ -76,9 +91,16 @@ impl<P: Vector> SubAssign for Homogeneous<P> {
 impl<P: Vector> Vector for Homogeneous<P> {
     type Scalar = P::Scalar;
     const DIM: usize = P::DIM + 1;
-    const ZERO: Self = Homogeneous { wp: P::ZERO, w: <P::Scalar as Scalar>::ZERO };
+    const ZERO: Self = Homogeneous {
+        wp: P::ZERO,
+        w: <P::Scalar as Scalar>::ZERO,
+    };
     fn component(self, axis: usize) -> P::Scalar {
-        if axis < P::DIM { self.wp.component(axis) } else { self.w }
+        if axis < P::DIM {
+            self.wp.component(axis)
+        } else {
+            self.w
+        }
     }
     fn with_component(mut self, axis: usize, value: P::Scalar) -> Self {
         if axis < P::DIM {
@@ -123,21 +145,42 @@ impl<P: Vector> Nurbs<P> {
     /// # Errors
     /// As [`BSpline::new`], plus `WrongCount` for a weight list of the wrong length,
     /// `NonFiniteAt` and `NonPositiveWeight` naming the weight.
-    pub fn new(degree: usize, control: Vec<P>, weights: Vec<P::Scalar>, knots: Vec<P::Scalar>) -> Result<Self> {
+    pub fn new(
+        degree: usize,
+        control: Vec<P>,
+        weights: Vec<P::Scalar>,
+        knots: Vec<P::Scalar>,
+    ) -> Result<Self> {
         if weights.len() != control.len() {
-            return Err(Error::WrongCount { name: "weights", expected: control.len(), got: weights.len() });
+            return Err(Error::WrongCount {
+                name: "weights",
+                expected: control.len(),
+                got: weights.len(),
+            });
         }
         for (index, &w) in weights.iter().enumerate() {
             if !w.is_finite() {
-                return Err(Error::NonFiniteAt { name: "weight", index });
+                return Err(Error::NonFiniteAt {
+                    name: "weight",
+                    index,
+                });
             }
             if !(w > P::Scalar::ZERO) {
-                return Err(Error::NonPositiveWeight { index, value: w.to_f64() });
+                return Err(Error::NonPositiveWeight {
+                    index,
+                    value: w.to_f64(),
+                });
             }
         }
         crate::error::check_finite(&control)?;
-        let h = control.iter().zip(&weights).map(|(&p, &w)| Homogeneous::new(p, w)).collect();
-        Ok(Nurbs { curve: BSpline::new(degree, h, knots)? })
+        let h = control
+            .iter()
+            .zip(&weights)
+            .map(|(&p, &w)| Homogeneous::new(p, w))
+            .collect();
+        Ok(Nurbs {
+            curve: BSpline::new(degree, h, knots)?,
+        })
     }
 
     /// The conic arc from `p0` to `p2` with middle control point `p1` and middle weight
@@ -177,12 +220,27 @@ impl<P: Vector> Nurbs<P> {
     /// `OutOfRange`, `NonFiniteAt` or `NonPositiveWeight`.
     pub fn set_weight(&mut self, i: usize, w: P::Scalar) -> Result<()> {
         if !w.is_finite() {
-            return Err(Error::NonFiniteAt { name: "weight", index: i });
+            return Err(Error::NonFiniteAt {
+                name: "weight",
+                index: i,
+            });
         }
         if !(w > P::Scalar::ZERO) {
-            return Err(Error::NonPositiveWeight { index: i, value: w.to_f64() });
+            return Err(Error::NonPositiveWeight {
+                index: i,
+                value: w.to_f64(),
+            });
         }
-        let p = self.curve.control().get(i).ok_or(Error::OutOfRange { name: "weight", index: i, len: self.curve.control().len() })?.project();
+        let p = self
+            .curve
+            .control()
+            .get(i)
+            .ok_or(Error::OutOfRange {
+                name: "weight",
+                index: i,
+                len: self.curve.control().len(),
+            })?
+            .project();
         self.curve.set_control(i, Homogeneous::new(p, w))
     }
 
@@ -214,16 +272,28 @@ impl<P: Vector2> Nurbs<P> {
     pub fn arc(center: P, radius: P::Scalar, start: P::Scalar, sweep: P::Scalar) -> Result<Self> {
         crate::error::check_finite(&[center])?;
         if !radius.is_finite() || !start.is_finite() || !sweep.is_finite() {
-            return Err(Error::NonFiniteValue { name: "radius/start/sweep" });
+            return Err(Error::NonFiniteValue {
+                name: "radius/start/sweep",
+            });
         }
         if !(radius > P::Scalar::ZERO) {
-            return Err(Error::NotPositive { name: "radius", value: radius.to_f64() });
+            return Err(Error::NotPositive {
+                name: "radius",
+                value: radius.to_f64(),
+            });
         }
         let tau = P::Scalar::TAU();
-        if sweep == P::Scalar::ZERO || sweep.abs() > tau * (P::Scalar::ONE + P::Scalar::epsilon() * P::Scalar::from_f64(4.0)) {
-            return Err(Error::InvalidRange { start: start.to_f64(), end: (start + sweep).to_f64() });
+        if sweep == P::Scalar::ZERO
+            || sweep.abs() > tau * (P::Scalar::ONE + P::Scalar::epsilon() * P::Scalar::from_f64(4.0))
+        {
+            return Err(Error::InvalidRange {
+                start: start.to_f64(),
+                end: (start + sweep).to_f64(),
+            });
         }
-        let pieces = (sweep.abs() / P::Scalar::FRAC_PI_2() - P::Scalar::from_f64(1e-9)).ceil().max(P::Scalar::ONE);
+        let pieces = (sweep.abs() / P::Scalar::FRAC_PI_2() - P::Scalar::from_f64(1e-9))
+            .ceil()
+            .max(P::Scalar::ONE);
         let n = pieces.to_usize().unwrap_or(4).max(1);
         let delta = sweep / P::Scalar::from_usize(n);
         let w_mid = (delta / P::Scalar::from_f64(2.0)).cos();

@@ -2,9 +2,9 @@
 
 use crate::curve::{Curve, Differentiable, ScalarOf, Split};
 use crate::error::{Error, Result, check_increasing};
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst, ToPrimitive};
+use crate::vector::{Scalar, Vector};
 
 /// A piecewise curve: segments of any curve type over `[0, 1]`, joined end to end, with
 /// one global parameter `t` running over the knots `t₀ < t₁ < … < tₙ`.
@@ -54,10 +54,18 @@ impl<C: Curve> Spline<C> {
             return Err(Error::TooFewPoints { needed: 1, got: 0 });
         }
         if knots.len() != segments.len() + 1 {
-            return Err(Error::WrongCount { name: "knots", expected: segments.len() + 1, got: knots.len() });
+            return Err(Error::WrongCount {
+                name: "knots",
+                expected: segments.len() + 1,
+                got: knots.len(),
+            });
         }
         check_increasing(&knots, "knot")?;
-        let mut s = Spline { segments, knots, uniform_step: None };
+        let mut s = Spline {
+            segments,
+            knots,
+            uniform_step: None,
+        };
         s.detect_uniform();
         Ok(s)
     }
@@ -119,7 +127,10 @@ impl<C: Curve> Spline<C> {
     /// `NotPositive` when `duration` is not a positive finite number.
     pub fn push(&mut self, segment: C, duration: ScalarOf<C>) -> Result<()> {
         if !(duration > ScalarOf::<C>::ZERO) || !duration.is_finite() {
-            return Err(Error::NotPositive { name: "duration", value: duration.to_f64() });
+            return Err(Error::NotPositive {
+                name: "duration",
+                value: duration.to_f64(),
+            });
         }
         let last = self.knots[self.knots.len() - 1];
         self.segments.push(segment);
@@ -130,7 +141,10 @@ impl<C: Curve> Spline<C> {
 
     /// A cursor for ordered (or nearly ordered) sampling.
     pub fn cursor(&self) -> SplineCursor<'_, C> {
-        SplineCursor { spline: self, index: 0 }
+        SplineCursor {
+            spline: self,
+            index: 0,
+        }
     }
 
     pub(crate) fn segments_mut(&mut self) -> &mut [C] {
@@ -140,7 +154,11 @@ impl<C: Curve> Spline<C> {
     /// The spline with every segment mapped (for example to its power form for speed).
     /// The knots are kept.
     pub fn map_segments<D: Curve<Point = C::Point>>(&self, f: impl FnMut(&C) -> D) -> Spline<D> {
-        Spline { segments: self.segments.iter().map(f).collect(), knots: self.knots.clone(), uniform_step: self.uniform_step }
+        Spline {
+            segments: self.segments.iter().map(f).collect(),
+            knots: self.knots.clone(),
+            uniform_step: self.uniform_step,
+        }
     }
 }
 
@@ -265,7 +283,9 @@ impl<S> JointContinuity<S> {
 }
 
 fn close<P: Vector>(a: P, b: P, tolerance: P::Scalar) -> bool {
-    let scale = P::Scalar::ONE.max(a.max_abs_component()).max(b.max_abs_component());
+    let scale = P::Scalar::ONE
+        .max(a.max_abs_component())
+        .max(b.max_abs_component());
     (a - b).max_abs_component() <= tolerance * scale
 }
 
@@ -279,16 +299,28 @@ impl<C: Differentiable> Spline<C> {
     pub fn continuity(&self, joint: usize, tolerance: ScalarOf<C>) -> Result<JointContinuity<ScalarOf<C>>> {
         let n = self.segments.len();
         if joint == 0 || joint >= n {
-            return Err(Error::OutOfRange { name: "joint", index: joint, len: n.saturating_sub(1) });
+            return Err(Error::OutOfRange {
+                name: "joint",
+                index: joint,
+                len: n.saturating_sub(1),
+            });
         }
         let one = ScalarOf::<C>::ONE;
         let zero = ScalarOf::<C>::ZERO;
         let (l, r) = (&self.segments[joint - 1], &self.segments[joint]);
-        let (hl, hr) = (self.knots[joint] - self.knots[joint - 1], self.knots[joint + 1] - self.knots[joint]);
+        let (hl, hr) = (
+            self.knots[joint] - self.knots[joint - 1],
+            self.knots[joint + 1] - self.knots[joint],
+        );
         let c0 = close(l.eval(one), r.eval(zero), tolerance);
         let (dl, dr) = (l.derivative(one, 1), r.derivative(zero, 1));
         let c1 = c0 && close(dl / hl, dr / hr, tolerance);
-        let c2 = c1 && close(l.derivative(one, 2) / (hl * hl), r.derivative(zero, 2) / (hr * hr), tolerance);
+        let c2 = c1
+            && close(
+                l.derivative(one, 2) / (hl * hl),
+                r.derivative(zero, 2) / (hr * hr),
+                tolerance,
+            );
         let (tl, tr) = (l.unit_tangent(one), r.unit_tangent(zero));
         let g1 = c0 && matches!((tl, tr), (Some(a), Some(b)) if close(a, b, tolerance));
         let ratio = (g1 && dr.length() > zero).then(|| dl.length() / dr.length());
@@ -296,15 +328,29 @@ impl<C: Differentiable> Spline<C> {
             let d1 = seg.derivative(u, 1) / h;
             let d2 = seg.derivative(u, 2) / (h * h);
             let s2 = d1.length_squared();
-            if s2 > zero { Some((d2 - d1 * (d1.dot(d2) / s2)) / s2) } else { None }
+            if s2 > zero {
+                Some((d2 - d1 * (d1.dot(d2) / s2)) / s2)
+            } else {
+                None
+            }
         };
         let g2 = g1
             && matches!((curvature_vector(l, one, hl), curvature_vector(r, zero, hr)), (Some(a), Some(b)) if close(a, b, tolerance));
-        Ok(JointContinuity { joint, c0, g1, c1, g2, c2, ratio })
+        Ok(JointContinuity {
+            joint,
+            c0,
+            g1,
+            c1,
+            g2,
+            c2,
+            ratio,
+        })
     }
 
     /// The continuity of every joint in order.
     pub fn continuity_report(&self, tolerance: ScalarOf<C>) -> Vec<JointContinuity<ScalarOf<C>>> {
-        (1..self.segments.len()).filter_map(|j| self.continuity(j, tolerance).ok()).collect()
+        (1..self.segments.len())
+            .filter_map(|j| self.continuity(j, tolerance).ok())
+            .collect()
     }
 }
