@@ -279,7 +279,7 @@ impl<P: Vector> BSpline<P> {
         }
         let p = self.degree;
         let mult = self.knots.iter().filter(|&&k| k == u).count();
-        if mult >= p + 1 {
+        if mult > p {
             let index = self.knots.iter().position(|&k| k == u).unwrap_or(0);
             return Err(Error::KnotMultiplicity {
                 index,

@@ -48,7 +48,7 @@ impl<P: Vector> Spline<CubicBez<P>> {
                 got: points.len(),
             });
         }
-        if (points.len() - 1) % 3 != 0 {
+        if !(points.len() - 1).is_multiple_of(3) {
             let n = (points.len() - 1) / 3;
             return Err(Error::WrongCount {
                 name: "points (3n + 1 for n segments)",
