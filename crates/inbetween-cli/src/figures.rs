@@ -45,8 +45,8 @@ pub fn curve_figure(curve: &LoadedCurve, opts: &PlotOptions) -> Result<Figure, S
             // A grid in screen space would read as world coordinates; leave it out.
             fig.grid = false;
             let cam = opts.camera;
-            if let Some(b) = &c.bezier {
-                add_box(&mut fig, &b.control_box().min, &b.control_box().max, &cam);
+            if let Some(box3) = c.control_polygon.as_deref().and_then(inbetween::Aabb::from_points) {
+                add_box(&mut fig, &box3.min, &box3.max, &cam);
             }
             plane(&mut fig, c, |p| cam.project(p), opts.samples);
         }
@@ -59,64 +59,64 @@ pub fn curve_figure(curve: &LoadedCurve, opts: &PlotOptions) -> Result<Figure, S
     Ok(fig)
 }
 
-/// A 1-D curve as the graph `(t, x(t))`. A 1-D Bezier's graph is the 2-D Bezier with
-/// control points `(i/n, Pᵢ)`, drawn with its polygon and hull.
+/// A 1-D curve as the graph `(t, x(t))`. A 1-D Bezier piece over `[t0, t1]` has as
+/// graph the 2-D Bezier with control points `(t0 + (t1 - t0) i/n, Pᵢ)`, drawn exactly;
+/// a single piece also gets its (lifted) control polygon and hull.
 fn graph_1d(fig: &mut Figure, c: &Loaded<f64>, samples: usize) {
     fig.equal_axes = false;
     let (t0, t1) = c.curve.domain();
-    match &c.bezier {
-        Some(b) if c.kind != CurveKind::Polynomial || b.degree() <= 3 => {
-            let n = b.degree().max(1) as f64;
-            let lifted: Vec<DVec2> = b
-                .points()
-                .iter()
-                .enumerate()
-                .map(|(i, &p)| DVec2::new(i as f64 / n, p))
-                .collect();
-            let lifted = Bezier::new(lifted).expect("finite");
-            add_hull(fig, lifted.points());
-            add_control_polygon(fig, lifted.points(), true);
-            add_bezier(fig, &lifted, palette::CURVE, samples);
+    let lifted: Vec<Bezier<DVec2>> = c
+        .beziers
+        .iter()
+        .map(|(a, b, bez)| {
+            let n = bez.degree().max(1) as f64;
+            let pts = bez.points().iter().enumerate().map(|(i, &p)| DVec2::new(a + (b - a) * i as f64 / n, p)).collect();
+            Bezier::new(pts).expect("finite")
+        })
+        .collect();
+    if lifted.len() == 1 && c.control_polygon.is_some() {
+        add_hull(fig, lifted[0].points());
+        add_control_polygon(fig, lifted[0].points(), true);
+    }
+    if !lifted.is_empty() && lifted.iter().all(|b| b.degree() <= 3) {
+        for b in &lifted {
+            add_bezier(fig, b, palette::CURVE, samples);
         }
-        _ => {
-            let pts: Vec<DVec2> = (0..samples)
-                .map(|i| {
-                    let t = t0 + (t1 - t0) * i as f64 / (samples - 1) as f64;
-                    DVec2::new(t, c.curve.eval(t))
-                })
-                .collect();
-            fig.push(Item::Polyline {
-                points: pts,
-                stroke: Stroke::solid(palette::CURVE, 2.5),
-                closed: false,
-            });
-        }
+    } else {
+        let pts: Vec<DVec2> = (0..samples)
+            .map(|i| {
+                let t = t0 + (t1 - t0) * i as f64 / (samples - 1) as f64;
+                DVec2::new(t, c.curve.eval(t))
+            })
+            .collect();
+        fig.push(Item::Polyline { points: pts, stroke: Stroke::solid(palette::CURVE, 2.5), closed: false });
+    }
+    for &t in &c.keys {
+        fig.push(Item::Dot { at: DVec2::new(t, c.curve.eval(t)), radius: 3.5, fill: palette::CURVE2 });
     }
 }
 
-/// A 2-D (or projected 3-D) curve with control polygon, hull and end tangents.
+/// A 2-D (or projected 3-D) curve with control polygon, hull, keys and end tangents.
 fn plane<P: Coords>(fig: &mut Figure, c: &Loaded<P>, to_2d: impl Fn(P) -> DVec2, samples: usize) {
     let (t0, t1) = c.curve.domain();
-    let pts: Vec<DVec2> = (0..samples)
-        .map(|i| to_2d(c.curve.eval(t0 + (t1 - t0) * i as f64 / (samples - 1) as f64)))
-        .collect();
-    if let Some(b) = &c.bezier {
-        let control: Vec<DVec2> = b.points().iter().map(|&p| to_2d(p)).collect();
+    if let Some(poly) = &c.control_polygon {
+        let control: Vec<DVec2> = poly.iter().map(|&p| to_2d(p)).collect();
         add_hull(fig, &control);
-        add_control_polygon(fig, &control, true);
+        add_control_polygon(fig, &control, control.len() <= 12);
     }
-    match &c.bezier {
-        Some(b) if P::DIM == 2 && b.degree() <= 3 => {
+    let exact = P::DIM == 2 && !c.beziers.is_empty() && c.beziers.iter().all(|(_, _, b)| b.degree() <= 3);
+    if exact {
+        for (_, _, b) in &c.beziers {
             let flat = Bezier::new(b.points().iter().map(|&p| to_2d(p)).collect()).expect("finite");
             add_bezier(fig, &flat, palette::CURVE, samples);
         }
-        _ => {
-            fig.push(Item::Polyline {
-                points: pts.clone(),
-                stroke: Stroke::solid(palette::CURVE, 2.5),
-                closed: false,
-            });
-        }
+    } else {
+        let pts: Vec<DVec2> =
+            (0..samples).map(|i| to_2d(c.curve.eval(t0 + (t1 - t0) * i as f64 / (samples - 1) as f64))).collect();
+        fig.push(Item::Polyline { points: pts, stroke: Stroke::solid(palette::CURVE, 2.5), closed: false });
+    }
+    for &t in &c.keys {
+        fig.push(Item::Dot { at: to_2d(c.curve.eval(t)), radius: 3.5, fill: palette::CURVE2 });
     }
     // End tangents as arrows of a fixed share of the figure's size.
     let (lo, hi) = fig.world_bounds();
@@ -132,11 +132,7 @@ fn plane<P: Coords>(fig: &mut Figure, c: &Loaded<P>, to_2d: impl Fn(P) -> DVec2,
     }
     if c.kind == CurveKind::Circle {
         let centre = to_2d(c.curve.eval(t0) * 0.5 + c.curve.eval((t0 + t1) * 0.5) * 0.5);
-        fig.push(Item::Dot {
-            at: centre,
-            radius: 3.0,
-            fill: palette::CONTROL,
-        });
+        fig.push(Item::Dot { at: centre, radius: 3.0, fill: palette::CONTROL });
     }
 }
 

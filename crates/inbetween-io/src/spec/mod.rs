@@ -23,6 +23,13 @@ use serde::{Deserialize, Serialize, Serializer};
 
 use crate::{Error, Result};
 
+mod splines;
+
+pub use splines::{
+    ArcSpec, BSplineSpec, BezierPathSpec, CardinalSpec, CatmullRomSpec, ConicSpec, InterpolateSpec, KnotKind,
+    KochanekBartelsSpec, Method, NurbsSpec, ParamName,
+};
+
 /// A point or vector: one number for 1-D curves, an array of 2, 3 or 4 numbers otherwise.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Point(pub Vec<f64>);
@@ -114,6 +121,24 @@ pub enum CurveSpec {
     Sine(SineSpec),
     /// A circle `x = a + r sin t, y = b + r cos t`, `0 ≤ t ≤ 2π`.
     Circle(CircleSpec),
+    /// A piecewise cubic Bezier path `P0 H H P1 H H P2 …`, optionally with knots.
+    Spline(BezierPathSpec),
+    /// A Catmull-Rom spline through points (uniform, centripetal or chordal).
+    CatmullRom(CatmullRomSpec),
+    /// A cardinal spline (Catmull-Rom with tension).
+    Cardinal(CardinalSpec),
+    /// A Kochanek-Bartels (TCB) spline.
+    KochanekBartels(KochanekBartelsSpec),
+    /// A B-spline of any degree.
+    Bspline(BSplineSpec),
+    /// A NURBS curve.
+    Nurbs(NurbsSpec),
+    /// An exact circular arc or full circle (a NURBS), 2-D.
+    Arc(ArcSpec),
+    /// A conic arc (rational quadratic Bezier).
+    Conic(ConicSpec),
+    /// A curve through keyframes: cubic spline, PCHIP, Akima or Catmull-Rom.
+    Interpolate(InterpolateSpec),
 }
 
 /// Fields of a line segment; give either `p0` and `p1`, or `a` and `b`.
@@ -279,6 +304,15 @@ pub fn parse(text: &str, file: &str) -> Result<CurveSpec> {
         "hermite" => typed(rest).map(CurveSpec::Hermite),
         "sine" => typed(rest).map(CurveSpec::Sine),
         "circle" => typed(rest).map(CurveSpec::Circle),
+        "spline" => typed(rest).map(CurveSpec::Spline),
+        "catmull_rom" => typed(rest).map(CurveSpec::CatmullRom),
+        "cardinal" => typed(rest).map(CurveSpec::Cardinal),
+        "kochanek_bartels" => typed(rest).map(CurveSpec::KochanekBartels),
+        "bspline" => typed(rest).map(CurveSpec::Bspline),
+        "nurbs" => typed(rest).map(CurveSpec::Nurbs),
+        "arc" => typed(rest).map(CurveSpec::Arc),
+        "conic" => typed(rest).map(CurveSpec::Conic),
+        "interpolate" => typed(rest).map(CurveSpec::Interpolate),
         other => {
             return Err(fail(
                 "type",
@@ -307,6 +341,14 @@ pub enum CurveKind {
     Sine,
     /// `"circle"`.
     Circle,
+    /// `"spline"`, `"catmull_rom"`, `"cardinal"`, `"kochanek_bartels"`: cubic Bezier paths.
+    Spline,
+    /// `"bspline"`.
+    BSpline,
+    /// `"nurbs"`, `"arc"`, `"conic"`.
+    Nurbs,
+    /// `"interpolate"`.
+    Interpolation,
 }
 
 /// A point type curves can be loaded into: built from and read back as coordinates.
@@ -345,9 +387,13 @@ pub struct Loaded<P: Coords> {
     pub kind: CurveKind,
     /// The curve itself.
     pub curve: Box<dyn Differentiable<Point = P>>,
-    /// The Bezier form, for curves that have one exactly (line, Bezier, Hermite, cubic
-    /// and lower polynomials): control polygon, hull and exact SVG paths.
-    pub bezier: Option<Bezier<P>>,
+    /// The control polygon to draw (its convex hull contains the curve).
+    pub control_polygon: Option<Vec<P>>,
+    /// The curve as exact polynomial Bezier pieces with their parameter ranges
+    /// `(t0, t1, piece)`, where it has such a form (for exact SVG paths).
+    pub beziers: Vec<(f64, f64, Bezier<P>)>,
+    /// Parameters of the keys or joints, marked as dots when drawn.
+    pub keys: Vec<f64>,
     /// The power form, for polynomials (the course's `u, u², u³, x(u)` table).
     pub polynomial: Option<Polynomial<P>>,
 }
@@ -379,6 +425,9 @@ impl LoadedCurve {
 impl CurveSpec {
     /// The points of the description with their JSON paths, in order.
     fn fields(&self) -> Vec<(String, &Point)> {
+        fn list<'a>(field: &str, points: &'a [Point]) -> Vec<(String, &'a Point)> {
+            points.iter().enumerate().map(|(i, c)| (format!("{field}[{i}]"), c)).collect()
+        }
         fn named<'a>(list: &[(&str, &'a Option<Point>)]) -> Vec<(String, &'a Point)> {
             list.iter()
                 .filter_map(|(name, p)| p.as_ref().map(|p| (name.to_string(), p)))
@@ -419,6 +468,19 @@ impl CurveSpec {
                 ("amplitude", &s.amplitude),
             ]),
             CurveSpec::Circle(c) => vec![("center".into(), &c.center)],
+            CurveSpec::Spline(b) => list("points", &b.points),
+            CurveSpec::CatmullRom(b) => list("points", &b.points),
+            CurveSpec::Cardinal(b) => list("points", &b.points),
+            CurveSpec::KochanekBartels(b) => list("points", &b.points),
+            CurveSpec::Bspline(b) => list("points", &b.points),
+            CurveSpec::Nurbs(b) => list("points", &b.points),
+            CurveSpec::Arc(a) => vec![("center".into(), &a.center)],
+            CurveSpec::Conic(c) => vec![("p0".into(), &c.p0), ("p1".into(), &c.p1), ("p2".into(), &c.p2)],
+            CurveSpec::Interpolate(i) => {
+                let mut v = list("values", &i.values);
+                v.extend(named(&[("start_slope", &i.start_slope), ("end_slope", &i.end_slope)]));
+                v
+            }
         }
     }
 
@@ -440,6 +502,13 @@ impl CurveSpec {
                     fail("coefficients", "needs at least 1 coefficient, got 0".into())
                 }
                 CurveSpec::Bezier(_) => fail("points", "needs at least 1 control point, got 0".into()),
+                CurveSpec::Interpolate(_) => fail("values", "needs at least 2 keys, got 0".into()),
+                CurveSpec::Spline(_)
+                | CurveSpec::CatmullRom(_)
+                | CurveSpec::Cardinal(_)
+                | CurveSpec::KochanekBartels(_)
+                | CurveSpec::Bspline(_)
+                | CurveSpec::Nurbs(_) => fail("points", "needs control points, got none".into()),
                 CurveSpec::Line(_) => fail(".", "a line needs either p0 and p1, or a and b".into()),
                 _ => fail(
                     ".",
@@ -463,6 +532,11 @@ impl CurveSpec {
             && dim == 2
         {
             return build_circle(c, file).map(LoadedCurve::D2);
+        }
+        if let CurveSpec::Arc(a) = self
+            && dim == 2
+        {
+            return splines::arc(a, file).map(LoadedCurve::D2);
         }
         match dim {
             1 => self.build_at::<f64>(file).map(LoadedCurve::D1),
@@ -498,10 +572,12 @@ impl CurveSpec {
                 _ => ".".to_string(),
             }
         };
-        let loaded = |kind, curve: Box<dyn Differentiable<Point = P>>, bezier, polynomial| Loaded {
+        let loaded = |kind, curve: Box<dyn Differentiable<Point = P>>, bezier: Option<Bezier<P>>, polynomial| Loaded {
             kind,
             curve,
-            bezier,
+            control_polygon: bezier.as_ref().map(|b| b.points().to_vec()),
+            beziers: bezier.into_iter().map(|b| (0.0, 1.0, b)).collect(),
+            keys: Vec::new(),
             polynomial,
         };
         match self {
@@ -578,6 +654,15 @@ impl CurveSpec {
                 Ok(loaded(CurveKind::Sine, Box::new(sine), None, None))
             }
             CurveSpec::Circle(_) => Err(fail("center", "a circle needs a 2-D centre [a, b]")),
+            CurveSpec::Arc(_) => Err(fail("center", "an arc needs a 2-D centre [a, b]")),
+            CurveSpec::Spline(b) => splines::bezier_path(b, file),
+            CurveSpec::CatmullRom(b) => splines::catmull(b, file),
+            CurveSpec::Cardinal(b) => splines::cardinal_spline(b, file),
+            CurveSpec::KochanekBartels(b) => splines::tcb(b, file),
+            CurveSpec::Bspline(b) => splines::bspline(b, file),
+            CurveSpec::Nurbs(b) => splines::nurbs(b, file),
+            CurveSpec::Conic(c) => splines::conic(c, file),
+            CurveSpec::Interpolate(i) => splines::interpolate(i, file),
         }
     }
 }
@@ -592,7 +677,9 @@ fn build_circle(c: &CircleSpec, file: &str) -> Result<Loaded<DVec2>> {
     Ok(Loaded {
         kind: CurveKind::Circle,
         curve: Box::new(circle),
-        bezier: None,
+        control_polygon: None,
+        beziers: Vec::new(),
+        keys: Vec::new(),
         polynomial: None,
     })
 }
@@ -666,8 +753,8 @@ mod tests {
         );
         assert!(err(r#"{"type":"bezier","points":[]}"#).starts_with("c.json: points: needs at least 1"));
         assert!(
-            err(r#"{"type":"spline"}"#)
-                .starts_with("c.json: type: unknown curve type `spline`, expected one of line,")
+            err(r#"{"type":"splein"}"#)
+                .starts_with("c.json: type: unknown curve type `splein`, expected one of line,")
         );
         assert!(
             err(r#"{"type":"bezier","points":[[1,2,3,4,5]]}"#)
@@ -686,6 +773,60 @@ mod tests {
         );
         assert!(err(r#"{"type":"bezier","points":[[1e999,0]]}"#).contains("number out of range"));
         assert!(err(r#"{"type":"bezier","points":[[0,0]"#).contains("EOF"));
+    }
+
+    #[test]
+    fn spline_errors_name_the_field() {
+        let cases = [
+            (r#"{"type":"bspline","degree":3,"points":[[0,0],[1,1],[2,0],[3,1]],"knots":[0,0,0,1]}"#, "c.json: knots: knots: expected 8 values, got 4"),
+            (r#"{"type":"bspline","degree":1,"points":[0,1,2],"knots":[0,0,2,1,3]}"#, "c.json: knots[3]: knot 3 (1) is smaller"),
+            (r#"{"type":"bspline","degree":3,"points":[0,1]}"#, "c.json: points: needs at least 4"),
+            (r#"{"type":"nurbs","degree":2,"points":[0,1,2],"weights":[1,-1,1]}"#, "c.json: weights[1]: weight 1 must be positive, got -1"),
+            (r#"{"type":"nurbs","degree":2,"points":[0,1,2],"weights":[1,1]}"#, "c.json: weights: weights: expected 3 values, got 2"),
+            (r#"{"type":"interpolate","method":"natural","times":[0,1,1],"values":[0,1,2]}"#, "c.json: times[2]: knot 2 (1) is not greater"),
+            (r#"{"type":"interpolate","method":"pchip","times":[0,1],"values":[0,1,2]}"#, "c.json: values: values (one per time): expected 2 values, got 3"),
+            (r#"{"type":"interpolate","method":"periodic","times":[0,1,2],"values":[0,1,2]}"#, "c.json: values: periodic data must end"),
+            (r#"{"type":"interpolate","method":"clamped","times":[0,1],"values":[0,1]}"#, "c.json: start_slope: method clamped needs"),
+            (r#"{"type":"interpolate","method":"cubic","times":[0,1],"values":[0,1]}"#, "c.json: method: unknown variant `cubic`"),
+            (r#"{"type":"catmull_rom","points":[[0,0],[0,0],[1,1]]}"#, "c.json: points[0]: points 0 and 1 coincide"),
+            (r#"{"type":"catmull_rom","points":[[0,0]]}"#, "c.json: points: needs at least 2"),
+            (r#"{"type":"spline","points":[[0,0],[1,1],[2,2],[3,3],[4,4]]}"#, "c.json: points: points (3n + 1 for n segments): expected 4"),
+            (r#"{"type":"spline","points":[[0,0],[1,1],[2,2],[3,3]],"knots":[1,0]}"#, "c.json: knots[1]: knot 1 (0) is not greater"),
+            (r#"{"type":"arc","center":[0,0],"radius":1,"sweep":0}"#, "c.json: sweep: invalid parameter range"),
+            (r#"{"type":"conic","p0":0,"p1":1,"p2":0,"weight":0}"#, "c.json: weight: weight 1 must be positive"),
+            (r#"{"type":"kochanek_bartels","points":[0,1,2],"tcb":[[0,0,0],[0,0,0]]}"#, "c.json: tcb: tcb keys: expected 3 values, got 2"),
+        ];
+        for (text, want) in cases {
+            let e = err(text);
+            assert!(e.starts_with(want), "{text}\n  got:  {e}\n  want: {want}");
+        }
+    }
+
+    #[test]
+    fn every_spline_type_loads_and_evaluates() {
+        let cases = [
+            r#"{"type":"spline","points":[[0,0],[1,2],[2,2],[3,1],[4,0],[5,1],[6,0]]}"#,
+            r#"{"type":"catmull_rom","points":[[0,0],[1,1],[2,0]],"closed":true}"#,
+            r#"{"type":"catmull_rom","points":[0,1,0.5],"alpha":0.25}"#,
+            r#"{"type":"cardinal","points":[[0,0,0],[1,1,1],[2,0,1]],"tension":0.3}"#,
+            r#"{"type":"kochanek_bartels","points":[0,1,0.5,2],"tcb":[[0,0,0],[0.5,0,0],[0,0.5,0],[0,0,0.5]]}"#,
+            r#"{"type":"bspline","degree":2,"points":[[0,0],[1,2],[3,3],[5,1]],"knots_kind":"uniform"}"#,
+            r#"{"type":"nurbs","degree":2,"points":[[1,0],[1,1],[0,1]],"weights":[1,0.7,1]}"#,
+            r#"{"type":"arc","center":[1,1],"radius":2}"#,
+            r#"{"type":"conic","p0":[0,0],"p1":[1,1],"p2":[2,0],"weight":2}"#,
+            r#"{"type":"interpolate","method":"makima","times":[0,1,2,3],"values":[[0,1],[1,0],[0,2],[3,3]]}"#,
+            r#"{"type":"interpolate","method":"catmull-rom","values":[[0,0,0],[1,1,0],[2,0,1]]}"#,
+        ];
+        for text in cases {
+            let c = load(text, "c.json").unwrap_or_else(|e| panic!("{text}: {e}"));
+            let ok = match &c {
+                LoadedCurve::D1(l) => l.curve.eval(l.curve.domain().1).is_finite(),
+                LoadedCurve::D2(l) => l.curve.eval(l.curve.domain().1).is_finite(),
+                LoadedCurve::D3(l) => l.curve.eval(l.curve.domain().1).is_finite(),
+                LoadedCurve::D4(l) => l.curve.eval(l.curve.domain().1).is_finite(),
+            };
+            assert!(ok, "{text}");
+        }
     }
 
     #[test]
