@@ -14,6 +14,8 @@ use inbetween_io::svg::{escape, to_svg};
 
 use crate::figures::{add_arrow, add_bezier, add_box, add_control_polygon, add_hull, label};
 
+mod splines;
+
 /// Options of `inbetween demo`.
 #[derive(clap::Args)]
 pub struct Args {
@@ -30,6 +32,12 @@ struct Entry {
     figure: Figure,
     /// Extra HTML shown under the figure (the cubic's table).
     extra: Option<String>,
+}
+
+impl Entry {
+    fn new(file: &'static str, title: &'static str, caption: &str, figure: Figure) -> Self {
+        Entry { file, title, caption: caption.to_string(), figure, extra: None }
+    }
 }
 
 /// Writes the page and prints the path of `index.html`.
@@ -49,8 +57,8 @@ fn write(path: &Path, bytes: &[u8]) -> Result<(), String> {
     inbetween_io::atomic::write_atomic(path, bytes).map_err(|e| e.to_string())
 }
 
-const W: f64 = 520.0;
-const H: f64 = 360.0;
+pub(super) const W: f64 = 520.0;
+pub(super) const H: f64 = 360.0;
 
 fn entries() -> Vec<Entry> {
     vec![
@@ -64,10 +72,17 @@ fn entries() -> Vec<Entry> {
         hermite_figure(),
         bezier_3d_figure(),
         affine_figure(),
+        splines::joints_figure(),
+        splines::editing_figure(),
+        splines::catmull_rom_figure(),
+        splines::local_control_figure(),
+        splines::nurbs_circle_figure(),
+        splines::weights_figure(),
+        splines::overshoot_figure(),
     ]
 }
 
-fn dots(fig: &mut Figure, points: &[DVec2], color: Color, radius: f64) {
+pub(super) fn dots(fig: &mut Figure, points: &[DVec2], color: Color, radius: f64) {
     for &p in points {
         fig.push(Item::Dot {
             at: p,
@@ -590,7 +605,7 @@ mod tests {
     #[test]
     fn every_entry_has_a_figure_and_a_caption() {
         let entries = entries();
-        assert!(entries.len() >= 10);
+        assert!(entries.len() >= 17);
         for e in &entries {
             assert!(!e.figure.items.is_empty(), "{}", e.file);
             assert!(e.caption.len() > 40, "{}", e.file);
