@@ -45,7 +45,11 @@ pub fn curve_figure(curve: &LoadedCurve, opts: &PlotOptions) -> Result<Figure, S
             // A grid in screen space would read as world coordinates; leave it out.
             fig.grid = false;
             let cam = opts.camera;
-            if let Some(box3) = c.control_polygon.as_deref().and_then(inbetween::Aabb::from_points) {
+            if let Some(box3) = c
+                .control_polygon
+                .as_deref()
+                .and_then(inbetween::Aabb::from_points)
+            {
                 add_box(&mut fig, &box3.min, &box3.max, &cam);
             }
             plane(&mut fig, c, |p| cam.project(p), opts.samples);
@@ -70,7 +74,12 @@ fn graph_1d(fig: &mut Figure, c: &Loaded<f64>, samples: usize) {
         .iter()
         .map(|(a, b, bez)| {
             let n = bez.degree().max(1) as f64;
-            let pts = bez.points().iter().enumerate().map(|(i, &p)| DVec2::new(a + (b - a) * i as f64 / n, p)).collect();
+            let pts = bez
+                .points()
+                .iter()
+                .enumerate()
+                .map(|(i, &p)| DVec2::new(a + (b - a) * i as f64 / n, p))
+                .collect();
             Bezier::new(pts).expect("finite")
         })
         .collect();
@@ -89,10 +98,18 @@ fn graph_1d(fig: &mut Figure, c: &Loaded<f64>, samples: usize) {
                 DVec2::new(t, c.curve.eval(t))
             })
             .collect();
-        fig.push(Item::Polyline { points: pts, stroke: Stroke::solid(palette::CURVE, 2.5), closed: false });
+        fig.push(Item::Polyline {
+            points: pts,
+            stroke: Stroke::solid(palette::CURVE, 2.5),
+            closed: false,
+        });
     }
     for &t in &c.keys {
-        fig.push(Item::Dot { at: DVec2::new(t, c.curve.eval(t)), radius: 3.5, fill: palette::CURVE2 });
+        fig.push(Item::Dot {
+            at: DVec2::new(t, c.curve.eval(t)),
+            radius: 3.5,
+            fill: palette::CURVE2,
+        });
     }
 }
 
@@ -111,12 +128,21 @@ fn plane<P: Coords>(fig: &mut Figure, c: &Loaded<P>, to_2d: impl Fn(P) -> DVec2,
             add_bezier(fig, &flat, palette::CURVE, samples);
         }
     } else {
-        let pts: Vec<DVec2> =
-            (0..samples).map(|i| to_2d(c.curve.eval(t0 + (t1 - t0) * i as f64 / (samples - 1) as f64))).collect();
-        fig.push(Item::Polyline { points: pts, stroke: Stroke::solid(palette::CURVE, 2.5), closed: false });
+        let pts: Vec<DVec2> = (0..samples)
+            .map(|i| to_2d(c.curve.eval(t0 + (t1 - t0) * i as f64 / (samples - 1) as f64)))
+            .collect();
+        fig.push(Item::Polyline {
+            points: pts,
+            stroke: Stroke::solid(palette::CURVE, 2.5),
+            closed: false,
+        });
     }
     for &t in &c.keys {
-        fig.push(Item::Dot { at: to_2d(c.curve.eval(t)), radius: 3.5, fill: palette::CURVE2 });
+        fig.push(Item::Dot {
+            at: to_2d(c.curve.eval(t)),
+            radius: 3.5,
+            fill: palette::CURVE2,
+        });
     }
     // End tangents as arrows of a fixed share of the figure's size.
     let (lo, hi) = fig.world_bounds();
@@ -132,7 +158,11 @@ fn plane<P: Coords>(fig: &mut Figure, c: &Loaded<P>, to_2d: impl Fn(P) -> DVec2,
     }
     if c.kind == CurveKind::Circle {
         let centre = to_2d(c.curve.eval(t0) * 0.5 + c.curve.eval((t0 + t1) * 0.5) * 0.5);
-        fig.push(Item::Dot { at: centre, radius: 3.0, fill: palette::CONTROL });
+        fig.push(Item::Dot {
+            at: centre,
+            radius: 3.0,
+            fill: palette::CONTROL,
+        });
     }
 }
 

@@ -342,3 +342,62 @@ fn readme_examples_all_load() {
         "README should show an example per curve type, found {count}"
     );
 }
+
+#[test]
+fn splines_sample_plot_and_fail_in_one_line() {
+    let dir = tempfile::tempdir().unwrap();
+    for (name, curve) in [
+        (
+            "path",
+            r#"{"type": "spline", "points": [[0, 0], [1, 2], [2, 2], [3, 1], [4, 0], [5, 1], [6, 0]]}"#,
+        ),
+        (
+            "cr",
+            r#"{"type": "catmull_rom", "points": [[0, 0], [1, 1], [1.1, 1], [2.1, 0]]}"#,
+        ),
+        (
+            "bs3",
+            r#"{"type": "bspline", "degree": 3, "points": [[0, 0, 0], [1, 2, 1], [3, 3, 0], [5, 1, 2], [6, 0, 0]]}"#,
+        ),
+        ("circle", r#"{"type": "arc", "center": [0, 0], "radius": 2}"#),
+        (
+            "keys",
+            r#"{"type": "interpolate", "method": "pchip", "times": [0, 1, 2, 3, 4], "values": [0, 0, 0, 1, 1]}"#,
+        ),
+    ] {
+        let svg = dir.path().join(format!("{name}.svg"));
+        let o = run(&["plot", "--svg", svg.to_str().unwrap()], Some(curve));
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+        assert!(std::fs::read_to_string(&svg).unwrap().len() > 1000);
+    }
+    // The NURBS circle samples at radius 2.
+    let o = run(
+        &["sample", "--steps", "8", "--format", "json"],
+        Some(r#"{"type": "arc", "center": [0, 0], "radius": 2}"#),
+    );
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    for s in v["samples"].as_array().unwrap() {
+        let p = &s["point"];
+        let r = (p[0].as_f64().unwrap().powi(2) + p[1].as_f64().unwrap().powi(2)).sqrt();
+        assert!((r - 2.0).abs() < 1e-12, "{r}");
+    }
+    // PCHIP through the flat run stays flat between the flat keys.
+    let o = run(
+        &["sample", "--at", "0.5,1.5", "--format", "csv"],
+        Some(
+            r#"{"type": "interpolate", "method": "pchip", "times": [0, 1, 2, 3, 4], "values": [0, 0, 0, 1, 1]}"#,
+        ),
+    );
+    assert_eq!(stdout(&o), "t,x\n0.5,0\n1.5,0\n");
+    let o = run(
+        &["sample"],
+        Some(r#"{"type": "bspline", "degree": 3, "points": [0, 1, 2, 3], "knots": [0, 0, 1]}"#),
+    );
+    assert_eq!(o.status.code(), Some(1));
+    let err = stderr(&o);
+    assert_eq!(err.lines().count(), 1);
+    assert!(
+        err.contains("<stdin>: knots: knots: expected 8 values, got 3"),
+        "{err}"
+    );
+}

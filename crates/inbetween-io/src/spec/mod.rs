@@ -426,7 +426,11 @@ impl CurveSpec {
     /// The points of the description with their JSON paths, in order.
     fn fields(&self) -> Vec<(String, &Point)> {
         fn list<'a>(field: &str, points: &'a [Point]) -> Vec<(String, &'a Point)> {
-            points.iter().enumerate().map(|(i, c)| (format!("{field}[{i}]"), c)).collect()
+            points
+                .iter()
+                .enumerate()
+                .map(|(i, c)| (format!("{field}[{i}]"), c))
+                .collect()
         }
         fn named<'a>(list: &[(&str, &'a Option<Point>)]) -> Vec<(String, &'a Point)> {
             list.iter()
@@ -478,7 +482,10 @@ impl CurveSpec {
             CurveSpec::Conic(c) => vec![("p0".into(), &c.p0), ("p1".into(), &c.p1), ("p2".into(), &c.p2)],
             CurveSpec::Interpolate(i) => {
                 let mut v = list("values", &i.values);
-                v.extend(named(&[("start_slope", &i.start_slope), ("end_slope", &i.end_slope)]));
+                v.extend(named(&[
+                    ("start_slope", &i.start_slope),
+                    ("end_slope", &i.end_slope),
+                ]));
                 v
             }
         }
@@ -572,14 +579,15 @@ impl CurveSpec {
                 _ => ".".to_string(),
             }
         };
-        let loaded = |kind, curve: Box<dyn Differentiable<Point = P>>, bezier: Option<Bezier<P>>, polynomial| Loaded {
-            kind,
-            curve,
-            control_polygon: bezier.as_ref().map(|b| b.points().to_vec()),
-            beziers: bezier.into_iter().map(|b| (0.0, 1.0, b)).collect(),
-            keys: Vec::new(),
-            polynomial,
-        };
+        let loaded =
+            |kind, curve: Box<dyn Differentiable<Point = P>>, bezier: Option<Bezier<P>>, polynomial| Loaded {
+                kind,
+                curve,
+                control_polygon: bezier.as_ref().map(|b| b.points().to_vec()),
+                beziers: bezier.into_iter().map(|b| (0.0, 1.0, b)).collect(),
+                keys: Vec::new(),
+                polynomial,
+            };
         match self {
             CurveSpec::Line(l) => {
                 let line = match (&l.p0, &l.p1, &l.a, &l.b) {
@@ -778,23 +786,74 @@ mod tests {
     #[test]
     fn spline_errors_name_the_field() {
         let cases = [
-            (r#"{"type":"bspline","degree":3,"points":[[0,0],[1,1],[2,0],[3,1]],"knots":[0,0,0,1]}"#, "c.json: knots: knots: expected 8 values, got 4"),
-            (r#"{"type":"bspline","degree":1,"points":[0,1,2],"knots":[0,0,2,1,3]}"#, "c.json: knots[3]: knot 3 (1) is smaller"),
-            (r#"{"type":"bspline","degree":3,"points":[0,1]}"#, "c.json: points: needs at least 4"),
-            (r#"{"type":"nurbs","degree":2,"points":[0,1,2],"weights":[1,-1,1]}"#, "c.json: weights[1]: weight 1 must be positive, got -1"),
-            (r#"{"type":"nurbs","degree":2,"points":[0,1,2],"weights":[1,1]}"#, "c.json: weights: weights: expected 3 values, got 2"),
-            (r#"{"type":"interpolate","method":"natural","times":[0,1,1],"values":[0,1,2]}"#, "c.json: times[2]: knot 2 (1) is not greater"),
-            (r#"{"type":"interpolate","method":"pchip","times":[0,1],"values":[0,1,2]}"#, "c.json: values: values (one per time): expected 2 values, got 3"),
-            (r#"{"type":"interpolate","method":"periodic","times":[0,1,2],"values":[0,1,2]}"#, "c.json: values: periodic data must end"),
-            (r#"{"type":"interpolate","method":"clamped","times":[0,1],"values":[0,1]}"#, "c.json: start_slope: method clamped needs"),
-            (r#"{"type":"interpolate","method":"cubic","times":[0,1],"values":[0,1]}"#, "c.json: method: unknown variant `cubic`"),
-            (r#"{"type":"catmull_rom","points":[[0,0],[0,0],[1,1]]}"#, "c.json: points[0]: points 0 and 1 coincide"),
-            (r#"{"type":"catmull_rom","points":[[0,0]]}"#, "c.json: points: needs at least 2"),
-            (r#"{"type":"spline","points":[[0,0],[1,1],[2,2],[3,3],[4,4]]}"#, "c.json: points: points (3n + 1 for n segments): expected 4"),
-            (r#"{"type":"spline","points":[[0,0],[1,1],[2,2],[3,3]],"knots":[1,0]}"#, "c.json: knots[1]: knot 1 (0) is not greater"),
-            (r#"{"type":"arc","center":[0,0],"radius":1,"sweep":0}"#, "c.json: sweep: invalid parameter range"),
-            (r#"{"type":"conic","p0":0,"p1":1,"p2":0,"weight":0}"#, "c.json: weight: weight 1 must be positive"),
-            (r#"{"type":"kochanek_bartels","points":[0,1,2],"tcb":[[0,0,0],[0,0,0]]}"#, "c.json: tcb: tcb keys: expected 3 values, got 2"),
+            (
+                r#"{"type":"bspline","degree":3,"points":[[0,0],[1,1],[2,0],[3,1]],"knots":[0,0,0,1]}"#,
+                "c.json: knots: knots: expected 8 values, got 4",
+            ),
+            (
+                r#"{"type":"bspline","degree":1,"points":[0,1,2],"knots":[0,0,2,1,3]}"#,
+                "c.json: knots[3]: knot 3 (1) is smaller",
+            ),
+            (
+                r#"{"type":"bspline","degree":3,"points":[0,1]}"#,
+                "c.json: points: needs at least 4",
+            ),
+            (
+                r#"{"type":"nurbs","degree":2,"points":[0,1,2],"weights":[1,-1,1]}"#,
+                "c.json: weights[1]: weight 1 must be positive, got -1",
+            ),
+            (
+                r#"{"type":"nurbs","degree":2,"points":[0,1,2],"weights":[1,1]}"#,
+                "c.json: weights: weights: expected 3 values, got 2",
+            ),
+            (
+                r#"{"type":"interpolate","method":"natural","times":[0,1,1],"values":[0,1,2]}"#,
+                "c.json: times[2]: knot 2 (1) is not greater",
+            ),
+            (
+                r#"{"type":"interpolate","method":"pchip","times":[0,1],"values":[0,1,2]}"#,
+                "c.json: values: values (one per time): expected 2 values, got 3",
+            ),
+            (
+                r#"{"type":"interpolate","method":"periodic","times":[0,1,2],"values":[0,1,2]}"#,
+                "c.json: values: periodic data must end",
+            ),
+            (
+                r#"{"type":"interpolate","method":"clamped","times":[0,1],"values":[0,1]}"#,
+                "c.json: start_slope: method clamped needs",
+            ),
+            (
+                r#"{"type":"interpolate","method":"cubic","times":[0,1],"values":[0,1]}"#,
+                "c.json: method: unknown variant `cubic`",
+            ),
+            (
+                r#"{"type":"catmull_rom","points":[[0,0],[0,0],[1,1]]}"#,
+                "c.json: points[0]: points 0 and 1 coincide",
+            ),
+            (
+                r#"{"type":"catmull_rom","points":[[0,0]]}"#,
+                "c.json: points: needs at least 2",
+            ),
+            (
+                r#"{"type":"spline","points":[[0,0],[1,1],[2,2],[3,3],[4,4]]}"#,
+                "c.json: points: points (3n + 1 for n segments): expected 4",
+            ),
+            (
+                r#"{"type":"spline","points":[[0,0],[1,1],[2,2],[3,3]],"knots":[1,0]}"#,
+                "c.json: knots[1]: knot 1 (0) is not greater",
+            ),
+            (
+                r#"{"type":"arc","center":[0,0],"radius":1,"sweep":0}"#,
+                "c.json: sweep: invalid parameter range",
+            ),
+            (
+                r#"{"type":"conic","p0":0,"p1":1,"p2":0,"weight":0}"#,
+                "c.json: weight: weight 1 must be positive",
+            ),
+            (
+                r#"{"type":"kochanek_bartels","points":[0,1,2],"tcb":[[0,0,0],[0,0,0]]}"#,
+                "c.json: tcb: tcb keys: expected 3 values, got 2",
+            ),
         ];
         for (text, want) in cases {
             let e = err(text);

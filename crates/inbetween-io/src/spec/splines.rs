@@ -3,8 +3,8 @@
 
 use glam::DVec2;
 use inbetween::spline::{
-    BSpline, BezierSpline, CubicEnd, EndCondition, Nurbs, Parameterization, Spline, Tcb, akima, cardinal, catmull_rom,
-    catmull_rom_keys, cubic_spline, kochanek_bartels, parameterize, pchip,
+    BSpline, BezierSpline, CubicEnd, EndCondition, Nurbs, Parameterization, Spline, Tcb, akima, cardinal,
+    catmull_rom, catmull_rom_keys, cubic_spline, kochanek_bartels, parameterize, pchip,
 };
 use inbetween::{Bezier, Curve, Error as CurveError};
 use schemars::JsonSchema;
@@ -227,18 +227,27 @@ pub struct InterpolateSpec {
 /// Where in the description a kernel error points.
 fn path_of(e: &CurveError, list: &str, knots: &str) -> String {
     match *e {
-        CurveError::NonFinitePoint { index } | CurveError::CoincidentPoints { index, .. } => format!("{list}[{index}]"),
+        CurveError::NonFinitePoint { index } | CurveError::CoincidentPoints { index, .. } => {
+            format!("{list}[{index}]")
+        }
         CurveError::TooFewPoints { .. } => list.to_string(),
         CurveError::UnsortedKnots { index, .. }
         | CurveError::DecreasingKnots { index, .. }
         | CurveError::KnotMultiplicity { index, .. } => format!("{knots}[{index}]"),
-        CurveError::NonFiniteAt { name: "weight", index } | CurveError::NonPositiveWeight { index, .. } => {
+        CurveError::NonFiniteAt {
+            name: "weight",
+            index,
+        }
+        | CurveError::NonPositiveWeight { index, .. } => {
             format!("weights[{index}]")
         }
         CurveError::NonFiniteAt { index, .. } => format!("{knots}[{index}]"),
-        CurveError::WrongCount { name, .. } => {
-            name.split_whitespace().next().map(|w| if w == "values" { list } else { w }).unwrap_or(".").to_string()
-        }
+        CurveError::WrongCount { name, .. } => name
+            .split_whitespace()
+            .next()
+            .map(|w| if w == "values" { list } else { w })
+            .unwrap_or(".")
+            .to_string(),
         CurveError::PeriodicMismatch => list.to_string(),
         CurveError::InvalidRange { .. } => knots.to_string(),
         _ => ".".to_string(),
@@ -247,7 +256,11 @@ fn path_of(e: &CurveError, list: &str, knots: &str) -> String {
 
 fn fail(file: &str, list: &str, knots: &str) -> impl Fn(CurveError) -> Error {
     let (file, list, knots) = (file.to_string(), list.to_string(), knots.to_string());
-    move |source| Error::Curve { file: file.clone(), path: path_of(&source, &list, &knots), source }
+    move |source| Error::Curve {
+        file: file.clone(),
+        path: path_of(&source, &list, &knots),
+        source,
+    }
 }
 
 fn distinct(knots: &[f64], lo: f64, hi: f64) -> Vec<f64> {
@@ -257,11 +270,19 @@ fn distinct(knots: &[f64], lo: f64, hi: f64) -> Vec<f64> {
 }
 
 fn pieces<P: Coords>(s: &Spline<Bezier<P>>) -> Vec<(f64, f64, Bezier<P>)> {
-    s.segments().iter().enumerate().map(|(i, b)| (s.knots()[i], s.knots()[i + 1], b.clone())).collect()
+    s.segments()
+        .iter()
+        .enumerate()
+        .map(|(i, b)| (s.knots()[i], s.knots()[i + 1], b.clone()))
+        .collect()
 }
 
 fn cubic_pieces<P: Coords>(s: &BezierSpline<P>) -> Vec<(f64, f64, Bezier<P>)> {
-    s.segments().iter().enumerate().map(|(i, c)| (s.knots()[i], s.knots()[i + 1], c.to_bezier())).collect()
+    s.segments()
+        .iter()
+        .enumerate()
+        .map(|(i, c)| (s.knots()[i], s.knots()[i + 1], c.to_bezier()))
+        .collect()
 }
 
 fn from_path<P: Coords>(kind: CurveKind, s: BezierSpline<P>, control: Option<Vec<P>>) -> Loaded<P> {
@@ -286,13 +307,20 @@ pub(super) fn bezier_path<P: Coords>(spec: &BezierPathSpec, file: &str) -> Resul
 }
 
 fn ends(closed: bool) -> EndCondition {
-    if closed { EndCondition::Closed } else { EndCondition::Clamped }
+    if closed {
+        EndCondition::Closed
+    } else {
+        EndCondition::Clamped
+    }
 }
 
 /// Catmull-Rom through points.
 pub(super) fn catmull<P: Coords>(spec: &CatmullRomSpec, file: &str) -> Result<Loaded<P>> {
     let pts: Vec<P> = spec.points.iter().map(|p| P::from_coords(&p.0)).collect();
-    let param = spec.alpha.map(Parameterization::Alpha).unwrap_or(spec.parameterization.get());
+    let param = spec
+        .alpha
+        .map(Parameterization::Alpha)
+        .unwrap_or(spec.parameterization.get());
     let s = catmull_rom(&pts, param, ends(spec.closed)).map_err(fail(file, "points", "knots"))?;
     Ok(from_path(CurveKind::Spline, s, None))
 }
@@ -308,8 +336,19 @@ pub(super) fn cardinal_spline<P: Coords>(spec: &CardinalSpec, file: &str) -> Res
 pub(super) fn tcb<P: Coords>(spec: &KochanekBartelsSpec, file: &str) -> Result<Loaded<P>> {
     let pts: Vec<P> = spec.points.iter().map(|p| P::from_coords(&p.0)).collect();
     let keys: Vec<Tcb<f64>> = match &spec.tcb {
-        Some(list) => list.iter().map(|&[tension, continuity, bias]| Tcb { tension, continuity, bias }).collect(),
-        None => vec![Tcb { tension: spec.tension, continuity: spec.continuity, bias: spec.bias }],
+        Some(list) => list
+            .iter()
+            .map(|&[tension, continuity, bias]| Tcb {
+                tension,
+                continuity,
+                bias,
+            })
+            .collect(),
+        None => vec![Tcb {
+            tension: spec.tension,
+            continuity: spec.continuity,
+            bias: spec.bias,
+        }],
     };
     let s = kochanek_bartels(&pts, &keys, ends(spec.closed)).map_err(fail(file, "points", "tcb"))?;
     Ok(from_path(CurveKind::Spline, s, None))
@@ -357,7 +396,10 @@ pub(super) fn nurbs<P: Coords>(spec: &NurbsSpec, file: &str) -> Result<Loaded<P>
         None => {
             let n = pts.len();
             if n < spec.degree + 1 {
-                return Err(fail(file, "points", "knots")(CurveError::TooFewPoints { needed: spec.degree + 1, got: n }));
+                return Err(fail(file, "points", "knots")(CurveError::TooFewPoints {
+                    needed: spec.degree + 1,
+                    got: n,
+                }));
             }
             let spans = n - spec.degree;
             let mut k = vec![0.0; spec.degree + 1];
@@ -366,19 +408,30 @@ pub(super) fn nurbs<P: Coords>(spec: &NurbsSpec, file: &str) -> Result<Loaded<P>
             k
         }
     };
-    let n = Nurbs::new(spec.degree, pts, spec.weights.clone(), knots).map_err(fail(file, "points", "knots"))?;
+    let n =
+        Nurbs::new(spec.degree, pts, spec.weights.clone(), knots).map_err(fail(file, "points", "knots"))?;
     Ok(from_nurbs(n))
 }
 
 /// An exact arc or circle.
 pub(super) fn arc(spec: &ArcSpec, file: &str) -> Result<Loaded<DVec2>> {
-    let n = Nurbs::arc(DVec2::from_coords(&spec.center.0), spec.radius, spec.start, spec.sweep).map_err(|source| {
+    let n = Nurbs::arc(
+        DVec2::from_coords(&spec.center.0),
+        spec.radius,
+        spec.start,
+        spec.sweep,
+    )
+    .map_err(|source| {
         let path = match source {
             CurveError::NotPositive { .. } => "radius",
             CurveError::InvalidRange { .. } => "sweep",
             _ => ".",
         };
-        Error::Curve { file: file.into(), path: path.into(), source }
+        Error::Curve {
+            file: file.into(),
+            path: path.into(),
+            source,
+        }
     })?;
     Ok(from_nurbs(n))
 }
@@ -387,8 +440,19 @@ pub(super) fn arc(spec: &ArcSpec, file: &str) -> Result<Loaded<DVec2>> {
 pub(super) fn conic<P: Coords>(spec: &ConicSpec, file: &str) -> Result<Loaded<P>> {
     let pt = |p: &Point| P::from_coords(&p.0);
     let n = Nurbs::conic(pt(&spec.p0), pt(&spec.p1), pt(&spec.p2), spec.weight).map_err(|source| {
-        let path = if matches!(source, CurveError::NonPositiveWeight { .. } | CurveError::NonFiniteAt { .. }) { "weight" } else { "." };
-        Error::Curve { file: file.into(), path: path.into(), source }
+        let path = if matches!(
+            source,
+            CurveError::NonPositiveWeight { .. } | CurveError::NonFiniteAt { .. }
+        ) {
+            "weight"
+        } else {
+            "."
+        };
+        Error::Curve {
+            file: file.into(),
+            path: path.into(),
+            source,
+        }
     })?;
     Ok(from_nurbs(n))
 }
@@ -404,7 +468,11 @@ pub(super) fn interpolate<P: Coords>(spec: &InterpolateSpec, file: &str) -> Resu
     let slope = |p: &Option<Point>, name: &str| -> Result<P> {
         match p {
             Some(p) => Ok(P::from_coords(&p.0)),
-            None => Err(Error::Format { file: file.into(), path: name.into(), message: "method clamped needs start_slope and end_slope".into() }),
+            None => Err(Error::Format {
+                file: file.into(),
+                path: name.into(),
+                message: "method clamped needs start_slope and end_slope".into(),
+            }),
         }
     };
     let it = match spec.method {
@@ -412,7 +480,10 @@ pub(super) fn interpolate<P: Coords>(spec: &InterpolateSpec, file: &str) -> Resu
         Method::NotAKnot => cubic_spline(&times, &values, CubicEnd::NotAKnot),
         Method::Periodic => cubic_spline(&times, &values, CubicEnd::Periodic),
         Method::Clamped => {
-            let (a, b) = (slope(&spec.start_slope, "start_slope")?, slope(&spec.end_slope, "end_slope")?);
+            let (a, b) = (
+                slope(&spec.start_slope, "start_slope")?,
+                slope(&spec.end_slope, "end_slope")?,
+            );
             cubic_spline(&times, &values, CubicEnd::Clamped(a, b))
         }
         Method::Pchip => pchip(&times, &values),
@@ -422,6 +493,18 @@ pub(super) fn interpolate<P: Coords>(spec: &InterpolateSpec, file: &str) -> Resu
     }
     .map_err(&f)?;
     let s = it.spline();
-    let beziers = s.segments().iter().enumerate().map(|(i, h)| (s.knots()[i], s.knots()[i + 1], h.to_bezier().to_bezier())).collect();
-    Ok(Loaded { kind: CurveKind::Interpolation, beziers, keys: times, control_polygon: None, polynomial: None, curve: Box::new(it) })
+    let beziers = s
+        .segments()
+        .iter()
+        .enumerate()
+        .map(|(i, h)| (s.knots()[i], s.knots()[i + 1], h.to_bezier().to_bezier()))
+        .collect();
+    Ok(Loaded {
+        kind: CurveKind::Interpolation,
+        beziers,
+        keys: times,
+        control_polygon: None,
+        polynomial: None,
+        curve: Box::new(it),
+    })
 }

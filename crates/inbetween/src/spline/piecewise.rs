@@ -3,7 +3,7 @@
 use crate::curve::{Curve, Differentiable, ScalarOf, Split};
 use crate::error::{Error, Result, check_increasing};
 #[allow(unused_imports)]
-use crate::vector::{Float, FloatConst, ToPrimitive};
+use crate::vector::{Float, FloatConst};
 use crate::vector::{Scalar, Vector};
 
 /// A piecewise curve: segments of any curve type over `[0, 1]`, joined end to end, with
@@ -30,8 +30,8 @@ use crate::vector::{Scalar, Vector};
 pub struct Spline<C: Curve> {
     segments: Vec<C>,
     knots: Vec<ScalarOf<C>>,
-    /// `Some(step)` when the knots are `t₀ + i·step` exactly.
-    uniform_step: Option<ScalarOf<C>>,
+    /// `Some(1 / step)` when the knots are `t₀ + i·step` exactly.
+    uniform_inv_step: Option<ScalarOf<C>>,
 }
 
 impl<C: Curve> Spline<C> {
@@ -64,7 +64,7 @@ impl<C: Curve> Spline<C> {
         let mut s = Spline {
             segments,
             knots,
-            uniform_step: None,
+            uniform_inv_step: None,
         };
         s.detect_uniform();
         Ok(s)
@@ -74,7 +74,7 @@ impl<C: Curve> Spline<C> {
         let n = self.segments.len();
         let step = (self.knots[n] - self.knots[0]) / ScalarOf::<C>::from_usize(n);
         let exact = (0..=n).all(|i| self.knots[i] == self.knots[0] + step * ScalarOf::<C>::from_usize(i));
-        self.uniform_step = exact.then_some(step);
+        self.uniform_inv_step = exact.then(|| ScalarOf::<C>::ONE / step);
     }
 
     /// The segments in order.
@@ -102,17 +102,15 @@ impl<C: Curve> Spline<C> {
     #[inline]
     pub fn locate(&self, t: ScalarOf<C>) -> (usize, ScalarOf<C>) {
         let n = self.segments.len();
-        let i = match self.uniform_step {
-            Some(step) => {
-                let f = ((t - self.knots[0]) / step).floor();
-                if f >= ScalarOf::<C>::ZERO {
-                    f.to_usize().unwrap_or(n - 1).min(n - 1)
-                } else {
-                    0
-                }
-            }
-            None => self.knots[1..n].partition_point(|&k| k <= t),
-        };
+        if let Some(inv) = self.uniform_inv_step {
+            // Uniform knots: the index is the integer part of the scaled parameter, with
+            // no search, no division and no call to `floor` (a float-to-int cast
+            // truncates towards zero and saturates negatives and NaN to 0).
+            let x = (t - self.knots[0]) * inv;
+            let i = (x.to_f64() as usize).min(n - 1);
+            return (i, x - ScalarOf::<C>::from_usize(i));
+        }
+        let i = self.knots[1..n].partition_point(|&k| k <= t);
         (i, self.local(i, t))
     }
 
@@ -157,7 +155,7 @@ impl<C: Curve> Spline<C> {
         Spline {
             segments: self.segments.iter().map(f).collect(),
             knots: self.knots.clone(),
-            uniform_step: self.uniform_step,
+            uniform_inv_step: self.uniform_inv_step,
         }
     }
 }

@@ -36,7 +36,13 @@ struct Entry {
 
 impl Entry {
     fn new(file: &'static str, title: &'static str, caption: &str, figure: Figure) -> Self {
-        Entry { file, title, caption: caption.to_string(), figure, extra: None }
+        Entry {
+            file,
+            title,
+            caption: caption.to_string(),
+            figure,
+            extra: None,
+        }
     }
 }
 

@@ -15,14 +15,26 @@ fn draw_path(fig: &mut Figure, s: &BezierSpline<DVec2>, color: inbetween_io::fig
     for seg in s.segments() {
         if handles {
             for (a, b) in [(seg.p0, seg.p1), (seg.p3, seg.p2)] {
-                fig.push(Item::Polyline { points: vec![a, b], stroke: Stroke::solid(palette::CONTROL, 1.0), closed: false });
-                fig.push(Item::Dot { at: b, radius: 3.0, fill: palette::CONTROL });
+                fig.push(Item::Polyline {
+                    points: vec![a, b],
+                    stroke: Stroke::solid(palette::CONTROL, 1.0),
+                    closed: false,
+                });
+                fig.push(Item::Dot {
+                    at: b,
+                    radius: 3.0,
+                    fill: palette::CONTROL,
+                });
             }
         }
         add_bezier(fig, &seg.to_bezier(), color, 64);
     }
     for j in 0..=s.len() {
-        fig.push(Item::Dot { at: s.joint(j).expect("in range"), radius: 4.0, fill: color });
+        fig.push(Item::Dot {
+            at: s.joint(j).expect("in range"),
+            radius: 4.0,
+            fill: color,
+        });
     }
 }
 
@@ -76,14 +88,23 @@ pub(super) fn editing_figure() -> Entry {
     ])
     .expect("7 points");
     let mut fig = Figure::new(W, H);
-    for (k, (mode, name)) in [(HandleMode::Free, "free"), (HandleMode::Aligned, "aligned"), (HandleMode::Mirrored, "mirrored")].iter().enumerate() {
+    for (k, (mode, name)) in [
+        (HandleMode::Free, "free"),
+        (HandleMode::Aligned, "aligned"),
+        (HandleMode::Mirrored, "mirrored"),
+    ]
+    .iter()
+    .enumerate()
+    {
         let offset = DVec2::new(4.5 * k as f64, 0.0);
         let shift = |s: &BezierSpline<DVec2>| {
             let p: Vec<DVec2> = s.points().iter().map(|&p| p + offset).collect();
             BezierSpline::from_points(&p).expect("same shape")
         };
         let mut after = base.clone();
-        after.move_handle(1, Side::Out, DVec2::new(3.2, 2.6), *mode).expect("valid edit");
+        after
+            .move_handle(1, Side::Out, DVec2::new(3.2, 2.6), *mode)
+            .expect("valid edit");
         draw_path(&mut fig, &shift(&base), palette::GRID, false);
         draw_path(&mut fig, &shift(&after), palette::CURVE, true);
         fig.push(Item::Arrow {
@@ -92,7 +113,12 @@ pub(super) fn editing_figure() -> Entry {
             stroke: Stroke::dashed(palette::TANGENT, 1.5, 3.0),
         });
         let c = after.continuity(1, 1e-12).expect("inner joint");
-        fig.push(label(DVec2::new(1.8, -0.6) + offset, &format!("{name}: {}", c.label()), DVec2::ZERO, Anchor::Middle));
+        fig.push(label(
+            DVec2::new(1.8, -0.6) + offset,
+            &format!("{name}: {}", c.label()),
+            DVec2::ZERO,
+            Anchor::Middle,
+        ));
     }
     Entry::new(
         "spline-editing.svg",
@@ -104,11 +130,21 @@ pub(super) fn editing_figure() -> Entry {
 
 /// Uniform, centripetal and chordal Catmull-Rom through the same points.
 pub(super) fn catmull_rom_figure() -> Entry {
-    let pts = [DVec2::new(0.0, 0.0), DVec2::new(1.0, 2.0), DVec2::new(1.25, 2.05), DVec2::new(3.0, 0.0), DVec2::new(4.0, 2.0)];
+    let pts = [
+        DVec2::new(0.0, 0.0),
+        DVec2::new(1.0, 2.0),
+        DVec2::new(1.25, 2.05),
+        DVec2::new(3.0, 0.0),
+        DVec2::new(4.0, 2.0),
+    ];
     let mut fig = Figure::new(W, H);
     let curves = [
         (Parameterization::Uniform, palette::CURVE2, "uniform (α = 0)"),
-        (Parameterization::Centripetal, palette::CURVE, "centripetal (α = 0.5)"),
+        (
+            Parameterization::Centripetal,
+            palette::CURVE,
+            "centripetal (α = 0.5)",
+        ),
         (Parameterization::Chordal, palette::CURVE3, "chordal (α = 1)"),
     ];
     for (i, (param, color, name)) in curves.iter().enumerate() {
@@ -116,7 +152,14 @@ pub(super) fn catmull_rom_figure() -> Entry {
         for seg in s.segments() {
             add_bezier(&mut fig, &seg.to_bezier(), *color, 64);
         }
-        fig.push(Item::Text { at: DVec2::new(2.6, 2.6 - 0.3 * i as f64), offset: DVec2::ZERO, text: name.to_string(), size: 12.0, color: *color, anchor: Anchor::Start });
+        fig.push(Item::Text {
+            at: DVec2::new(2.6, 2.6 - 0.3 * i as f64),
+            offset: DVec2::ZERO,
+            text: name.to_string(),
+            size: 12.0,
+            color: *color,
+            anchor: Anchor::Start,
+        });
     }
     dots(&mut fig, &pts, palette::TEXT, 4.0);
     Entry::new(
@@ -129,26 +172,66 @@ pub(super) fn catmull_rom_figure() -> Entry {
 
 /// Moving one B-spline control point changes only p + 1 spans.
 pub(super) fn local_control_figure() -> Entry {
-    let ctrl: Vec<DVec2> = [(0.0, 0.0), (1.0, 1.5), (2.0, -0.5), (3.0, 1.5), (4.0, -0.5), (5.0, 1.5), (6.0, 0.0), (7.0, 1.0)]
-        .iter()
-        .map(|&(x, y)| DVec2::new(x, y))
-        .collect();
+    let ctrl: Vec<DVec2> = [
+        (0.0, 0.0),
+        (1.0, 1.5),
+        (2.0, -0.5),
+        (3.0, 1.5),
+        (4.0, -0.5),
+        (5.0, 1.5),
+        (6.0, 0.0),
+        (7.0, 1.0),
+    ]
+    .iter()
+    .map(|&(x, y)| DVec2::new(x, y))
+    .collect();
     let before = BSpline::clamped(3, ctrl.clone()).expect("8 points");
     let mut after = before.clone();
     let j = 4;
-    after.set_control(j, ctrl[j] + DVec2::new(0.0, 2.0)).expect("in range");
+    after
+        .set_control(j, ctrl[j] + DVec2::new(0.0, 2.0))
+        .expect("in range");
     let mut fig = Figure::new(W, H);
     add_control_polygon(&mut fig, after.control(), false);
-    let sample = |b: &BSpline<DVec2>, lo: f64, hi: f64| (0..=200).map(|i| b.eval(lo + (hi - lo) * i as f64 / 200.0)).collect::<Vec<_>>();
+    let sample = |b: &BSpline<DVec2>, lo: f64, hi: f64| {
+        (0..=200)
+            .map(|i| b.eval(lo + (hi - lo) * i as f64 / 200.0))
+            .collect::<Vec<_>>()
+    };
     let (a, e) = before.domain();
-    fig.push(Item::Polyline { points: sample(&before, a, e), stroke: Stroke::solid(palette::CONTROL.alpha(140), 2.5), closed: false });
+    fig.push(Item::Polyline {
+        points: sample(&before, a, e),
+        stroke: Stroke::solid(palette::CONTROL.alpha(140), 2.5),
+        closed: false,
+    });
     // The influence of P_j: [t_j, t_{j+p+1}).
     let (lo, hi) = (before.knots()[j].max(a), before.knots()[j + 4].min(e));
-    fig.push(Item::Polyline { points: sample(&after, a, lo), stroke: Stroke::solid(palette::CURVE, 2.5), closed: false });
-    fig.push(Item::Polyline { points: sample(&after, lo, hi), stroke: Stroke::solid(palette::CURVE2, 3.0), closed: false });
-    fig.push(Item::Polyline { points: sample(&after, hi, e), stroke: Stroke::solid(palette::CURVE, 2.5), closed: false });
-    fig.push(Item::Arrow { from: ctrl[j], to: ctrl[j] + DVec2::new(0.0, 1.9), stroke: Stroke::dashed(palette::TANGENT, 1.5, 3.0) });
-    fig.push(label(ctrl[j] + DVec2::new(0.0, 2.0), "P4 moved", DVec2::new(8.0, -6.0), Anchor::Start));
+    fig.push(Item::Polyline {
+        points: sample(&after, a, lo),
+        stroke: Stroke::solid(palette::CURVE, 2.5),
+        closed: false,
+    });
+    fig.push(Item::Polyline {
+        points: sample(&after, lo, hi),
+        stroke: Stroke::solid(palette::CURVE2, 3.0),
+        closed: false,
+    });
+    fig.push(Item::Polyline {
+        points: sample(&after, hi, e),
+        stroke: Stroke::solid(palette::CURVE, 2.5),
+        closed: false,
+    });
+    fig.push(Item::Arrow {
+        from: ctrl[j],
+        to: ctrl[j] + DVec2::new(0.0, 1.9),
+        stroke: Stroke::dashed(palette::TANGENT, 1.5, 3.0),
+    });
+    fig.push(label(
+        ctrl[j] + DVec2::new(0.0, 2.0),
+        "P4 moved",
+        DVec2::new(8.0, -6.0),
+        Anchor::Start,
+    ));
     Entry::new(
         "bspline-local.svg",
         "B-spline local control",
@@ -164,12 +247,33 @@ pub(super) fn nurbs_circle_figure() -> Entry {
     let control = circle.control();
     add_control_polygon(&mut fig, &control, false);
     for (p, w) in control.iter().zip(circle.weights()).take(8) {
-        let text = if (w - 1.0).abs() < 1e-12 { "w = 1".to_string() } else { "w = √2/2".to_string() };
+        let text = if (w - 1.0).abs() < 1e-12 {
+            "w = 1".to_string()
+        } else {
+            "w = √2/2".to_string()
+        };
         let out = p.normalize_or_zero() * 14.0;
-        fig.push(label(*p, &text, DVec2::new(out.x, -out.y + 4.0), if out.x < -1.0 { Anchor::End } else if out.x > 1.0 { Anchor::Start } else { Anchor::Middle }));
+        fig.push(label(
+            *p,
+            &text,
+            DVec2::new(out.x, -out.y + 4.0),
+            if out.x < -1.0 {
+                Anchor::End
+            } else if out.x > 1.0 {
+                Anchor::Start
+            } else {
+                Anchor::Middle
+            },
+        ));
     }
-    fig.push(Item::Polyline { points: circle.sample_uniform(400), stroke: Stroke::solid(palette::CURVE, 2.5), closed: true });
-    let err = (0..=10_000).map(|i| (circle.eval(i as f64 / 10_000.0).length() - 2.0).abs()).fold(0.0, f64::max);
+    fig.push(Item::Polyline {
+        points: circle.sample_uniform(400),
+        stroke: Stroke::solid(palette::CURVE, 2.5),
+        closed: true,
+    });
+    let err = (0..=10_000)
+        .map(|i| (circle.eval(i as f64 / 10_000.0).length() - 2.0).abs())
+        .fold(0.0, f64::max);
     Entry::new(
         "nurbs-circle.svg",
         "NURBS circle",
@@ -185,18 +289,35 @@ pub(super) fn weights_figure() -> Entry {
     let (p0, p1, p2) = (DVec2::new(0.0, 0.0), DVec2::new(2.0, 3.0), DVec2::new(4.0, 0.0));
     let mut fig = Figure::new(W, H);
     add_control_polygon(&mut fig, &[p0, p1, p2], true);
-    let colors = [palette::CURVE4, palette::CURVE3, palette::CURVE, palette::CURVE2, palette::TANGENT];
+    let colors = [
+        palette::CURVE4,
+        palette::CURVE3,
+        palette::CURVE,
+        palette::CURVE2,
+        palette::TANGENT,
+    ];
     for (i, w) in [0.0001, 0.5, 1.0, 2.0, 6.0].iter().enumerate() {
         let mut c = Nurbs::conic(p0, p1, p2, 1.0).expect("valid");
         c.set_weight(1, *w).expect("positive");
-        fig.push(Item::Polyline { points: c.sample_uniform(200), stroke: Stroke::solid(colors[i], 2.2), closed: false });
+        fig.push(Item::Polyline {
+            points: c.sample_uniform(200),
+            stroke: Stroke::solid(colors[i], 2.2),
+            closed: false,
+        });
         let name = match i {
             0 => "w → 0: the chord".to_string(),
             2 => "w = 1: parabola".to_string(),
             1 => "w = 0.5: ellipse".to_string(),
             _ => format!("w = {w}: hyperbola"),
         };
-        fig.push(Item::Text { at: DVec2::new(3.1, 3.0 - 0.28 * i as f64), offset: DVec2::ZERO, text: name, size: 12.0, color: colors[i], anchor: Anchor::Start });
+        fig.push(Item::Text {
+            at: DVec2::new(3.1, 3.0 - 0.28 * i as f64),
+            offset: DVec2::ZERO,
+            text: name,
+            size: 12.0,
+            color: colors[i],
+            anchor: Anchor::Start,
+        });
     }
     Entry::new(
         "nurbs-weights.svg",
@@ -214,13 +335,40 @@ pub(super) fn overshoot_figure() -> Entry {
     let mono = pchip(&t, &y).expect("sorted keys");
     let mut fig = Figure::new(W, H);
     fig.equal_axes = false;
-    let graph = |f: &dyn Fn(f64) -> f64| (0..=300).map(|i| i as f64 * 0.02).map(|u| DVec2::new(u, f(u))).collect::<Vec<_>>();
-    fig.push(Item::Polyline { points: graph(&|u| natural.eval(u)), stroke: Stroke::solid(palette::CURVE2, 2.2), closed: false });
-    fig.push(Item::Polyline { points: graph(&|u| mono.eval(u)), stroke: Stroke::solid(palette::CURVE, 2.5), closed: false });
+    let graph = |f: &dyn Fn(f64) -> f64| {
+        (0..=300)
+            .map(|i| i as f64 * 0.02)
+            .map(|u| DVec2::new(u, f(u)))
+            .collect::<Vec<_>>()
+    };
+    fig.push(Item::Polyline {
+        points: graph(&|u| natural.eval(u)),
+        stroke: Stroke::solid(palette::CURVE2, 2.2),
+        closed: false,
+    });
+    fig.push(Item::Polyline {
+        points: graph(&|u| mono.eval(u)),
+        stroke: Stroke::solid(palette::CURVE, 2.5),
+        closed: false,
+    });
     let keys: Vec<DVec2> = t.iter().zip(&y).map(|(&a, &b)| DVec2::new(a, b)).collect();
     dots(&mut fig, &keys, palette::TEXT, 4.0);
-    fig.push(Item::Text { at: DVec2::new(0.1, 1.25), offset: DVec2::ZERO, text: "natural cubic spline".into(), size: 12.0, color: palette::CURVE2, anchor: Anchor::Start });
-    fig.push(Item::Text { at: DVec2::new(0.1, 1.12), offset: DVec2::ZERO, text: "PCHIP (monotone)".into(), size: 12.0, color: palette::CURVE, anchor: Anchor::Start });
+    fig.push(Item::Text {
+        at: DVec2::new(0.1, 1.25),
+        offset: DVec2::ZERO,
+        text: "natural cubic spline".into(),
+        size: 12.0,
+        color: palette::CURVE2,
+        anchor: Anchor::Start,
+    });
+    fig.push(Item::Text {
+        at: DVec2::new(0.1, 1.12),
+        offset: DVec2::ZERO,
+        text: "PCHIP (monotone)".into(),
+        size: 12.0,
+        color: palette::CURVE,
+        anchor: Anchor::Start,
+    });
     Entry::new(
         "interpolation-overshoot.svg",
         "Natural spline against PCHIP",
