@@ -68,7 +68,6 @@ pub fn curve_figure(curve: &LoadedCurve, opts: &PlotOptions) -> Result<Figure, S
 /// a single piece also gets its (lifted) control polygon and hull.
 fn graph_1d(fig: &mut Figure, c: &Loaded<f64>, samples: usize) {
     fig.equal_axes = false;
-    let (t0, t1) = c.curve.domain();
     let lifted: Vec<Bezier<DVec2>> = c
         .beziers
         .iter()
@@ -92,21 +91,32 @@ fn graph_1d(fig: &mut Figure, c: &Loaded<f64>, samples: usize) {
             add_bezier(fig, b, palette::CURVE, samples);
         }
     } else {
-        let pts: Vec<DVec2> = (0..samples)
-            .map(|i| {
-                let t = t0 + (t1 - t0) * i as f64 / (samples - 1) as f64;
-                DVec2::new(t, c.curve.eval(t))
-            })
-            .collect();
-        fig.push(Item::Polyline {
-            points: pts,
-            stroke: Stroke::solid(palette::CURVE, 2.5),
-            closed: false,
-        });
+        add_sampled(fig, c, DVec2::new, samples);
     }
+    add_keys(fig, c, DVec2::new);
+}
+
+/// The curve drawn as a polyline of `samples` points mapped to the figure by `to_2d`.
+fn add_sampled<P: Coords>(fig: &mut Figure, c: &Loaded<P>, to_2d: impl Fn(f64, P) -> DVec2, samples: usize) {
+    let (t0, t1) = c.curve.domain();
+    let points = (0..samples)
+        .map(|i| {
+            let t = t0 + (t1 - t0) * i as f64 / (samples - 1) as f64;
+            to_2d(t, c.curve.eval(t))
+        })
+        .collect();
+    fig.push(Item::Polyline {
+        points,
+        stroke: Stroke::solid(palette::CURVE, 2.5),
+        closed: false,
+    });
+}
+
+/// Dots at the curve's keys or joints.
+fn add_keys<P: Coords>(fig: &mut Figure, c: &Loaded<P>, to_2d: impl Fn(f64, P) -> DVec2) {
     for &t in &c.keys {
         fig.push(Item::Dot {
-            at: DVec2::new(t, c.curve.eval(t)),
+            at: to_2d(t, c.curve.eval(t)),
             radius: 3.5,
             fill: palette::CURVE2,
         });
@@ -128,22 +138,9 @@ fn plane<P: Coords>(fig: &mut Figure, c: &Loaded<P>, to_2d: impl Fn(P) -> DVec2,
             add_bezier(fig, &flat, palette::CURVE, samples);
         }
     } else {
-        let pts: Vec<DVec2> = (0..samples)
-            .map(|i| to_2d(c.curve.eval(t0 + (t1 - t0) * i as f64 / (samples - 1) as f64)))
-            .collect();
-        fig.push(Item::Polyline {
-            points: pts,
-            stroke: Stroke::solid(palette::CURVE, 2.5),
-            closed: false,
-        });
+        add_sampled(fig, c, |_, p| to_2d(p), samples);
     }
-    for &t in &c.keys {
-        fig.push(Item::Dot {
-            at: to_2d(c.curve.eval(t)),
-            radius: 3.5,
-            fill: palette::CURVE2,
-        });
-    }
+    add_keys(fig, c, |_, p| to_2d(p));
     // End tangents as arrows of a fixed share of the figure's size.
     let (lo, hi) = fig.world_bounds();
     let len = (hi - lo).max_element() * 0.18;

@@ -204,7 +204,7 @@ fn solve_cyclic<P: Vector>(
 ///
 /// ```
 /// use inbetween::{Curve, Differentiable, spline::{cubic_spline, CubicEnd}};
-/// let s = cubic_spline(&[0.0, 1.0, 2.0, 3.0], &[0.0, 1.0, 0.0, 1.0], CubicEnd::Natural).unwrap();
+/// let s = cubic_spline(&[0.0f64, 1.0, 2.0, 3.0], &[0.0f64, 1.0, 0.0, 1.0], CubicEnd::Natural).unwrap();
 /// assert_eq!(s.eval(2.0), 0.0);
 /// assert!(s.derivative(0.0, 2).abs() < 1e-12);
 /// ```
