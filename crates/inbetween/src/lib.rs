@@ -34,6 +34,7 @@
 pub mod basis;
 pub mod batch;
 pub mod curve;
+pub mod draw;
 pub mod curves;
 mod error;
 pub mod frame;

@@ -66,7 +66,10 @@ fn gauss_kronrod<S: Scalar>(f: &impl Fn(S) -> S, a: S, b: S) -> (S, S) {
 /// against the halves (and not only the embedded Gauss rule) is what catches integrands
 /// with a near-kink, such as the speed of a curve close to a cusp.
 pub fn integrate<S: Scalar>(f: &impl Fn(S) -> S, a: S, b: S, accuracy: S) -> S {
-    fn rec<S: Scalar>(f: &impl Fn(S) -> S, a: S, b: S, whole: S, tol: S, depth: u32) -> S {
+    /// At most this many interval splits in one integration: a noisy or non-integrable
+    /// integrand then gets the best estimate reached instead of exponential work.
+    const BUDGET: usize = 20_000;
+    fn rec<S: Scalar>(f: &impl Fn(S) -> S, a: S, b: S, whole: S, tol: S, budget: &mut usize) -> S {
         let m = (a + b) * S::from_f64(0.5);
         let (l, lg) = gauss_kronrod(f, a, m);
         let (r, rg) = gauss_kronrod(f, m, b);
@@ -75,15 +78,18 @@ pub fn integrate<S: Scalar>(f: &impl Fn(S) -> S, a: S, b: S, accuracy: S) -> S {
         // accept it rather than split forever.
         let noise = S::epsilon() * S::from_f64(64.0) * halves.abs();
         let err = (whole - halves).abs().max((l - lg).abs() + (r - rg).abs());
-        if err <= tol.max(noise) || depth >= 40 || !((b - a).abs() > S::epsilon() * (a.abs() + b.abs()) * S::from_f64(4.0)) {
+        let tiny = !((b - a).abs() > S::epsilon() * (a.abs() + b.abs()) * S::from_f64(4.0));
+        if err <= tol.max(noise) || *budget == 0 || tiny {
             return halves;
         }
+        *budget -= 1;
         let half = tol * S::from_f64(0.5);
-        rec(f, a, m, l, half, depth + 1) + rec(f, m, b, r, half, depth + 1)
+        rec(f, a, m, l, half, budget) + rec(f, m, b, r, half, budget)
     }
     let tol = accuracy.abs().max(S::epsilon() * S::from_f64(16.0));
     let (whole, _) = gauss_kronrod(f, a, b);
-    rec(f, a, b, whole, tol, 0)
+    let mut budget = BUDGET;
+    rec(f, a, b, whole, tol, &mut budget)
 }
 
 /// Arc length for every differentiable curve.

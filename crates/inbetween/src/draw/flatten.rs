@@ -1,0 +1,178 @@
+//! Adaptive flattening with a guaranteed tolerance.
+//!
+//! For a cubic the distance between a short piece of parameter length `h` and its chord
+//! is about `h² |Q''⊥| / 8`, where `Q''⊥` is the part of `Q''` across the curve, so the
+//! fewest segments that honour a tolerance `τ` follow the density
+//! `g(t) = √(|Q''⊥(t)| / 8τ)` (in arc length, `√(|κ| / 8τ) ds`). The flattener
+//! integrates `g`, places `⌈∫g⌉` vertices at equal steps of that integral (aiming at
+//! `0.9 τ` to leave room for the approximation), then checks every piece with the exact
+//! deviation of [`piece_deviation`] and splits any piece that exceeds `τ`. The tolerance
+//! is therefore guaranteed, and the count stays close to the asymptotic optimum.
+
+use crate::curve::{Curve, Differentiable};
+use crate::curves::{Bezier, CubicBez, CubicHermite, CubicPoly, Line, Polynomial, QuadBez};
+use crate::spline::{BSpline, Spline};
+use crate::vector::{Scalar, Vector};
+#[allow(unused_imports)]
+use crate::vector::{Float, FloatConst};
+
+use super::{Polyline, piece_deviation, subdivide_flat};
+
+/// Curves that can be flattened to a guaranteed tolerance.
+pub trait Flatten: Curve {
+    /// Appends vertices for parameters after the start (the caller has pushed the start
+    /// point), mapping the curve's parameter `u` to `offset + scale · u` in `params`.
+    fn flatten_into(&self, tolerance: <Self::Point as Vector>::Scalar, offset: <Self::Point as Vector>::Scalar, scale: <Self::Point as Vector>::Scalar, out: &mut Polyline<Self::Point>);
+}
+
+/// Flattens `curve` to a polyline whose maximum distance from the curve is at most
+/// `tolerance`.
+///
+/// ```
+/// use inbetween::{CubicBez, draw};
+/// use glam::DVec2;
+/// let q = CubicBez::new(DVec2::ZERO, DVec2::new(0.0, 100.0), DVec2::new(100.0, 100.0), DVec2::new(100.0, 0.0));
+/// let p = draw::flatten(&q, 0.1);
+/// assert!(draw::deviation(&q, &p).distance <= 0.1);
+/// ```
+pub fn flatten<C: Flatten>(curve: &C, tolerance: <C::Point as Vector>::Scalar) -> Polyline<C::Point> {
+    let (a, b) = curve.domain();
+    let mut out = Polyline { points: vec![curve.eval(a)], params: vec![a] };
+    let tol = tolerance.abs().max(<C::Point as Vector>::Scalar::epsilon());
+    curve.flatten_into(tol, a, b - a, &mut out);
+    out
+}
+
+/// Number of density samples across a cubic.
+const DENSITY_SAMPLES: usize = 16;
+
+impl<P: Vector> Flatten for CubicBez<P> {
+    fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
+        let zero = P::Scalar::ZERO;
+        let target = tol * P::Scalar::from_f64(0.9);
+        let density = |t: P::Scalar| {
+            let d1 = self.derivative(t, 1);
+            let d2 = self.derivative(t, 2);
+            let s2 = d1.length_squared();
+            let across = if s2 > zero { d2 - d1 * (d1.dot(d2) / s2) } else { d2 };
+            (across.length() / (P::Scalar::from_f64(8.0) * target)).sqrt()
+        };
+        // Cumulative integral of the density by the trapezoid rule.
+        let n = DENSITY_SAMPLES;
+        let step = P::Scalar::ONE / P::Scalar::from_usize(n);
+        let mut cumulative = [zero; DENSITY_SAMPLES + 1];
+        let mut prev = density(zero);
+        for k in 1..=n {
+            let g = density(step * P::Scalar::from_usize(k));
+            cumulative[k] = cumulative[k - 1] + (prev + g) * step * P::Scalar::from_f64(0.5);
+            prev = g;
+        }
+        let total = cumulative[n];
+        let count = total.ceil().to_f64().clamp(1.0, 1e7) as usize;
+        let mut k = 0;
+        let mut t_prev = zero;
+        for i in 1..=count {
+            let t = if i == count {
+                P::Scalar::ONE
+            } else {
+                let target_g = total * P::Scalar::from_usize(i) / P::Scalar::from_usize(count);
+                while k + 1 < n && cumulative[k + 1] < target_g {
+                    k += 1;
+                }
+                let span = cumulative[k + 1] - cumulative[k];
+                let frac = if span > zero { (target_g - cumulative[k]) / span } else { zero };
+                step * (P::Scalar::from_usize(k) + frac)
+            };
+            emit_checked(self, t_prev, t, tol, offset, scale, out, 0);
+            t_prev = t;
+        }
+    }
+}
+
+/// Emits the piece `[t0, t1]` if it is within `tol` of its chord, else splits it.
+#[allow(clippy::too_many_arguments)]
+fn emit_checked<P: Vector>(c: &CubicBez<P>, t0: P::Scalar, t1: P::Scalar, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>, depth: u32) {
+    if depth < 32 && piece_deviation(c, t0, t1) > tol {
+        let m = (t0 + t1) * P::Scalar::from_f64(0.5);
+        emit_checked(c, t0, m, tol, offset, scale, out, depth + 1);
+        emit_checked(c, m, t1, tol, offset, scale, out, depth + 1);
+        return;
+    }
+    out.points.push(c.eval(t1));
+    out.params.push(offset + scale * t1);
+}
+
+impl<P: Vector> Flatten for QuadBez<P> {
+    fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
+        self.elevate().flatten_into(tol, offset, scale, out);
+    }
+}
+
+impl<P: Vector> Flatten for Line<P> {
+    fn flatten_into(&self, _tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
+        out.points.push(self.p1);
+        out.params.push(offset + scale);
+    }
+}
+
+impl<P: Vector> Flatten for CubicPoly<P> {
+    fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
+        CubicBez::from_poly(self).flatten_into(tol, offset, scale, out);
+    }
+}
+
+impl<P: Vector> Flatten for CubicHermite<P> {
+    fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
+        self.to_bezier().flatten_into(tol, offset, scale, out);
+    }
+}
+
+impl<P: Vector> Flatten for Bezier<P> {
+    /// Degrees up to 3 use the cubic flattener; higher degrees subdivide until each
+    /// control polygon is flat within the tolerance (guaranteed by the convex hull).
+    fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
+        let p = self.points();
+        match p.len() {
+            1 => {
+                out.points.push(p[0]);
+                out.params.push(offset + scale);
+            }
+            2 => Line::new(p[0], p[1]).flatten_into(tol, offset, scale, out),
+            3 => QuadBez::new(p[0], p[1], p[2]).flatten_into(tol, offset, scale, out),
+            4 => CubicBez::new(p[0], p[1], p[2], p[3]).flatten_into(tol, offset, scale, out),
+            _ => {
+                let sub = subdivide_flat(self, tol);
+                for (q, t) in sub.polyline.points.iter().zip(&sub.polyline.params).skip(1) {
+                    out.points.push(*q);
+                    out.params.push(offset + scale * *t);
+                }
+            }
+        }
+    }
+}
+
+impl<P: Vector> Flatten for Polynomial<P> {
+    fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
+        self.to_bezier().flatten_into(tol, offset, scale, out);
+    }
+}
+
+impl<C: Flatten> Flatten for Spline<C> {
+    /// Each segment in turn, parameters mapped to the spline's knots.
+    fn flatten_into(&self, tol: <C::Point as Vector>::Scalar, offset: <C::Point as Vector>::Scalar, scale: <C::Point as Vector>::Scalar, out: &mut Polyline<C::Point>) {
+        let (a, b) = self.domain();
+        for (i, seg) in self.segments().iter().enumerate() {
+            let (k0, k1) = (self.knots()[i], self.knots()[i + 1]);
+            // Global knot k maps to offset + scale (k - a)/(b - a).
+            let map = |k: <C::Point as Vector>::Scalar| offset + scale * (k - a) / (b - a);
+            seg.flatten_into(tol, map(k0), map(k1) - map(k0), out);
+        }
+    }
+}
+
+impl<P: Vector> Flatten for BSpline<P> {
+    /// Through its exact Bezier segments.
+    fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
+        self.to_bezier().flatten_into(tol, offset, scale, out);
+    }
+}
