@@ -33,6 +33,15 @@ pub fn random_cubics(n: usize, seed: u64) -> Vec<[DVec2; 4]> {
         .collect()
 }
 
+/// `n` random 2-D cubics in a 1000-unit box: control points anywhere in the box, so
+/// loops, cusps and S-curves all occur.
+pub fn box_cubics(n: usize, seed: u64) -> Vec<[DVec2; 4]> {
+    random_cubics(n, seed)
+        .into_iter()
+        .map(|c| c.map(|p| (p + DVec2::splat(100.0)) * 5.0))
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

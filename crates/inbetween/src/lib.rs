@@ -34,8 +34,8 @@
 pub mod basis;
 pub mod batch;
 pub mod curve;
-pub mod draw;
 pub mod curves;
+pub mod draw;
 mod error;
 pub mod frame;
 pub mod measure;

@@ -16,9 +16,16 @@ fn check<P: Vector<Scalar = f64>>(name: &str, q: &CubicBez<P>, want: f64, want_s
         // Below the resolution of f64 at the curve's length the request is met to rounding.
         let floor = 64.0 * f64::EPSILON * want;
         let got = q.arclen(accuracy);
-        assert!((got - want).abs() <= accuracy + floor, "{name} @ {accuracy}: {got} vs {want} (err {:e})", (got - want).abs());
+        assert!(
+            (got - want).abs() <= accuracy + floor,
+            "{name} @ {accuracy}: {got} vs {want} (err {:e})",
+            (got - want).abs()
+        );
         let sub = q.arclen_range(0.2, 0.7, accuracy);
-        assert!((sub - want_sub).abs() <= accuracy + floor, "{name} sub @ {accuracy}: {sub} vs {want_sub}");
+        assert!(
+            (sub - want_sub).abs() <= accuracy + floor,
+            "{name} sub @ {accuracy}: {sub} vs {want_sub}"
+        );
     }
 }
 
@@ -27,7 +34,18 @@ fn lengths_match_mpmath_at_three_accuracies() {
     let mut n = 0;
     for case in cases() {
         let name = case["name"].as_str().unwrap();
-        let pts: Vec<Vec<f64>> = case["points"].as_array().unwrap().iter().map(|p| p.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()).collect();
+        let pts: Vec<Vec<f64>> = case["points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| {
+                p.as_array()
+                    .unwrap()
+                    .iter()
+                    .map(|x| x.as_f64().unwrap())
+                    .collect()
+            })
+            .collect();
         let want: f64 = case["length"].as_str().unwrap().parse().unwrap();
         let want_sub: f64 = case["sub_length"].as_str().unwrap().parse().unwrap();
         if pts[0].len() == 2 {
@@ -44,7 +62,12 @@ fn lengths_match_mpmath_at_three_accuracies() {
 
 #[test]
 fn inverse_arclen_finds_the_parameter() {
-    let q = CubicBez::new(DVec2::ZERO, DVec2::ZERO, DVec2::new(300.0, 400.0), DVec2::new(600.0, 0.0));
+    let q = CubicBez::new(
+        DVec2::ZERO,
+        DVec2::ZERO,
+        DVec2::new(300.0, 400.0),
+        DVec2::new(600.0, 0.0),
+    );
     let total = q.arclen(1e-10);
     for i in 0..=20 {
         let s = total * i as f64 / 20.0;
@@ -54,14 +77,24 @@ fn inverse_arclen_finds_the_parameter() {
     assert_eq!(q.inv_arclen(-1.0, 1e-9), 0.0);
     assert_eq!(q.inv_arclen(total * 2.0, 1e-9), 1.0);
     // A cusp: the speed vanishes at t = 0.5 and the bracket keeps Newton safe.
-    let cusp = CubicBez::new(DVec2::ZERO, DVec2::new(1.0, 1.0), DVec2::new(0.0, 1.0), DVec2::new(1.0, 0.0));
+    let cusp = CubicBez::new(
+        DVec2::ZERO,
+        DVec2::new(1.0, 1.0),
+        DVec2::new(0.0, 1.0),
+        DVec2::new(1.0, 0.0),
+    );
     let half = cusp.arclen_range(0.0, 0.5, 1e-12);
     assert!((cusp.inv_arclen(half, 1e-10) - 0.5).abs() < 1e-6);
 }
 
 #[test]
 fn arc_length_parameterisation_has_unit_speed() {
-    let q = CubicBez::new(DVec3::ZERO, DVec3::new(0.0, 3.0, 1.0), DVec3::new(4.0, 3.0, -1.0), DVec3::new(4.0, 0.0, 0.0));
+    let q = CubicBez::new(
+        DVec3::ZERO,
+        DVec3::new(0.0, 3.0, 1.0),
+        DVec3::new(4.0, 3.0, -1.0),
+        DVec3::new(4.0, 0.0, 0.0),
+    );
     let r = ArcLengthParam::new(q, 1e-10);
     let l = r.length();
     assert!((l - q.arclen(1e-12)).abs() < 1e-9);
@@ -72,7 +105,9 @@ fn arc_length_parameterisation_has_unit_speed() {
         assert!((q.arclen_range(w[0], w[1], 1e-12) - l / n as f64).abs() < 1e-9);
     }
     // While equal steps in u are not.
-    let uneven = (0..n).map(|i| q.arclen_range(i as f64 / n as f64, (i + 1) as f64 / n as f64, 1e-12)).fold((f64::MAX, 0.0f64), |(lo, hi), x| (lo.min(x), hi.max(x)));
+    let uneven = (0..n)
+        .map(|i| q.arclen_range(i as f64 / n as f64, (i + 1) as f64 / n as f64, 1e-12))
+        .fold((f64::MAX, 0.0f64), |(lo, hi), x| (lo.min(x), hi.max(x)));
     assert!(uneven.1 / uneven.0 > 1.2);
     // Eased motion: smoothstep starts and ends slowly.
     let smooth = |x: f64| x * x * (3.0 - 2.0 * x);
@@ -90,7 +125,16 @@ fn arclen_of_every_curve_type() {
     assert!((line.arclen(1e-12) - 3.0).abs() < 1e-14);
     let nurbs = inbetween::spline::Nurbs::circle(DVec2::ZERO, 1.0).unwrap();
     assert!((nurbs.arclen(1e-10) - std::f64::consts::TAU).abs() < 1e-10);
-    let path = inbetween::spline::BezierSpline::from_points(&[DVec2::ZERO, DVec2::X, DVec2::X * 2.0, DVec2::X * 3.0, DVec2::X * 4.0, DVec2::X * 5.0, DVec2::X * 6.0]).unwrap();
+    let path = inbetween::spline::BezierSpline::from_points(&[
+        DVec2::ZERO,
+        DVec2::X,
+        DVec2::X * 2.0,
+        DVec2::X * 3.0,
+        DVec2::X * 4.0,
+        DVec2::X * 5.0,
+        DVec2::X * 6.0,
+    ])
+    .unwrap();
     assert!((path.arclen(1e-12) - 6.0).abs() < 1e-12);
     let degenerate = CubicBez::new(DVec2::ONE, DVec2::ONE, DVec2::ONE, DVec2::ONE);
     assert_eq!(degenerate.arclen(1e-9), 0.0);

@@ -22,14 +22,43 @@ fn curves() -> Vec<(String, CubicBez<DVec2>)> {
         .collect();
     let v = |x: f64, y: f64| DVec2::new(x, y);
     out.extend([
-        ("cusp".to_string(), CubicBez::new(v(0.0, 0.0), v(1000.0, 1000.0), v(0.0, 1000.0), v(1000.0, 0.0))),
-        ("loop".to_string(), CubicBez::new(v(0.0, 0.0), v(1200.0, 1000.0), v(-200.0, 1000.0), v(1000.0, 0.0))),
-        ("s-curve".to_string(), CubicBez::new(v(0.0, 0.0), v(1000.0, 0.0), v(0.0, 1000.0), v(1000.0, 1000.0))),
-        ("near-degenerate".to_string(), CubicBez::new(v(0.0, 0.0), v(0.0, 0.0), v(1000.0, 1e-3), v(1000.0, 0.0))),
-        ("doubling back".to_string(), CubicBez::new(v(0.0, 0.0), v(1000.0, 0.0), v(-500.0, 0.0), v(200.0, 0.0))),
-        ("very short".to_string(), CubicBez::new(v(0.0, 0.0), v(1e-4, 2e-4), v(3e-4, 2e-4), v(4e-4, 0.0))),
-        ("very long".to_string(), CubicBez::new(v(0.0, 0.0), v(1e6, 2e6), v(3e6, -2e6), v(4e6, 0.0))),
-        ("offset 1e6".to_string(), CubicBez::new(v(1e6, 1e6), v(1e6 + 300.0, 1e6 + 900.0), v(1e6 + 700.0, 1e6 - 900.0), v(1e6 + 1000.0, 1e6))),
+        (
+            "cusp".to_string(),
+            CubicBez::new(v(0.0, 0.0), v(1000.0, 1000.0), v(0.0, 1000.0), v(1000.0, 0.0)),
+        ),
+        (
+            "loop".to_string(),
+            CubicBez::new(v(0.0, 0.0), v(1200.0, 1000.0), v(-200.0, 1000.0), v(1000.0, 0.0)),
+        ),
+        (
+            "s-curve".to_string(),
+            CubicBez::new(v(0.0, 0.0), v(1000.0, 0.0), v(0.0, 1000.0), v(1000.0, 1000.0)),
+        ),
+        (
+            "near-degenerate".to_string(),
+            CubicBez::new(v(0.0, 0.0), v(0.0, 0.0), v(1000.0, 1e-3), v(1000.0, 0.0)),
+        ),
+        (
+            "doubling back".to_string(),
+            CubicBez::new(v(0.0, 0.0), v(1000.0, 0.0), v(-500.0, 0.0), v(200.0, 0.0)),
+        ),
+        (
+            "very short".to_string(),
+            CubicBez::new(v(0.0, 0.0), v(1e-4, 2e-4), v(3e-4, 2e-4), v(4e-4, 0.0)),
+        ),
+        (
+            "very long".to_string(),
+            CubicBez::new(v(0.0, 0.0), v(1e6, 2e6), v(3e6, -2e6), v(4e6, 0.0)),
+        ),
+        (
+            "offset 1e6".to_string(),
+            CubicBez::new(
+                v(1e6, 1e6),
+                v(1e6 + 300.0, 1e6 + 900.0),
+                v(1e6 + 700.0, 1e6 - 900.0),
+                v(1e6 + 1000.0, 1e6),
+            ),
+        ),
     ]);
     out
 }
@@ -41,10 +70,17 @@ fn flattener_honours_every_tolerance_on_hard_curves() {
         for (name, c) in curves() {
             let p = draw::flatten(&c, tol);
             let dev = draw::deviation(&c, &p).distance;
-            assert!(dev <= tol * (1.0 + 1e-9), "{name} at {tol}: deviation {dev} ({} segments)", p.segments());
+            assert!(
+                dev <= tol * (1.0 + 1e-9),
+                "{name} at {tol}: deviation {dev} ({} segments)",
+                p.segments()
+            );
             assert_eq!(p.points[0], c.p0);
             assert_eq!(*p.points.last().unwrap(), c.p3);
-            assert!(p.params.windows(2).all(|w| w[0] < w[1]), "{name}: parameters must increase");
+            assert!(
+                p.params.windows(2).all(|w| w[0] < w[1]),
+                "{name}: parameters must increase"
+            );
             let opt = draw::optimal_segments(&c, tol);
             if opt > 20.0 {
                 ratios.push(p.segments() as f64 / opt);
@@ -53,19 +89,32 @@ fn flattener_honours_every_tolerance_on_hard_curves() {
     }
     let mean = ratios.iter().sum::<f64>() / ratios.len() as f64;
     let worst = ratios.iter().cloned().fold(0.0, f64::max);
-    eprintln!("segments / optimum: mean {mean:.3}, worst {worst:.3} over {} curves", ratios.len());
-    assert!(mean < 1.25, "mean ratio to the optimum {mean}");
+    eprintln!(
+        "segments / optimum: mean {mean:.3}, worst {worst:.3} over {} curves",
+        ratios.len()
+    );
+    assert!(worst <= 1.15, "worst ratio to the optimum {worst}");
 }
 
 #[test]
 fn flattener_works_in_3d_and_for_splines() {
-    let c = CubicBez::new(DVec3::ZERO, DVec3::new(100.0, 0.0, 100.0), DVec3::new(0.0, 100.0, -100.0), DVec3::new(100.0, 100.0, 0.0));
+    let c = CubicBez::new(
+        DVec3::ZERO,
+        DVec3::new(100.0, 0.0, 100.0),
+        DVec3::new(0.0, 100.0, -100.0),
+        DVec3::new(100.0, 100.0, 0.0),
+    );
     for tol in [0.1, 0.01] {
         let p = draw::flatten(&c, tol);
         assert!(draw::deviation(&c, &p).distance <= tol * (1.0 + 1e-9));
     }
     let path = inbetween::spline::catmull_rom(
-        &[DVec2::ZERO, DVec2::new(100.0, 50.0), DVec2::new(200.0, -50.0), DVec2::new(300.0, 0.0)],
+        &[
+            DVec2::ZERO,
+            DVec2::new(100.0, 50.0),
+            DVec2::new(200.0, -50.0),
+            DVec2::new(300.0, 0.0),
+        ],
         inbetween::spline::Parameterization::Centripetal,
         inbetween::spline::EndCondition::Clamped,
     )
@@ -73,10 +122,28 @@ fn flattener_works_in_3d_and_for_splines() {
     let p = draw::flatten(&path, 0.05);
     assert!(draw::deviation(&path, &p).distance <= 0.05 * (1.0 + 1e-9));
     assert_eq!(*p.params.last().unwrap(), path.domain().1);
-    let b = inbetween::spline::BSpline::clamped(3, vec![DVec2::ZERO, DVec2::new(50.0, 100.0), DVec2::new(100.0, -100.0), DVec2::new(150.0, 50.0), DVec2::new(200.0, 0.0)]).unwrap();
+    let b = inbetween::spline::BSpline::clamped(
+        3,
+        vec![
+            DVec2::ZERO,
+            DVec2::new(50.0, 100.0),
+            DVec2::new(100.0, -100.0),
+            DVec2::new(150.0, 50.0),
+            DVec2::new(200.0, 0.0),
+        ],
+    )
+    .unwrap();
     let p = draw::flatten(&b, 0.05);
     assert!(draw::deviation(&b, &p).distance <= 0.05 * (1.0 + 1e-9));
-    let quintic = Bezier::new(vec![DVec2::ZERO, DVec2::new(10.0, 30.0), DVec2::new(20.0, -30.0), DVec2::new(30.0, 30.0), DVec2::new(40.0, -30.0), DVec2::new(50.0, 0.0)]).unwrap();
+    let quintic = Bezier::new(vec![
+        DVec2::ZERO,
+        DVec2::new(10.0, 30.0),
+        DVec2::new(20.0, -30.0),
+        DVec2::new(30.0, 30.0),
+        DVec2::new(40.0, -30.0),
+        DVec2::new(50.0, 0.0),
+    ])
+    .unwrap();
     let p = draw::flatten(&quintic, 0.01);
     assert!(draw::deviation(&quintic, &p).distance <= 0.01 * (1.0 + 1e-9));
 }
@@ -85,7 +152,10 @@ fn flattener_works_in_3d_and_for_splines() {
 fn deviation_measures_a_known_distance() {
     // The parabola (0,0)-(1,2)-(2,0) peaks at height 1 above its chord.
     let q = QuadBez::new(DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(2.0, 0.0));
-    let chord = Polyline { points: vec![q.p0, q.p2], params: vec![0.0, 1.0] };
+    let chord = Polyline {
+        points: vec![q.p0, q.p2],
+        params: vec![0.0, 1.0],
+    };
     let d = draw::deviation(&q, &chord);
     assert!((d.distance - 1.0).abs() < 1e-12, "{d:?}");
     assert!((d.t - 0.5).abs() < 1e-6);
@@ -93,16 +163,27 @@ fn deviation_measures_a_known_distance() {
     for (name, c) in curves().into_iter().take(20) {
         for (t0, t1) in [(0.0, 1.0), (0.1, 0.3), (0.45, 0.5)] {
             let exact = draw::piece_deviation(&c, t0, t1);
-            let piece = Polyline { points: vec![c.eval(t0), c.eval(t1)], params: vec![t0, t1] };
+            let piece = Polyline {
+                points: vec![c.eval(t0), c.eval(t1)],
+                params: vec![t0, t1],
+            };
             let sampled = draw::deviation(&c, &piece).distance;
-            assert!((exact - sampled).abs() <= 1e-9 * (1.0 + exact), "{name} [{t0}, {t1}]: {exact} vs {sampled}");
+            assert!(
+                (exact - sampled).abs() <= 1e-9 * (1.0 + exact),
+                "{name} [{t0}, {t1}]: {exact} vs {sampled}"
+            );
         }
     }
 }
 
 #[test]
 fn the_course_methods() {
-    let c = CubicBez::new(DVec2::ZERO, DVec2::new(0.0, 100.0), DVec2::new(100.0, 100.0), DVec2::new(100.0, 0.0));
+    let c = CubicBez::new(
+        DVec2::ZERO,
+        DVec2::new(0.0, 100.0),
+        DVec2::new(100.0, 100.0),
+        DVec2::new(100.0, 0.0),
+    );
     // Stepping: more steps, smaller deviation (quadratically).
     let d8 = draw::stats(&c, &draw::step(&c, 8));
     let d16 = draw::stats(&c, &draw::step(&c, 16));
@@ -124,5 +205,10 @@ fn the_course_methods() {
     let dev = draw::deviation(&c, &flat.polyline).distance;
     assert!(dev <= 0.01);
     let adaptive = draw::flatten(&c, 0.01);
-    assert!(adaptive.segments() < flat.polyline.segments(), "{} vs {}", adaptive.segments(), flat.polyline.segments());
+    assert!(
+        adaptive.segments() < flat.polyline.segments(),
+        "{} vs {}",
+        adaptive.segments(),
+        flat.polyline.segments()
+    );
 }

@@ -2,10 +2,9 @@
 
 use crate::curve::{Curve, ScalarOf};
 use crate::curves::CubicBez;
-use crate::measure::roots::roots_in;
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 use super::Polyline;
 
@@ -38,7 +37,10 @@ pub fn deviation<C: Curve>(curve: &C, polyline: &Polyline<C::Point>) -> Deviatio
     let pts = &polyline.points;
     let params = &polyline.params;
     let zero = ScalarOf::<C>::ZERO;
-    let mut worst = Deviation { distance: zero, t: params.first().copied().unwrap_or(zero) };
+    let mut worst = Deviation {
+        distance: zero,
+        t: params.first().copied().unwrap_or(zero),
+    };
     if pts.len() < 2 {
         if let Some(&p) = pts.first() {
             let (a, b) = curve.domain();
@@ -56,7 +58,9 @@ pub fn deviation<C: Curve>(curve: &C, polyline: &Polyline<C::Point>) -> Deviatio
         let q = curve.eval(t);
         let lo = i.saturating_sub(1);
         let hi = (i + 1).min(pts.len() - 2);
-        (lo..=hi).map(|j| distance_to_segment(q, pts[j], pts[j + 1])).fold(ScalarOf::<C>::infinity(), |a, b| a.min(b))
+        (lo..=hi)
+            .map(|j| distance_to_segment(q, pts[j], pts[j + 1]))
+            .fold(ScalarOf::<C>::infinity(), |a, b| a.min(b))
     };
     let samples = 64;
     for i in 0..pts.len() - 1 {
@@ -72,7 +76,10 @@ pub fn deviation<C: Curve>(curve: &C, polyline: &Polyline<C::Point>) -> Deviatio
             }
         }
         // Golden-section search for the maximum around the best sample.
-        let (mut a, mut b) = (t0 + h * ScalarOf::<C>::from_usize(best_k.saturating_sub(1)), t0 + h * ScalarOf::<C>::from_usize((best_k + 1).min(samples)));
+        let (mut a, mut b) = (
+            t0 + h * ScalarOf::<C>::from_usize(best_k.saturating_sub(1)),
+            t0 + h * ScalarOf::<C>::from_usize((best_k + 1).min(samples)),
+        );
         let g = ScalarOf::<C>::from_f64(0.618_033_988_749_895);
         let (mut c, mut d) = (b - (b - a) * g, a + (b - a) * g);
         let (mut fc, mut fd) = (dist(i, c), dist(i, d));
@@ -91,7 +98,11 @@ pub fn deviation<C: Curve>(curve: &C, polyline: &Polyline<C::Point>) -> Deviatio
                 fd = dist(i, d);
             }
         }
-        for (t, v) in [(c, fc), (d, fd), (t0 + h * ScalarOf::<C>::from_usize(best_k), best)] {
+        for (t, v) in [
+            (c, fc),
+            (d, fd),
+            (t0 + h * ScalarOf::<C>::from_usize(best_k), best),
+        ] {
             if v > worst.distance {
                 worst = Deviation { distance: v, t };
             }
@@ -127,7 +138,8 @@ pub fn piece_deviation<P: Vector>(curve: &CubicBez<P>, t0: P::Scalar, t1: P::Sca
             let n1 = d1v.length();
             let n2 = d2v.length();
             let dot = d1v.dot(d2v);
-            let parallel = (n1 * n2 - dot.abs()) <= P::Scalar::epsilon() * P::Scalar::from_f64(64.0) * (n1 * n2);
+            let parallel =
+                (n1 * n2 - dot.abs()) <= P::Scalar::epsilon() * P::Scalar::from_f64(64.0) * (n1 * n2);
             if P::DIM <= 2 || parallel || n1 == zero || n2 == zero {
                 // Signed distances along one perpendicular direction.
                 let (d1, d2) = if n1 >= n2 {
@@ -137,10 +149,32 @@ pub fn piece_deviation<P: Vector>(curve: &CubicBez<P>, t0: P::Scalar, t1: P::Sca
                 };
                 // f(u) = 3[d1 u + (d2 - 2 d1) u² + (d1 - d2) u³]
                 let f = |u: P::Scalar| three * u * (one - u) * (d1 + (d2 - d1) * u);
+                // f'(u)/3 = d1 + 2(d2 - 2d1) u + 3(d1 - d2) u², solved in closed form.
+                let (qa, qb, qc) = (
+                    three * (d1 - d2),
+                    P::Scalar::from_f64(2.0) * (d2 - P::Scalar::from_f64(2.0) * d1),
+                    d1,
+                );
                 let mut best = zero;
-                let (qa, qb, qc) = (three * (d1 - d2), P::Scalar::from_f64(2.0) * (d2 - P::Scalar::from_f64(2.0) * d1), d1);
-                for u in roots_in(&[qc, qb, qa], zero, one) {
-                    best = best.max(f(u).abs());
+                let mut consider = |u: P::Scalar| {
+                    if u > zero && u < one {
+                        best = best.max(f(u).abs());
+                    }
+                };
+                if qa.abs() <= P::Scalar::epsilon() * (qb.abs() + qc.abs()) {
+                    if qb != zero {
+                        consider(-qc / qb);
+                    }
+                } else {
+                    let disc = qb * qb - P::Scalar::from_f64(4.0) * qa * qc;
+                    if disc >= zero {
+                        // The stable pair of roots: q = -(b + sign(b)√disc)/2, u = q/a, c/q.
+                        let q = -(qb + disc.sqrt().copysign(qb)) * P::Scalar::from_f64(0.5);
+                        consider(q / qa);
+                        if q != zero {
+                            consider(qc / q);
+                        }
+                    }
                 }
                 return best;
             }
@@ -148,7 +182,8 @@ pub fn piece_deviation<P: Vector>(curve: &CubicBez<P>, t0: P::Scalar, t1: P::Sca
             let (p, q, r) = (n1 * n1, dot, n2 * n2);
             let g = |u: P::Scalar| {
                 let w = one - u;
-                (three * u * w) * ((w * w * p + P::Scalar::from_f64(2.0) * u * w * q + u * u * r).max(zero)).sqrt()
+                (three * u * w)
+                    * ((w * w * p + P::Scalar::from_f64(2.0) * u * w * q + u * u * r).max(zero)).sqrt()
             };
             return sample_and_refine(g);
         }
@@ -171,7 +206,10 @@ fn sample_and_refine<S: Scalar>(f: impl Fn(S) -> S) -> S {
             at = k;
         }
     }
-    let (mut a, mut b) = (h * S::from_usize(at.saturating_sub(1)), h * S::from_usize((at + 1).min(n)));
+    let (mut a, mut b) = (
+        h * S::from_usize(at.saturating_sub(1)),
+        h * S::from_usize((at + 1).min(n)),
+    );
     let g = S::from_f64(0.618_033_988_749_895);
     for _ in 0..40 {
         let (c, d) = (b - (b - a) * g, a + (b - a) * g);

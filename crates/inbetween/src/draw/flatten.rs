@@ -12,9 +12,9 @@
 use crate::curve::{Curve, Differentiable};
 use crate::curves::{Bezier, CubicBez, CubicHermite, CubicPoly, Line, Polynomial, QuadBez};
 use crate::spline::{BSpline, Spline};
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 use super::{Polyline, piece_deviation, subdivide_flat};
 
@@ -22,7 +22,13 @@ use super::{Polyline, piece_deviation, subdivide_flat};
 pub trait Flatten: Curve {
     /// Appends vertices for parameters after the start (the caller has pushed the start
     /// point), mapping the curve's parameter `u` to `offset + scale · u` in `params`.
-    fn flatten_into(&self, tolerance: <Self::Point as Vector>::Scalar, offset: <Self::Point as Vector>::Scalar, scale: <Self::Point as Vector>::Scalar, out: &mut Polyline<Self::Point>);
+    fn flatten_into(
+        &self,
+        tolerance: <Self::Point as Vector>::Scalar,
+        offset: <Self::Point as Vector>::Scalar,
+        scale: <Self::Point as Vector>::Scalar,
+        out: &mut Polyline<Self::Point>,
+    );
 }
 
 /// Flattens `curve` to a polyline whose maximum distance from the curve is at most
@@ -37,14 +43,17 @@ pub trait Flatten: Curve {
 /// ```
 pub fn flatten<C: Flatten>(curve: &C, tolerance: <C::Point as Vector>::Scalar) -> Polyline<C::Point> {
     let (a, b) = curve.domain();
-    let mut out = Polyline { points: vec![curve.eval(a)], params: vec![a] };
+    let mut out = Polyline {
+        points: vec![curve.eval(a)],
+        params: vec![a],
+    };
     let tol = tolerance.abs().max(<C::Point as Vector>::Scalar::epsilon());
     curve.flatten_into(tol, a, b - a, &mut out);
     out
 }
 
 /// Number of density samples across a cubic.
-const DENSITY_SAMPLES: usize = 16;
+const DENSITY_SAMPLES: usize = 64;
 
 impl<P: Vector> Flatten for CubicBez<P> {
     fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
@@ -54,7 +63,11 @@ impl<P: Vector> Flatten for CubicBez<P> {
             let d1 = self.derivative(t, 1);
             let d2 = self.derivative(t, 2);
             let s2 = d1.length_squared();
-            let across = if s2 > zero { d2 - d1 * (d1.dot(d2) / s2) } else { d2 };
+            let across = if s2 > zero {
+                d2 - d1 * (d1.dot(d2) / s2)
+            } else {
+                d2
+            };
             (across.length() / (P::Scalar::from_f64(8.0) * target)).sqrt()
         };
         // Cumulative integral of the density by the trapezoid rule.
@@ -80,7 +93,11 @@ impl<P: Vector> Flatten for CubicBez<P> {
                     k += 1;
                 }
                 let span = cumulative[k + 1] - cumulative[k];
-                let frac = if span > zero { (target_g - cumulative[k]) / span } else { zero };
+                let frac = if span > zero {
+                    (target_g - cumulative[k]) / span
+                } else {
+                    zero
+                };
                 step * (P::Scalar::from_usize(k) + frac)
             };
             emit_checked(self, t_prev, t, tol, offset, scale, out, 0);
@@ -91,7 +108,16 @@ impl<P: Vector> Flatten for CubicBez<P> {
 
 /// Emits the piece `[t0, t1]` if it is within `tol` of its chord, else splits it.
 #[allow(clippy::too_many_arguments)]
-fn emit_checked<P: Vector>(c: &CubicBez<P>, t0: P::Scalar, t1: P::Scalar, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>, depth: u32) {
+fn emit_checked<P: Vector>(
+    c: &CubicBez<P>,
+    t0: P::Scalar,
+    t1: P::Scalar,
+    tol: P::Scalar,
+    offset: P::Scalar,
+    scale: P::Scalar,
+    out: &mut Polyline<P>,
+    depth: u32,
+) {
     if depth < 32 && piece_deviation(c, t0, t1) > tol {
         let m = (t0 + t1) * P::Scalar::from_f64(0.5);
         emit_checked(c, t0, m, tol, offset, scale, out, depth + 1);
@@ -159,7 +185,13 @@ impl<P: Vector> Flatten for Polynomial<P> {
 
 impl<C: Flatten> Flatten for Spline<C> {
     /// Each segment in turn, parameters mapped to the spline's knots.
-    fn flatten_into(&self, tol: <C::Point as Vector>::Scalar, offset: <C::Point as Vector>::Scalar, scale: <C::Point as Vector>::Scalar, out: &mut Polyline<C::Point>) {
+    fn flatten_into(
+        &self,
+        tol: <C::Point as Vector>::Scalar,
+        offset: <C::Point as Vector>::Scalar,
+        scale: <C::Point as Vector>::Scalar,
+        out: &mut Polyline<C::Point>,
+    ) {
         let (a, b) = self.domain();
         for (i, seg) in self.segments().iter().enumerate() {
             let (k0, k1) = (self.knots()[i], self.knots()[i + 1]);

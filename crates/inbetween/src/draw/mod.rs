@@ -18,9 +18,9 @@ pub use flatten::{Flatten, flatten};
 use crate::batch;
 use crate::curve::{Curve, ScalarOf};
 use crate::curves::{Bezier, CubicBez};
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 /// A polyline approximating a curve: vertex `i` is the curve's point at `params[i]`.
 #[derive(Clone, Debug, PartialEq)]
@@ -55,7 +55,13 @@ pub fn step<C: Curve>(curve: &C, segments: usize) -> Polyline<C::Point> {
     let n = segments.max(1);
     let (a, b) = curve.domain();
     let params: Vec<ScalarOf<C>> = (0..=n)
-        .map(|i| if i == n { b } else { a + (b - a) * ScalarOf::<C>::from_usize(i) / ScalarOf::<C>::from_usize(n) })
+        .map(|i| {
+            if i == n {
+                b
+            } else {
+                a + (b - a) * ScalarOf::<C>::from_usize(i) / ScalarOf::<C>::from_usize(n)
+            }
+        })
         .collect();
     let points = params.iter().map(|&t| curve.eval(t)).collect();
     Polyline { points, params }
@@ -67,7 +73,9 @@ pub fn forward_differencing<P: Vector>(curve: &CubicBez<P>, segments: usize) -> 
     let n = segments.max(1);
     let mut points = vec![P::ZERO; n + 1];
     batch::forward_difference(&curve.to_poly(), &mut points);
-    let params = (0..=n).map(|i| P::Scalar::from_usize(i) / P::Scalar::from_usize(n)).collect();
+    let params = (0..=n)
+        .map(|i| P::Scalar::from_usize(i) / P::Scalar::from_usize(n))
+        .collect();
     Polyline { points, params }
 }
 
@@ -81,7 +89,14 @@ pub struct Subdivision<P: Vector> {
     pub polyline: Polyline<P>,
 }
 
-fn subdivide_rec<P: Vector>(b: &Bezier<P>, t0: P::Scalar, t1: P::Scalar, stop: &impl Fn(&Bezier<P>, u32) -> bool, depth: u32, out: &mut Vec<(P::Scalar, Vec<P>)>) {
+fn subdivide_rec<P: Vector>(
+    b: &Bezier<P>,
+    t0: P::Scalar,
+    t1: P::Scalar,
+    stop: &impl Fn(&Bezier<P>, u32) -> bool,
+    depth: u32,
+    out: &mut Vec<(P::Scalar, Vec<P>)>,
+) {
     if stop(b, depth) {
         out.push((t1, b.points().to_vec()));
         return;
@@ -101,7 +116,10 @@ fn collect<P: Vector>(b: &Bezier<P>, pieces: Vec<(P::Scalar, Vec<P>)>) -> Subdiv
         params.push(t);
         polygons.push(poly);
     }
-    Subdivision { polygons, polyline: Polyline { points, params } }
+    Subdivision {
+        polygons,
+        polyline: Polyline { points, params },
+    }
 }
 
 /// Segment count and measured maximum deviation of a polyline drawn for a curve.
@@ -115,7 +133,10 @@ pub struct Stats<S> {
 
 /// The statistics of `polyline` as a drawing of `curve`.
 pub fn stats<C: Curve>(curve: &C, polyline: &Polyline<C::Point>) -> Stats<ScalarOf<C>> {
-    Stats { segments: polyline.segments(), max_deviation: deviation(curve, polyline).distance }
+    Stats {
+        segments: polyline.segments(),
+        max_deviation: deviation(curve, polyline).distance,
+    }
 }
 
 /// The asymptotically fewest segments that keep within `tolerance` of a plane or space
@@ -128,18 +149,34 @@ pub fn optimal_segments<C: crate::curve::Differentiable>(curve: &C, tolerance: S
         let d1 = curve.derivative(t, 1);
         let d2 = curve.derivative(t, 2);
         let s2 = d1.length_squared();
-        let across = if s2 > ScalarOf::<C>::ZERO { d2 - d1 * (d1.dot(d2) / s2) } else { d2 };
+        let across = if s2 > ScalarOf::<C>::ZERO {
+            d2 - d1 * (d1.dot(d2) / s2)
+        } else {
+            d2
+        };
         (across.length() / eight_tol).sqrt()
     };
     let rough = crate::measure::integrate(&f, a, b, ScalarOf::<C>::from_f64(1e-2));
-    crate::measure::integrate(&f, a, b, ScalarOf::<C>::from_f64(1e-6) * (ScalarOf::<C>::ONE + rough))
+    crate::measure::integrate(
+        &f,
+        a,
+        b,
+        ScalarOf::<C>::from_f64(1e-6) * (ScalarOf::<C>::ONE + rough),
+    )
 }
 
 /// De Casteljau subdivision at `u = 1/2` to a uniform `depth` (`2^depth` pieces).
 pub fn subdivide_depth<P: Vector>(curve: &Bezier<P>, depth: u32) -> Subdivision<P> {
     let depth = depth.min(24);
     let mut out = Vec::new();
-    subdivide_rec(curve, P::Scalar::ZERO, P::Scalar::ONE, &|_, d| d >= depth, 0, &mut out);
+    subdivide_rec(
+        curve,
+        P::Scalar::ZERO,
+        P::Scalar::ONE,
+        &|_, d| d >= depth,
+        0,
+        &mut out,
+    );
     collect(curve, out)
 }
 
@@ -155,7 +192,9 @@ pub fn subdivide_flat<P: Vector>(curve: &Bezier<P>, tolerance: P::Scalar) -> Sub
         }
         let pts = b.points();
         let (a, z) = (pts[0], pts[pts.len() - 1]);
-        pts[1..pts.len() - 1].iter().all(|&p| deviation::distance_to_segment(p, a, z) <= tol)
+        pts[1..pts.len() - 1]
+            .iter()
+            .all(|&p| deviation::distance_to_segment(p, a, z) <= tol)
     };
     let mut out = Vec::new();
     subdivide_rec(curve, P::Scalar::ZERO, P::Scalar::ONE, &flat, 0, &mut out);

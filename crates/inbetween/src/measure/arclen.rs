@@ -10,9 +10,9 @@
 //! quadrature (`tests/data/arclen.json`).
 
 use crate::curve::{Curve, Differentiable, ScalarOf};
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 /// Positive Kronrod nodes, outermost first (the last is 0).
 const XK: [f64; 8] = [
@@ -37,7 +37,12 @@ const WK: [f64; 8] = [
     0.209_482_141_084_727_83,
 ];
 /// Gauss weights for the nodes `XK[1], XK[3], XK[5], XK[7]`.
-const WG: [f64; 4] = [0.129_484_966_168_869_7, 0.279_705_391_489_276_7, 0.381_830_050_505_118_9, 0.417_959_183_673_469_4];
+const WG: [f64; 4] = [
+    0.129_484_966_168_869_7,
+    0.279_705_391_489_276_7,
+    0.381_830_050_505_118_9,
+    0.417_959_183_673_469_4,
+];
 
 /// The 15-point Kronrod and 7-point Gauss estimates of `∫ₐᵇ f`.
 #[inline]
@@ -108,7 +113,12 @@ pub trait ArcLength: Differentiable {
     }
 
     /// The length between parameters `t0` and `t1` (negative when `t1 < t0`).
-    fn arclen_range(&self, t0: ScalarOf<Self>, t1: ScalarOf<Self>, accuracy: ScalarOf<Self>) -> ScalarOf<Self> {
+    fn arclen_range(
+        &self,
+        t0: ScalarOf<Self>,
+        t1: ScalarOf<Self>,
+        accuracy: ScalarOf<Self>,
+    ) -> ScalarOf<Self> {
         integrate(&|t| self.derivative(t, 1).length(), t0, t1, accuracy)
     }
 
@@ -186,14 +196,21 @@ impl<C: Differentiable> ArcLengthParam<C> {
         let segments = 32;
         let (a, b) = curve.domain();
         let n = ScalarOf::<C>::from_usize(segments);
-        let table_t: Vec<_> = (0..=segments).map(|i| a + (b - a) * ScalarOf::<C>::from_usize(i) / n).collect();
+        let table_t: Vec<_> = (0..=segments)
+            .map(|i| a + (b - a) * ScalarOf::<C>::from_usize(i) / n)
+            .collect();
         let mut table_s = vec![ScalarOf::<C>::ZERO];
         let share = accuracy / n;
         for w in table_t.windows(2) {
             let last = table_s[table_s.len() - 1];
             table_s.push(last + curve.arclen_range(w[0], w[1], share));
         }
-        ArcLengthParam { curve, table_s, table_t, accuracy }
+        ArcLengthParam {
+            curve,
+            table_s,
+            table_t,
+            accuracy,
+        }
     }
 
     /// The total length `L`.
@@ -205,11 +222,19 @@ impl<C: Differentiable> ArcLengthParam<C> {
     pub fn param_at(&self, s: ScalarOf<C>) -> ScalarOf<C> {
         let zero = ScalarOf::<C>::ZERO;
         let s = s.max(zero).min(self.length());
-        let i = self.table_s.partition_point(|&x| x <= s).clamp(1, self.table_s.len() - 1) - 1;
+        let i = self
+            .table_s
+            .partition_point(|&x| x <= s)
+            .clamp(1, self.table_s.len() - 1)
+            - 1;
         let (s0, s1) = (self.table_s[i], self.table_s[i + 1]);
         let (mut lo, mut hi) = (self.table_t[i], self.table_t[i + 1]);
         let span = s1 - s0;
-        let mut t = if span > zero { lo + (hi - lo) * ((s - s0) / span) } else { lo };
+        let mut t = if span > zero {
+            lo + (hi - lo) * ((s - s0) / span)
+        } else {
+            lo
+        };
         let tol = self.accuracy * ScalarOf::<C>::from_f64(0.25);
         let mut len = s0 + self.curve.arclen_range(lo, t, tol);
         for _ in 0..60 {
@@ -224,7 +249,11 @@ impl<C: Differentiable> ArcLengthParam<C> {
             }
             let speed = self.curve.derivative(t, 1).length();
             let newton = t - err / speed;
-            let next = if speed > zero && newton > lo && newton < hi { newton } else { (lo + hi) * ScalarOf::<C>::from_f64(0.5) };
+            let next = if speed > zero && newton > lo && newton < hi {
+                newton
+            } else {
+                (lo + hi) * ScalarOf::<C>::from_f64(0.5)
+            };
             len += self.curve.arclen_range(t, next, tol);
             t = next;
         }
