@@ -151,6 +151,31 @@ impl<P: Vector> CubicBez<P> {
     }
 }
 
+impl<P: crate::vector::Vector2> CubicBez<P> {
+    /// The inflection points of a plane cubic: the parameters in `(0, 1)` where the
+    /// signed curvature changes sign, the roots of `Q'(u) × Q''(u)` (a quadratic, since
+    /// the cubic terms cancel).
+    ///
+    /// ```
+    /// use inbetween::CubicBez;
+    /// use glam::DVec2;
+    /// let s = CubicBez::new(DVec2::ZERO, DVec2::new(1.0, 1.0), DVec2::new(2.0, -1.0), DVec2::new(3.0, 0.0));
+    /// assert_eq!(s.inflections(), vec![0.5]);
+    /// ```
+    pub fn inflections(&self) -> Vec<P::Scalar> {
+        let q = self.to_poly();
+        let (two, six) = (P::Scalar::from_f64(2.0), P::Scalar::from_f64(6.0));
+        // Q' = c + 2b u + 3a u², Q'' = 2b + 6a u: Q' × Q'' = 2 c×b + 6 c×a u + 6 b×a u².
+        let c0 = q.c.perp_dot(q.b) * two;
+        let c1 = q.c.perp_dot(q.a) * six;
+        let c2 = q.b.perp_dot(q.a) * six;
+        crate::measure::roots::roots_in(&[c0, c1, c2], P::Scalar::ZERO, P::Scalar::ONE)
+            .into_iter()
+            .filter(|&u| u > P::Scalar::ZERO && u < P::Scalar::ONE)
+            .collect()
+    }
+}
+
 impl<P: Vector> Curve for CubicBez<P> {
     type Point = P;
     /// Bernstein form with shared factors (as kurbo does): 10 multiplies and 6 adds per
