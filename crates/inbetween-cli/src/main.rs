@@ -5,6 +5,8 @@
 //! inbetween sample [FILE] [--steps N | --at T,..] [--derivatives K] [--format csv|json] [--table] [-o FILE]
 //! inbetween plot [FILE] --svg OUT.svg [--png OUT.png] [--azimuth A --elevation E]
 //! inbetween schema [-o FILE]                      the JSON Schema of the curve format
+//! inbetween length [FILE] [--accuracy A] [--from T --to T | --at-length S]
+//! inbetween flatten [FILE] [--method adaptive|step|subdivide|flat] [--tolerance τ] [-o FILE]
 //! ```
 //!
 //! A missing FILE or `-` reads standard input. Errors print one line
@@ -36,6 +38,10 @@ enum Command {
     Plot(cmd::plot::Args),
     /// Print the JSON Schema of the curve description format.
     Schema(cmd::schema::Args),
+    /// Arc length of a curve (or a range), or the parameter at a given length.
+    Length(cmd::length::Args),
+    /// Turn a curve into a polyline (adaptive, step, subdivide, flat) with its statistics.
+    Flatten(cmd::flatten::Args),
 }
 
 fn main() -> ExitCode {
@@ -45,6 +51,8 @@ fn main() -> ExitCode {
         Command::Sample(a) => cmd::sample::run(a),
         Command::Plot(a) => cmd::plot::run(a),
         Command::Schema(a) => cmd::schema::run(a),
+        Command::Length(a) => cmd::length::run(a),
+        Command::Flatten(a) => cmd::flatten::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

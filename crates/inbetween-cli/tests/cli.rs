@@ -401,3 +401,48 @@ fn splines_sample_plot_and_fail_in_one_line() {
         "{err}"
     );
 }
+
+#[test]
+fn length_and_flatten() {
+    let circle = r#"{"type": "circle", "radius": 2}"#;
+    let o = run(&["length"], Some(circle));
+    let l: f64 = stdout(&o).trim().parse().unwrap();
+    assert!((l - 4.0 * std::f64::consts::PI).abs() < 1e-9);
+    let cubic = r#"{"type": "bezier", "points": [[0, 0], [0, 300], [400, 300], [400, 0]]}"#;
+    let half = run(&["length", "--to", "0.5"], Some(cubic));
+    let whole = run(&["length"], Some(cubic));
+    let (h, w): (f64, f64) = (
+        stdout(&half).trim().parse().unwrap(),
+        stdout(&whole).trim().parse().unwrap(),
+    );
+    assert!((2.0 * h - w).abs() < 1e-6, "symmetric curve: {h} vs {w}");
+    let t: f64 = stdout(&run(
+        &["length", "--at-length", &(w / 2.0).to_string()],
+        Some(cubic),
+    ))
+    .trim()
+    .parse()
+    .unwrap();
+    assert!((t - 0.5).abs() < 1e-9);
+    for method in ["adaptive", "step", "subdivide", "flat"] {
+        let o = run(
+            &["flatten", "--method", method, "--tolerance", "0.5"],
+            Some(cubic),
+        );
+        assert!(o.status.success(), "{method}: {}", stderr(&o));
+        let err = stderr(&o);
+        assert!(err.starts_with("segments: "), "{err}");
+        let rows = stdout(&o).lines().count();
+        assert!(rows > 3, "{method}");
+        if method != "step" && method != "subdivide" {
+            let dev: f64 = err.trim().rsplit(' ').next().unwrap().parse().unwrap();
+            assert!(dev <= 0.5, "{method}: {dev}");
+        }
+    }
+    let o = run(&["flatten", "--method", "flat"], Some(circle));
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("needs a curve made of polynomial Bezier pieces"));
+    let o = run(&["flatten", "--tolerance", "0"], Some(cubic));
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("--tolerance: must be a positive number"));
+}

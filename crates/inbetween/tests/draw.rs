@@ -221,30 +221,63 @@ fn nearest_point_is_global() {
             let p = DVec2::new(137.0 * k as f64 - 100.0, 1100.0 - 161.0 * k as f64);
             let n = c.nearest(p);
             // Dense sampling never finds anything closer.
-            let dense = (0..=20_000).map(|i| c.eval(i as f64 / 20_000.0).distance(p)).fold(f64::INFINITY, f64::min);
-            assert!(n.distance <= dense + 1e-9, "{name}: {} vs dense {dense}", n.distance);
+            let dense = (0..=20_000)
+                .map(|i| c.eval(i as f64 / 20_000.0).distance(p))
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                n.distance <= dense + 1e-9,
+                "{name}: {} vs dense {dense}",
+                n.distance
+            );
             assert!((c.eval(n.t) - n.point).length() < 1e-9);
             let s = nearest_sampled(&c, p, 64);
-            assert!((s.distance - n.distance).abs() < 1e-6 * (1.0 + n.distance), "{name}: sampled {} vs exact {}", s.distance, n.distance);
+            assert!(
+                (s.distance - n.distance).abs() < 1e-6 * (1.0 + n.distance),
+                "{name}: sampled {} vs exact {}",
+                s.distance,
+                n.distance
+            );
         }
     }
     let circle = Circle::new(DVec2::new(1.0, 1.0), 2.0).unwrap();
     let n = nearest_sampled(&circle, DVec2::new(5.0, 1.0), 32);
     assert!((n.distance - 2.0).abs() < 1e-12 && (n.point - DVec2::new(3.0, 1.0)).length() < 1e-9);
-    let path = inbetween::spline::BezierSpline::from_points(&[DVec2::ZERO, DVec2::new(1.0, 1.0), DVec2::new(2.0, 1.0), DVec2::new(3.0, 0.0), DVec2::new(4.0, -1.0), DVec2::new(5.0, -1.0), DVec2::new(6.0, 0.0)]).unwrap();
+    let path = inbetween::spline::BezierSpline::from_points(&[
+        DVec2::ZERO,
+        DVec2::new(1.0, 1.0),
+        DVec2::new(2.0, 1.0),
+        DVec2::new(3.0, 0.0),
+        DVec2::new(4.0, -1.0),
+        DVec2::new(5.0, -1.0),
+        DVec2::new(6.0, 0.0),
+    ])
+    .unwrap();
     let n = path.nearest(DVec2::new(4.5, -3.0));
     assert!(n.t > 1.0 && n.t < 2.0);
 }
 
 #[test]
 fn inflections_of_plane_cubics() {
-    let s = CubicBez::new(DVec2::ZERO, DVec2::new(1000.0, 0.0), DVec2::new(0.0, 1000.0), DVec2::new(1000.0, 1000.0));
+    let s = CubicBez::new(
+        DVec2::ZERO,
+        DVec2::new(1000.0, 0.0),
+        DVec2::new(0.0, 1000.0),
+        DVec2::new(1000.0, 1000.0),
+    );
     let inf = s.inflections();
     assert_eq!(inf.len(), 1);
     assert!((inf[0] - 0.5).abs() < 1e-12);
     // The signed curvature changes sign across it.
-    let (a, b) = (s.signed_curvature(inf[0] - 1e-3).unwrap(), s.signed_curvature(inf[0] + 1e-3).unwrap());
+    let (a, b) = (
+        s.signed_curvature(inf[0] - 1e-3).unwrap(),
+        s.signed_curvature(inf[0] + 1e-3).unwrap(),
+    );
     assert!(a * b < 0.0);
-    let arch = CubicBez::new(DVec2::ZERO, DVec2::new(0.0, 1.0), DVec2::new(1.0, 1.0), DVec2::new(1.0, 0.0));
+    let arch = CubicBez::new(
+        DVec2::ZERO,
+        DVec2::new(0.0, 1.0),
+        DVec2::new(1.0, 1.0),
+        DVec2::new(1.0, 0.0),
+    );
     assert!(arch.inflections().is_empty());
 }

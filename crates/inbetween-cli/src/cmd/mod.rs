@@ -1,6 +1,8 @@
 //! One module per subcommand.
 
 pub mod demo;
+pub mod flatten;
+pub mod length;
 pub mod plot;
 pub mod sample;
 pub mod schema;

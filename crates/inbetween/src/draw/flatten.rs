@@ -208,3 +208,48 @@ impl<P: Vector> Flatten for BSpline<P> {
         self.to_bezier().flatten_into(tol, offset, scale, out);
     }
 }
+
+/// Flattens any curve (circles, sines, NURBS, closures) by recursive bisection until each
+/// piece's deviation, measured on 32 samples with refinement, is within `tolerance`.
+/// Not a proof like [`flatten`] (a feature narrower than the sampling could hide), but
+/// measured on every piece; use [`flatten`] for curves that implement [`Flatten`].
+pub fn flatten_sampled<C: Curve>(curve: &C, tolerance: <C::Point as Vector>::Scalar) -> Polyline<C::Point> {
+    let (a, b) = curve.domain();
+    let tol = tolerance.abs().max(<C::Point as Vector>::Scalar::epsilon());
+    let mut out = Polyline {
+        points: vec![curve.eval(a)],
+        params: vec![a],
+    };
+    // Start from 8 pieces so a closed curve (start = end) is not mistaken for a point.
+    let n = 8;
+    let step = (b - a) / <C::Point as Vector>::Scalar::from_usize(n);
+    for i in 0..n {
+        let t0 = a + step * <C::Point as Vector>::Scalar::from_usize(i);
+        let t1 = if i + 1 == n { b } else { t0 + step };
+        sampled_rec(curve, t0, t1, tol, &mut out, 0);
+    }
+    out
+}
+
+fn sampled_rec<C: Curve>(
+    c: &C,
+    t0: <C::Point as Vector>::Scalar,
+    t1: <C::Point as Vector>::Scalar,
+    tol: <C::Point as Vector>::Scalar,
+    out: &mut Polyline<C::Point>,
+    depth: u32,
+) {
+    let (p0, p1) = (c.eval(t0), c.eval(t1));
+    let piece = Polyline {
+        points: vec![p0, p1],
+        params: vec![t0, t1],
+    };
+    if depth < 30 && super::deviation(c, &piece).distance > tol {
+        let m = (t0 + t1) * <C::Point as Vector>::Scalar::from_f64(0.5);
+        sampled_rec(c, t0, m, tol, out, depth + 1);
+        sampled_rec(c, m, t1, tol, out, depth + 1);
+        return;
+    }
+    out.points.push(p1);
+    out.params.push(t1);
+}

@@ -13,7 +13,7 @@ mod deviation;
 mod flatten;
 
 pub use deviation::{Deviation, deviation, piece_deviation};
-pub use flatten::{Flatten, flatten};
+pub use flatten::{Flatten, flatten, flatten_sampled};
 
 use crate::batch;
 use crate::curve::{Curve, ScalarOf};

@@ -1,13 +1,13 @@
 //! The nearest point on a curve, found globally.
 
+use crate::basis::power;
 use crate::curve::{Curve, Differentiable, ScalarOf};
 use crate::curves::{Bezier, CubicBez, CubicHermite, CubicPoly, Line, Polynomial, QuadBez};
-use crate::basis::power;
 use crate::measure::roots::roots_in;
 use crate::spline::Spline;
-use crate::vector::{Scalar, Vector};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
 
 /// The point of a curve nearest to a query point.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -40,13 +40,21 @@ fn nearest_power<P: Vector>(coeffs: &[P], p: P) -> NearestPoint<P> {
             prod[i + j] += a.dot(*b);
         }
     }
-    let mut best = NearestPoint { t: P::Scalar::ZERO, point: coeffs[0], distance: coeffs[0].distance(p) };
+    let mut best = NearestPoint {
+        t: P::Scalar::ZERO,
+        point: coeffs[0],
+        distance: coeffs[0].distance(p),
+    };
     let one = P::Scalar::ONE;
     for t in roots_in(&prod, P::Scalar::ZERO, one).into_iter().chain([one]) {
         let q = power::horner(coeffs, t);
         let d = q.distance(p);
         if d < best.distance {
-            best = NearestPoint { t, point: q, distance: d };
+            best = NearestPoint {
+                t,
+                point: q,
+                distance: d,
+            };
         }
     }
     best
@@ -103,14 +111,23 @@ pub fn nearest_sampled<C: Differentiable>(curve: &C, p: C::Point, samples: usize
     let (a, b) = curve.domain();
     let h = (b - a) / ScalarOf::<C>::from_usize(n);
     let dist = |t: ScalarOf<C>| curve.eval(t).distance(p);
-    let d: Vec<ScalarOf<C>> = (0..=n).map(|i| dist(a + h * ScalarOf::<C>::from_usize(i))).collect();
-    let mut best = NearestPoint { t: a, point: curve.eval(a), distance: d[0] };
+    let d: Vec<ScalarOf<C>> = (0..=n)
+        .map(|i| dist(a + h * ScalarOf::<C>::from_usize(i)))
+        .collect();
+    let mut best = NearestPoint {
+        t: a,
+        point: curve.eval(a),
+        distance: d[0],
+    };
     for i in 0..=n {
         let is_min = (i == 0 || d[i] <= d[i - 1]) && (i == n || d[i] <= d[i + 1]);
         if !is_min {
             continue;
         }
-        let (mut lo, mut hi) = (a + h * ScalarOf::<C>::from_usize(i.saturating_sub(1)), a + h * ScalarOf::<C>::from_usize((i + 1).min(n)));
+        let (mut lo, mut hi) = (
+            a + h * ScalarOf::<C>::from_usize(i.saturating_sub(1)),
+            a + h * ScalarOf::<C>::from_usize((i + 1).min(n)),
+        );
         let mut t = a + h * ScalarOf::<C>::from_usize(i);
         for _ in 0..50 {
             let q = curve.eval(t) - p;
@@ -124,7 +141,11 @@ pub fn nearest_sampled<C: Differentiable>(curve: &C, p: C::Point, samples: usize
                 lo = t;
             }
             let newton = t - g / gp;
-            let next = if gp > ScalarOf::<C>::ZERO && newton > lo && newton < hi { newton } else { (lo + hi) * ScalarOf::<C>::from_f64(0.5) };
+            let next = if gp > ScalarOf::<C>::ZERO && newton > lo && newton < hi {
+                newton
+            } else {
+                (lo + hi) * ScalarOf::<C>::from_f64(0.5)
+            };
             if (next - t).abs() <= ScalarOf::<C>::epsilon() * (ScalarOf::<C>::ONE + t.abs()) {
                 t = next;
                 break;
@@ -133,7 +154,11 @@ pub fn nearest_sampled<C: Differentiable>(curve: &C, p: C::Point, samples: usize
         }
         let dt = dist(t);
         if dt < best.distance {
-            best = NearestPoint { t, point: curve.eval(t), distance: dt };
+            best = NearestPoint {
+                t,
+                point: curve.eval(t),
+                distance: dt,
+            };
         }
     }
     best

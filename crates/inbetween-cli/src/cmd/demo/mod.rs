@@ -14,6 +14,7 @@ use inbetween_io::svg::{escape, to_svg};
 
 use crate::figures::{add_arrow, add_bezier, add_box, add_control_polygon, add_hull, label};
 
+mod drawing;
 mod splines;
 
 /// Options of `inbetween demo`.
@@ -85,6 +86,9 @@ fn entries() -> Vec<Entry> {
         splines::nurbs_circle_figure(),
         splines::weights_figure(),
         splines::overshoot_figure(),
+        drawing::methods_figure(),
+        drawing::subdivision_figure(),
+        drawing::arclength_figure(),
     ]
 }
 
@@ -611,7 +615,7 @@ mod tests {
     #[test]
     fn every_entry_has_a_figure_and_a_caption() {
         let entries = entries();
-        assert!(entries.len() >= 17);
+        assert!(entries.len() >= 20);
         for e in &entries {
             assert!(!e.figure.items.is_empty(), "{}", e.file);
             assert!(e.caption.len() > 40, "{}", e.file);

@@ -1,0 +1,164 @@
+//! The drawing and measuring figures of the demo page.
+
+use glam::DVec2;
+use inbetween::draw;
+use inbetween::measure::{ArcLength, ArcLengthParam};
+use inbetween::prelude::*;
+use inbetween_io::figure::{Anchor, Figure, Item, Stroke, palette};
+
+use super::{Entry, H, W, dots};
+use crate::figures::label;
+
+fn demo_curve() -> CubicBez<DVec2> {
+    CubicBez::new(
+        DVec2::new(0.0, 0.0),
+        DVec2::new(0.3, 3.0),
+        DVec2::new(3.7, -1.0),
+        DVec2::new(4.0, 2.0),
+    )
+}
+
+/// The four methods on the same curve at the same tolerance.
+pub(super) fn methods_figure() -> Entry {
+    let c = demo_curve();
+    let tol = 0.01;
+    let mut fig = Figure::new(W, H);
+    fig.grid = false;
+    // Each method in its own band, offset vertically.
+    let adaptive = draw::flatten(&c, tol);
+    let flat = draw::subdivide_flat(&c.to_bezier(), tol).polyline;
+    // Uniform stepping and forward differencing need this many steps to reach the tolerance.
+    let mut n = 1;
+    while draw::stats(&c, &draw::step(&c, n)).max_deviation > tol {
+        n += 1;
+    }
+    let stepped = draw::step(&c, n);
+    let fd = draw::forward_differencing(&c, n);
+    let rows = [
+        ("uniform steps", stepped),
+        ("forward differencing", fd),
+        ("subdivision, flatness test", flat),
+        ("adaptive flattener", adaptive),
+    ];
+    for (i, (name, poly)) in rows.iter().enumerate() {
+        let offset = DVec2::new(5.2 * (i % 2) as f64, -4.6 * (i / 2) as f64);
+        let st = draw::stats(&c, poly);
+        let pts: Vec<DVec2> = poly.points.iter().map(|&p| p + offset).collect();
+        fig.push(Item::Polyline {
+            points: pts.clone(),
+            stroke: Stroke::solid(palette::CURVE, 1.5),
+            closed: false,
+        });
+        dots(&mut fig, &pts, palette::CURVE2, 2.2);
+        let stats = format!("{} segments, max deviation {:.4}", st.segments, st.max_deviation);
+        for (line, text) in [(0.0, name.to_string()), (14.0, stats)] {
+            fig.push(Item::Text {
+                at: DVec2::new(2.0, -0.8) + offset,
+                offset: DVec2::new(0.0, line),
+                text,
+                size: 11.0,
+                color: palette::TEXT,
+                anchor: Anchor::Middle,
+            });
+        }
+    }
+    Entry::new(
+        "drawing-methods.svg",
+        "Four ways to draw a curve at tolerance 0.01",
+        "The same cubic drawn to within 0.01: uniform steps and forward differencing (same points, additions only) need the step that suits the tightest bend everywhere; de Casteljau subdivision with a flatness test on the control polygon adapts but is conservative; the adaptive flattener places vertices by the curvature density and checks each piece exactly. Counts and deviations are measured.",
+        fig,
+    )
+}
+
+/// De Casteljau subdivision at depths 1 to 4, with the control polygons at the limit.
+pub(super) fn subdivision_figure() -> Entry {
+    let c = demo_curve().to_bezier();
+    let mut fig = Figure::new(W, H);
+    fig.grid = false;
+    for depth in 1..=4u32 {
+        let offset = DVec2::new(5.0 * ((depth - 1) % 2) as f64, -4.5 * ((depth - 1) / 2) as f64);
+        let sub = draw::subdivide_depth(&c, depth);
+        let curve: Vec<DVec2> = c.sample_uniform(100).into_iter().map(|p| p + offset).collect();
+        fig.push(Item::Polyline {
+            points: curve,
+            stroke: Stroke::solid(palette::CURVE.alpha(90), 3.0),
+            closed: false,
+        });
+        for poly in &sub.polygons {
+            let pts: Vec<DVec2> = poly.iter().map(|&p| p + offset).collect();
+            fig.push(Item::Polyline {
+                points: pts.clone(),
+                stroke: Stroke::solid(palette::CURVE2, 1.2),
+                closed: false,
+            });
+            dots(&mut fig, &pts, palette::CURVE2, 2.0);
+        }
+        fig.push(label(
+            DVec2::new(2.0, -1.4) + offset,
+            &format!("depth {depth}: {} pieces", sub.polygons.len()),
+            DVec2::ZERO,
+            Anchor::Middle,
+        ));
+    }
+    Entry::new(
+        "subdivision.svg",
+        "de Casteljau subdivision, depths 1 to 4",
+        "Splitting at u = ½ again and again: the control polygons of the pieces (orange) close in on the curve (blue) quickly, which is why drawing the polygons at the limit draws the curve.",
+        fig,
+    )
+}
+
+/// Equal steps in u against equal steps in arc length.
+pub(super) fn arclength_figure() -> Entry {
+    let c = CubicBez::new(
+        DVec2::new(0.0, 0.0),
+        DVec2::new(0.2, 2.5),
+        DVec2::new(1.0, 2.5),
+        DVec2::new(4.0, 0.5),
+    );
+    let mut fig = Figure::new(W, H);
+    let n = 16;
+    let r = ArcLengthParam::new(c, 1e-9);
+    let l = r.length();
+    let offset = DVec2::new(0.0, -3.2);
+    for (shift, pts) in [
+        (
+            DVec2::ZERO,
+            (0..=n).map(|i| c.eval(i as f64 / n as f64)).collect::<Vec<_>>(),
+        ),
+        (
+            offset,
+            (0..=n)
+                .map(|i| r.eval(l * i as f64 / n as f64))
+                .collect::<Vec<_>>(),
+        ),
+    ] {
+        let curve: Vec<DVec2> = c.sample_uniform(200).into_iter().map(|p| p + shift).collect();
+        fig.push(Item::Polyline {
+            points: curve,
+            stroke: Stroke::solid(palette::CURVE, 2.0),
+            closed: false,
+        });
+        let moved: Vec<DVec2> = pts.iter().map(|&p| p + shift).collect();
+        dots(&mut fig, &moved, palette::CURVE2, 3.5);
+    }
+    fig.grid = false;
+    fig.push(label(
+        DVec2::new(2.2, 2.3),
+        "equal steps in u",
+        DVec2::ZERO,
+        Anchor::Start,
+    ));
+    fig.push(label(
+        DVec2::new(2.2, 2.3) + offset,
+        &format!("equal steps in arc length (L = {:.3})", c.arclen(1e-9)),
+        DVec2::ZERO,
+        Anchor::Start,
+    ));
+    Entry::new(
+        "arc-length.svg",
+        "Choose the right parameter: u against arc length",
+        "Seventeen dots at equal steps of u bunch up where the curve is slow and spread where it is fast (top); at equal steps of arc length they are evenly spaced (bottom), the constant-speed motion an animator wants along a path.",
+        fig,
+    )
+}

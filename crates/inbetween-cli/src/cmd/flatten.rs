@@ -1,0 +1,147 @@
+//! `inbetween flatten`: a curve as a polyline, by one of the four methods, with stats.
+
+use std::path::PathBuf;
+
+use inbetween::draw::{self, Polyline};
+use inbetween_io::samples::{self, Sample};
+use inbetween_io::spec::{Coords, Loaded, LoadedCurve};
+
+/// Options of `inbetween flatten`.
+#[derive(clap::Args)]
+pub struct Args {
+    /// Curve description (JSON); omit or `-` for standard input.
+    file: Option<PathBuf>,
+    /// How to turn the curve into lines.
+    #[arg(long, value_enum, default_value_t = Method::Adaptive)]
+    method: Method,
+    /// Maximum distance between curve and polyline (adaptive and flat).
+    #[arg(long, default_value_t = 0.01)]
+    tolerance: f64,
+    /// Number of segments (step).
+    #[arg(long, default_value_t = 32)]
+    segments: usize,
+    /// Subdivision depth (subdivide): 2^depth pieces per Bezier piece.
+    #[arg(long, default_value_t = 4)]
+    depth: u32,
+    /// Output format of the polyline.
+    #[arg(long, value_enum, default_value_t = Format::Csv)]
+    format: Format,
+    /// Write to this file (atomically) instead of standard output.
+    #[arg(short, long)]
+    output: Option<PathBuf>,
+}
+
+/// The four drawing methods.
+#[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+enum Method {
+    /// Adaptive flattening with a guaranteed tolerance (sampled check for curves with no
+    /// Bezier form: circles, sines, NURBS).
+    Adaptive,
+    /// Equal parameter steps.
+    Step,
+    /// De Casteljau subdivision to a uniform depth.
+    Subdivide,
+    /// De Casteljau subdivision until each control polygon is flat within the tolerance.
+    Flat,
+}
+
+/// Output formats.
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum Format {
+    /// `t,x,y,...` rows.
+    Csv,
+    /// `{"dimension", "samples": [{"t", "point"}]}`.
+    Json,
+}
+
+/// Runs the subcommand: the polyline to the output, the statistics to stderr.
+pub fn run(args: Args) -> Result<(), String> {
+    if !(args.tolerance > 0.0) || !args.tolerance.is_finite() {
+        return Err(format!(
+            "--tolerance: must be a positive number, got {}",
+            args.tolerance
+        ));
+    }
+    if !(1..=10_000_000).contains(&args.segments) {
+        return Err(format!(
+            "--segments: must be 1 to 10000000, got {}",
+            args.segments
+        ));
+    }
+    if args.depth > 20 {
+        return Err(format!("--depth: at most 20, got {}", args.depth));
+    }
+    let curve = crate::input::load_curve(args.file.as_deref())?;
+    let text = match &curve {
+        LoadedCurve::D1(c) => render(c, &args)?,
+        LoadedCurve::D2(c) => render(c, &args)?,
+        LoadedCurve::D3(c) => render(c, &args)?,
+        LoadedCurve::D4(c) => render(c, &args)?,
+    };
+    crate::input::write_output(args.output.as_ref(), &text)
+}
+
+/// Joins per-piece polylines into one, mapping each piece's `[0, 1]` to its range.
+fn join<P: Coords>(pieces: impl Iterator<Item = (f64, f64, Polyline<P>)>) -> Polyline<P> {
+    let mut out = Polyline {
+        points: Vec::new(),
+        params: Vec::new(),
+    };
+    for (t0, t1, p) in pieces {
+        let skip = usize::from(!out.points.is_empty());
+        for (q, u) in p.points.iter().zip(&p.params).skip(skip) {
+            out.points.push(*q);
+            out.params.push(t0 + (t1 - t0) * u);
+        }
+    }
+    out
+}
+
+fn render<P: Coords>(c: &Loaded<P>, args: &Args) -> Result<String, String> {
+    let curve = &*c.curve;
+    let needs_bezier = |name: &str| {
+        format!(
+            "--method {name}: needs a curve made of polynomial Bezier pieces (not a circle, sine or NURBS)"
+        )
+    };
+    let poly = match args.method {
+        Method::Adaptive if !c.beziers.is_empty() => join(
+            c.beziers
+                .iter()
+                .map(|(a, b, bez)| (*a, *b, draw::flatten(bez, args.tolerance))),
+        ),
+        Method::Adaptive => draw::flatten_sampled(&curve, args.tolerance),
+        Method::Step => draw::step(&curve, args.segments),
+        Method::Subdivide if !c.beziers.is_empty() => join(
+            c.beziers
+                .iter()
+                .map(|(a, b, bez)| (*a, *b, draw::subdivide_depth(bez, args.depth).polyline)),
+        ),
+        Method::Flat if !c.beziers.is_empty() => join(
+            c.beziers
+                .iter()
+                .map(|(a, b, bez)| (*a, *b, draw::subdivide_flat(bez, args.tolerance).polyline)),
+        ),
+        Method::Subdivide => return Err(needs_bezier("subdivide")),
+        Method::Flat => return Err(needs_bezier("flat")),
+    };
+    let stats = draw::stats(&curve, &poly);
+    eprintln!(
+        "segments: {}, max deviation: {:e}",
+        stats.segments, stats.max_deviation
+    );
+    let list: Vec<Sample> = poly
+        .points
+        .iter()
+        .zip(&poly.params)
+        .map(|(p, &t)| Sample {
+            t,
+            point: p.coords(),
+            derivatives: Vec::new(),
+        })
+        .collect();
+    Ok(match args.format {
+        Format::Csv => samples::to_csv(&list, P::DIM),
+        Format::Json => samples::to_json(&list, P::DIM),
+    })
+}
