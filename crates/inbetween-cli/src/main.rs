@@ -7,6 +7,7 @@
 //! inbetween schema [-o FILE]                      the JSON Schema of the curve format
 //! inbetween length [FILE] [--accuracy A] [--from T --to T | --at-length S]
 //! inbetween flatten [FILE] [--method adaptive|step|subdivide|flat] [--tolerance τ] [-o FILE]
+//! inbetween fit [POINTS.csv] [--tolerance τ] [-o curve.json]
 //! ```
 //!
 //! A missing FILE or `-` reads standard input. Errors print one line
@@ -42,6 +43,8 @@ enum Command {
     Length(cmd::length::Args),
     /// Turn a curve into a polyline (adaptive, step, subdivide, flat) with its statistics.
     Flatten(cmd::flatten::Args),
+    /// Fit a G1 Bezier path to points (CSV in, curve description out).
+    Fit(cmd::fit::Args),
 }
 
 fn main() -> ExitCode {
@@ -53,6 +56,7 @@ fn main() -> ExitCode {
         Command::Schema(a) => cmd::schema::run(a),
         Command::Length(a) => cmd::length::run(a),
         Command::Flatten(a) => cmd::flatten::run(a),
+        Command::Fit(a) => cmd::fit::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -446,3 +446,32 @@ fn length_and_flatten() {
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("--tolerance: must be a positive number"));
 }
+
+#[test]
+fn fit_points_into_a_spline_that_samples_back() {
+    let mut csv = String::from("x,y\n");
+    for i in 0..=80 {
+        let a = i as f64 * 0.05;
+        csv.push_str(&format!(
+            "{},{}\n",
+            a.cos() * (20.0 + 8.0 * a),
+            a.sin() * (20.0 + 8.0 * a)
+        ));
+    }
+    let o = run(&["fit", "--tolerance", "0.2"], Some(&csv));
+    assert!(o.status.success(), "{}", stderr(&o));
+    let err = stderr(&o);
+    let worst: f64 = err.trim().rsplit(' ').next().unwrap().parse().unwrap();
+    assert!(worst <= 0.2, "{err}");
+    // The output is a curve description the other commands read.
+    let back = run(&["sample", "--at", "0"], Some(&stdout(&o)));
+    assert!(back.status.success(), "{}", stderr(&back));
+    assert_eq!(stdout(&back), "t,x,y\n0,20,0\n");
+    let bad = run(&["fit"], Some("x,y\n1,2\n3\n"));
+    assert_eq!(bad.status.code(), Some(1));
+    assert!(
+        stderr(&bad).contains("<stdin>: line 3: expected 2 or 3 numbers, got 1"),
+        "{}",
+        stderr(&bad)
+    );
+}

@@ -37,6 +37,7 @@ pub mod curve;
 pub mod curves;
 pub mod draw;
 mod error;
+pub mod fit;
 pub mod frame;
 pub mod measure;
 pub mod spline;

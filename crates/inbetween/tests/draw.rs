@@ -281,3 +281,51 @@ fn inflections_of_plane_cubics() {
     );
     assert!(arch.inflections().is_empty());
 }
+
+#[test]
+fn fitted_curves_stay_within_tolerance_of_every_point() {
+    use inbetween::fit::fit_curve;
+    use inbetween::measure::Nearest;
+    // A sketched stroke: a spiral with a little deterministic wobble, and a sharp turn.
+    let mut pts: Vec<DVec2> = (0..=200)
+        .map(|i| {
+            let a = i as f64 * 0.05;
+            DVec2::new(a.cos(), a.sin()) * (20.0 + 8.0 * a)
+                + DVec2::new((i as f64 * 1.7).sin(), (i as f64 * 2.3).cos()) * 0.3
+        })
+        .collect();
+    let corner = pts[200];
+    pts.extend((1..=30).map(|i| corner + DVec2::new(i as f64 * 3.0, -(i as f64) * 2.0)));
+    for tol in [2.0, 0.5, 0.1] {
+        let s = fit_curve(&pts, tol).unwrap();
+        for (k, p) in pts.iter().enumerate() {
+            let n = s.nearest(*p);
+            assert!(
+                n.distance <= tol * (1.0 + 1e-9),
+                "tol {tol}: point {k} is {} away",
+                n.distance
+            );
+        }
+        for c in s.continuity_report(1e-9) {
+            assert!(c.g1, "joint {} is not G1 at tol {tol}", c.joint);
+        }
+        if tol >= 2.0 {
+            // Well above the wobble the fit smooths it out with few segments.
+            assert!(
+                s.len() < pts.len() / 8,
+                "tol {tol}: {} segments for {} points",
+                s.len(),
+                pts.len()
+            );
+        }
+    }
+    // Samples of a single cubic fit with one segment.
+    let q = CubicBez::new(
+        DVec3::ZERO,
+        DVec3::new(10.0, 30.0, 5.0),
+        DVec3::new(40.0, 30.0, -5.0),
+        DVec3::new(50.0, 0.0, 0.0),
+    );
+    let samples: Vec<DVec3> = (0..=40).map(|i| q.eval(i as f64 / 40.0)).collect();
+    assert_eq!(fit_curve(&samples, 0.05).unwrap().len(), 1);
+}

@@ -162,3 +162,45 @@ pub(super) fn arclength_figure() -> Entry {
         fig,
     )
 }
+
+/// A sketched stroke fitted with a G1 Bezier path.
+pub(super) fn fit_figure() -> Entry {
+    use inbetween::fit::fit_curve;
+    // A hand-drawn spiral: samples with a little wobble, as a pen or mouse would give.
+    let pts: Vec<DVec2> = (0..=160)
+        .map(|i| {
+            let a = i as f64 * 0.06;
+            DVec2::new(a.cos(), a.sin()) * (1.0 + 0.35 * a)
+                + DVec2::new((i as f64 * 1.3).sin(), (i as f64 * 1.9).cos()) * 0.02
+        })
+        .collect();
+    let tol = 0.05;
+    let spline = fit_curve(&pts, tol).expect("distinct points");
+    let mut fig = Figure::new(W, H);
+    dots(&mut fig, &pts, palette::CONTROL, 1.6);
+    for seg in spline.segments() {
+        crate::figures::add_bezier(&mut fig, &seg.to_bezier(), palette::CURVE, 64);
+        for (a, b) in [(seg.p0, seg.p1), (seg.p3, seg.p2)] {
+            fig.push(Item::Polyline {
+                points: vec![a, b],
+                stroke: Stroke::solid(palette::CURVE2.alpha(160), 1.0),
+                closed: false,
+            });
+        }
+        fig.push(Item::Dot {
+            at: seg.p0,
+            radius: 3.5,
+            fill: palette::CURVE2,
+        });
+    }
+    Entry::new(
+        "fit.svg",
+        "Fitting a sketched stroke",
+        &format!(
+            "{} sampled points (grey) become {} cubic segments, G1 at every joint (orange handles), with every sample within {tol} of the curve (Schneider's algorithm with Newton reparameterisation).",
+            pts.len(),
+            spline.len()
+        ),
+        fig,
+    )
+}

@@ -89,6 +89,7 @@ fn entries() -> Vec<Entry> {
         drawing::methods_figure(),
         drawing::subdivision_figure(),
         drawing::arclength_figure(),
+        drawing::fit_figure(),
     ]
 }
 
