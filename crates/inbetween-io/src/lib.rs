@@ -11,6 +11,7 @@
 pub mod atomic;
 mod error;
 pub mod figure;
+pub mod outline;
 pub mod png;
 pub mod projection;
 pub mod samples;

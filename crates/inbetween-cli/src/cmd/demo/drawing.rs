@@ -204,3 +204,51 @@ pub(super) fn fit_figure() -> Entry {
         fig,
     )
 }
+
+/// A word from a real font through the flattener at two tolerances.
+pub(super) fn glyphs_figure() -> Entry {
+    use inbetween_io::outline::{DEJAVU_SANS, text_outlines};
+    let word = "inbetween";
+    let glyphs =
+        text_outlines(DEJAVU_SANS, word, 100.0, "DejaVuSans.ttf").expect("the shipped font has these glyphs");
+    let mut fig = Figure::new(W, H);
+    fig.grid = false;
+    let mut captions = Vec::new();
+    for (row, tol) in [(0usize, 2.0f64), (1, 0.05)] {
+        let offset = DVec2::new(0.0, -130.0 * row as f64);
+        let mut segments = 0;
+        for contour in glyphs.iter().flatten() {
+            let mut pts: Vec<DVec2> = Vec::new();
+            for piece in &contour.pieces {
+                let poly = draw::flatten(piece, tol);
+                segments += poly.segments();
+                let skip = usize::from(!pts.is_empty());
+                pts.extend(poly.points.iter().skip(skip).map(|&p| p + offset));
+            }
+            fig.push(Item::Polyline {
+                points: pts.clone(),
+                stroke: Stroke::solid(palette::CURVE, 1.2),
+                closed: true,
+            });
+            if row == 0 {
+                dots(&mut fig, &pts, palette::CURVE2, 1.6);
+            }
+        }
+        fig.push(label(
+            DVec2::new(0.0, -35.0) + offset,
+            &format!("tolerance {tol}: {segments} segments"),
+            DVec2::ZERO,
+            Anchor::Start,
+        ));
+        captions.push(format!("{segments} segments at tolerance {tol}"));
+    }
+    Entry::new(
+        "glyphs.svg",
+        "Scalable type: glyph outlines through the flattener",
+        &format!(
+            "The word “{word}” in DejaVu Sans at 100 units per em, its quadratic outlines flattened with a guaranteed tolerance: {} (top, vertices dotted) and {} (bottom). The same outlines serve every size; only the tolerance changes.",
+            captions[0], captions[1]
+        ),
+        fig,
+    )
+}

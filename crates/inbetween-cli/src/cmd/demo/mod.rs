@@ -90,6 +90,7 @@ fn entries() -> Vec<Entry> {
         drawing::subdivision_figure(),
         drawing::arclength_figure(),
         drawing::fit_figure(),
+        drawing::glyphs_figure(),
     ]
 }
 
