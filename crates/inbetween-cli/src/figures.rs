@@ -98,12 +98,23 @@ fn graph_1d(fig: &mut Figure, c: &Loaded<f64>, samples: usize) {
 
 /// The curve drawn as a polyline of `samples` points mapped to the figure by `to_2d`.
 fn add_sampled<P: Coords>(fig: &mut Figure, c: &Loaded<P>, to_2d: impl Fn(f64, P) -> DVec2, samples: usize) {
+    // Flattened to a thousandth of the curve's extent (at most `samples` segments' worth
+    // of detail is ever needed on screen), so the drawing is within a fraction of a
+    // pixel of the curve.
     let (t0, t1) = c.curve.domain();
-    let points = (0..samples)
-        .map(|i| {
-            let t = t0 + (t1 - t0) * i as f64 / (samples - 1) as f64;
-            to_2d(t, c.curve.eval(t))
-        })
+    let probe: Vec<P> = (0..=32)
+        .map(|i| c.curve.eval(t0 + (t1 - t0) * i as f64 / 32.0))
+        .collect();
+    let extent = inbetween::Aabb::from_points(&probe)
+        .map_or(1.0, |b| b.size().max_abs_component())
+        .max(1e-12);
+    let curve = &*c.curve;
+    let poly = inbetween::draw::flatten_sampled(&curve, extent / (samples as f64).max(1000.0));
+    let points = poly
+        .points
+        .iter()
+        .zip(&poly.params)
+        .map(|(&p, &t)| to_2d(t, p))
         .collect();
     fig.push(Item::Polyline {
         points,
