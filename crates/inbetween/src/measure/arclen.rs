@@ -2,11 +2,10 @@
 //!
 //! The length `L = ∫ |Q'(t)| dt` is integrated by adaptive Gauss-Kronrod quadrature
 //! (7-point Gauss nested in 15-point Kronrod, see [`integrate`]): an interval is accepted
-//! when its estimate agrees with that of its two halves and with the embedded Gauss rule
-//! to its share of the requested accuracy, otherwise it is halved. For smooth integrands
-//! these differences overestimate the error by orders of magnitude, so the result is
-//! within `accuracy` of the true length; kinks of the speed (cusps, where `|Q'|` touches
-//! zero) are resolved by the bisection. Tested against 30-digit
+//! when the two rules agree to its share of the requested accuracy, otherwise it is
+//! halved. For smooth integrands the difference overestimates the error by orders of
+//! magnitude, so the result is within `accuracy` of the true length; kinks of the speed
+//! (cusps, where `|Q'|` touches zero) are resolved by the bisection. Tested against 30-digit
 //! quadrature (`tests/data/arclen.json`).
 
 use crate::curve::{Curve, Differentiable, ScalarOf};
@@ -65,36 +64,32 @@ fn gauss_kronrod<S: Scalar>(f: &impl Fn(S) -> S, a: S, b: S) -> (S, S) {
 
 /// Adaptive Gauss-Kronrod integration of `f` over `[a, b]` to absolute `accuracy`.
 ///
-/// Each interval is accepted when its 15-point Kronrod value agrees with the sum of the
-/// Kronrod values of its two halves, and with its own embedded 7-point Gauss value, to
-/// the interval's share of the accuracy; the sum of the halves is returned. Comparing
-/// against the halves (and not only the embedded Gauss rule) is what catches integrands
-/// with a near-kink, such as the speed of a curve close to a cusp.
+/// The interval is always halved once; then each piece is accepted when its 15-point
+/// Kronrod value and the embedded 7-point Gauss value agree to the piece's share of the
+/// accuracy, and halved otherwise (QUADPACK's estimate, which for analytic integrands
+/// overstates the Kronrod error by orders of magnitude). Splitting work is capped, so a
+/// noisy or non-integrable integrand gets the best estimate reached instead of
+/// exponential work.
 pub fn integrate<S: Scalar>(f: &impl Fn(S) -> S, a: S, b: S, accuracy: S) -> S {
-    /// At most this many interval splits in one integration: a noisy or non-integrable
-    /// integrand then gets the best estimate reached instead of exponential work.
     const BUDGET: usize = 20_000;
-    fn rec<S: Scalar>(f: &impl Fn(S) -> S, a: S, b: S, whole: S, tol: S, budget: &mut usize) -> S {
-        let m = (a + b) * S::from_f64(0.5);
-        let (l, lg) = gauss_kronrod(f, a, m);
-        let (r, rg) = gauss_kronrod(f, m, b);
-        let halves = l + r;
-        // Below a few ulps of the piece's own value the difference is rounding noise:
-        // accept it rather than split forever.
-        let noise = S::epsilon() * S::from_f64(64.0) * halves.abs();
-        let err = (whole - halves).abs().max((l - lg).abs() + (r - rg).abs());
+    fn rec<S: Scalar>(f: &impl Fn(S) -> S, a: S, b: S, tol: S, budget: &mut usize) -> S {
+        let (k, g) = gauss_kronrod(f, a, b);
+        // Below a few ulps of the piece's own value the difference is rounding noise.
+        let noise = S::epsilon() * S::from_f64(64.0) * k.abs();
         let tiny = !((b - a).abs() > S::epsilon() * (a.abs() + b.abs()) * S::from_f64(4.0));
-        if err <= tol.max(noise) || *budget == 0 || tiny {
-            return halves;
+        if (k - g).abs() <= tol.max(noise) || *budget == 0 || tiny {
+            return k;
         }
         *budget -= 1;
+        let m = (a + b) * S::from_f64(0.5);
         let half = tol * S::from_f64(0.5);
-        rec(f, a, m, l, half, budget) + rec(f, m, b, r, half, budget)
+        rec(f, a, m, half, budget) + rec(f, m, b, half, budget)
     }
     let tol = accuracy.abs().max(S::epsilon() * S::from_f64(16.0));
-    let (whole, _) = gauss_kronrod(f, a, b);
+    let m = (a + b) * S::from_f64(0.5);
     let mut budget = BUDGET;
-    rec(f, a, b, whole, tol, &mut budget)
+    let half = tol * S::from_f64(0.5);
+    rec(f, a, m, half, &mut budget) + rec(f, m, b, half, &mut budget)
 }
 
 /// Arc length for every differentiable curve.
@@ -119,7 +114,14 @@ pub trait ArcLength: Differentiable {
         t1: ScalarOf<Self>,
         accuracy: ScalarOf<Self>,
     ) -> ScalarOf<Self> {
-        integrate(&|t| self.derivative(t, 1).length(), t0, t1, accuracy)
+        // sqrt(|Q'|²) directly: the robust `length` is slower and only matters for
+        // coordinates beyond 1e150.
+        integrate(
+            &|t| self.derivative(t, 1).length_squared().sqrt(),
+            t0,
+            t1,
+            accuracy,
+        )
     }
 
     /// The parameter where the length from the start of the domain reaches `s` (clamped
