@@ -7,17 +7,7 @@ use crate::vector::{Float, FloatConst};
 use crate::vector::{Scalar, Vector};
 
 use super::Polyline;
-
-/// Distance from `p` to the segment `ab`.
-pub(crate) fn distance_to_segment<P: Vector>(p: P, a: P, b: P) -> P::Scalar {
-    let ab = b - a;
-    let len2 = ab.length_squared();
-    if !(len2 > P::Scalar::ZERO) {
-        return p.distance(a);
-    }
-    let t = ((p - a).dot(ab) / len2).max(P::Scalar::ZERO).min(P::Scalar::ONE);
-    p.distance(a + ab * t)
-}
+pub(crate) use crate::measure::distance_to_segment;
 
 /// The largest distance found and where.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,3 +1,4 @@
+use super::distance_to_segment;
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
 use crate::vector::{Scalar, Vector, Vector2, Vector3};
@@ -93,16 +94,6 @@ impl<P: Vector2> ConvexHull2<P> {
             .sum();
         twice * P::Scalar::from_f64(0.5)
     }
-}
-
-fn distance_to_segment<P: Vector>(p: P, a: P, b: P) -> P::Scalar {
-    let ab = b - a;
-    let len2 = ab.length_squared();
-    if !(len2 > P::Scalar::ZERO) {
-        return p.distance(a);
-    }
-    let t = ((p - a).dot(ab) / len2).max(P::Scalar::ZERO).min(P::Scalar::ONE);
-    p.distance(a + ab * t)
 }
 
 /// The convex hull of a small set of 3-D points as an intersection of half-spaces,

@@ -10,3 +10,18 @@ pub use aabb::Aabb;
 pub use arclen::{ArcLength, ArcLengthParam, integrate};
 pub use hull::{ConvexHull2, ConvexHull3};
 pub use nearest::{Nearest, NearestPoint, nearest_sampled};
+
+#[allow(unused_imports)]
+use crate::vector::{Float, FloatConst};
+use crate::vector::{Scalar, Vector};
+
+/// Distance from `p` to the segment `ab` (to `a` when the segment has no length).
+pub(crate) fn distance_to_segment<P: Vector>(p: P, a: P, b: P) -> P::Scalar {
+    let ab = b - a;
+    let len2 = ab.length_squared();
+    if !(len2 > P::Scalar::ZERO) {
+        return p.distance(a);
+    }
+    let t = ((p - a).dot(ab) / len2).max(P::Scalar::ZERO).min(P::Scalar::ONE);
+    p.distance(a + ab * t)
+}
