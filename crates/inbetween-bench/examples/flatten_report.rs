@@ -2,7 +2,7 @@
 //! deviation / tolerance and the share of curves over tolerance, for inbetween, kurbo
 //! and lyon_geom on 10,000 seeded random cubics in a 1000-unit box.
 //!
-//! `cargo run --release -p inbetween-bench --example flatten_report`
+//! `cargo run --release -p inbetween-bench --example flatten_report [glyphs]`
 
 use glam::DVec2;
 use inbetween::draw::{self, Polyline};
@@ -86,8 +86,48 @@ fn with_params(curve: &CubicBez<DVec2>, points: Vec<DVec2>, slack: f64) -> Polyl
     Polyline { points, params }
 }
 
+/// The glyph outlines of a pangram in DejaVu Sans at 1000 units per em, as cubics
+/// (lines and quadratics elevated exactly).
+fn glyph_cubics() -> Vec<[DVec2; 4]> {
+    use inbetween_io::outline::{DEJAVU_SANS, text_outlines};
+    let glyphs = text_outlines(
+        DEJAVU_SANS,
+        "Sphinx of black quartz, judge my vow",
+        1000.0,
+        "DejaVuSans.ttf",
+    )
+    .unwrap();
+    let mut out = Vec::new();
+    for piece in glyphs.iter().flatten().flat_map(|c| c.pieces.iter()) {
+        let p = piece.points();
+        let cubic = match p.len() {
+            2 => inbetween::QuadBez::new(p[0], (p[0] + p[1]) * 0.5, p[1]).elevate(),
+            3 => inbetween::QuadBez::new(p[0], p[1], p[2]).elevate(),
+            _ => CubicBez::new(p[0], p[1], p[2], p[3]),
+        };
+        if cubic.p0 != cubic.p3 || cubic.p1 != cubic.p0 {
+            out.push(cubic.points());
+        }
+    }
+    out
+}
+
 fn main() {
-    let curves = box_cubics(10_000, 42);
+    let which = std::env::args().nth(1).unwrap_or_default();
+    let curves = if which == "glyphs" {
+        glyph_cubics()
+    } else {
+        box_cubics(10_000, 42)
+    };
+    println!(
+        "{} curves ({})",
+        curves.len(),
+        if which == "glyphs" {
+            "glyph outlines"
+        } else {
+            "random cubics in a 1000-unit box"
+        }
+    );
     println!("| tolerance | method | segments | vs optimum | worst deviation / tol | curves over tol |");
     println!("|---|---|---:|---:|---:|---:|");
     for tol in [0.1, 0.01, 0.001] {

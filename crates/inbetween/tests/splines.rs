@@ -551,3 +551,34 @@ fn conics_and_weights() {
         assert!(((p.x / a).powi(2) + (p.y / b).powi(2) - 1.0).abs() < 1e-14);
     }
 }
+
+#[test]
+fn spline_bounding_boxes_are_tight() {
+    let b = BSpline::clamped(
+        3,
+        vec![
+            DVec2::ZERO,
+            DVec2::new(1.0, 3.0),
+            DVec2::new(3.0, -2.0),
+            DVec2::new(5.0, 2.0),
+            DVec2::new(6.0, 0.0),
+        ],
+    )
+    .unwrap();
+    let bb = b.bounding_box();
+    let (lo, hi) = b.domain();
+    let samples: Vec<DVec2> = (0..=4000)
+        .map(|i| b.eval(lo + (hi - lo) * i as f64 / 4000.0))
+        .collect();
+    let seen = Aabb::from_points(&samples).unwrap();
+    assert!(bb.contains_box(&seen, 1e-12));
+    assert!((bb.min - seen.min).abs().max_element() < 1e-5 && (bb.max - seen.max).abs().max_element() < 1e-5);
+    let path = catmull_rom(
+        &[DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(2.0, -1.0)],
+        Parameterization::Centripetal,
+        EndCondition::Clamped,
+    )
+    .unwrap();
+    let pb = path.bounding_box();
+    assert!(pb.max.y > 2.0 - 1e-12 && pb.min.y < -1.0 + 1e-12);
+}

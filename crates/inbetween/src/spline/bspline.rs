@@ -390,3 +390,10 @@ impl<P: Vector, A: AffineMap<P>> Transform<A> for BSpline<P> {
         }
     }
 }
+
+impl<P: Vector> crate::curve::BoundingBox for BSpline<P> {
+    /// Exact, through the Bezier segments.
+    fn bounding_box(&self) -> crate::measure::Aabb<P> {
+        crate::curve::BoundingBox::bounding_box(&self.to_bezier())
+    }
+}

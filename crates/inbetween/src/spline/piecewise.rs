@@ -352,3 +352,14 @@ impl<C: Differentiable> Spline<C> {
             .collect()
     }
 }
+
+impl<C: crate::curve::BoundingBox> crate::curve::BoundingBox for Spline<C> {
+    /// The union of the segments' exact boxes.
+    fn bounding_box(&self) -> crate::measure::Aabb<C::Point> {
+        self.segments()
+            .iter()
+            .map(|s| s.bounding_box())
+            .reduce(|a, b| a.union(b))
+            .expect("a spline has a segment")
+    }
+}
