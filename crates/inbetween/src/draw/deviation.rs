@@ -113,7 +113,12 @@ pub fn deviation<C: Curve>(curve: &C, polyline: &Polyline<C::Point>) -> Deviatio
 /// projection leaves the chord (near cusps) use the roots of the distance to the whole
 /// segment, branch by branch.
 pub fn piece_deviation<P: Vector>(curve: &CubicBez<P>, t0: P::Scalar, t1: P::Scalar) -> P::Scalar {
-    let s = crate::curve::Split::subsegment(curve, t0, t1);
+    chord_deviation(&crate::curve::Split::subsegment(curve, t0, t1))
+}
+
+/// The exact maximum distance between a cubic and its chord `p0 p3` (see
+/// [`piece_deviation`]).
+pub(crate) fn chord_deviation<P: Vector>(s: &CubicBez<P>) -> P::Scalar {
     let (a, b) = (s.p0, s.p3);
     let e = b - a;
     let l2 = e.length_squared();
@@ -125,8 +130,8 @@ pub fn piece_deviation<P: Vector>(curve: &CubicBez<P>, t0: P::Scalar, t1: P::Sca
         let (a1, a2) = (v1.dot(e) / l2, v2.dot(e) / l2);
         if a1 >= zero && a1 <= one && a2 >= zero && a2 <= one {
             let (d1v, d2v) = (v1 - e * a1, v2 - e * a2);
-            let n1 = d1v.length();
-            let n2 = d2v.length();
+            let n1 = d1v.length_squared().sqrt();
+            let n2 = d2v.length_squared().sqrt();
             let dot = d1v.dot(d2v);
             let parallel =
                 (n1 * n2 - dot.abs()) <= P::Scalar::epsilon() * P::Scalar::from_f64(64.0) * (n1 * n2);

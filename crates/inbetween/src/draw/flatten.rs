@@ -6,7 +6,7 @@
 //! `g(t) = √(|Q''⊥(t)| / 8τ)` (in arc length, `√(|κ| / 8τ) ds`). The flattener
 //! integrates `g`, places `⌈∫g⌉` vertices at equal steps of that integral (aiming at
 //! `0.9 τ` to leave room for the approximation), then checks every piece with the exact
-//! deviation of [`piece_deviation`] and splits any piece that exceeds `τ`. The tolerance
+//! deviation of [`piece_deviation`](super::piece_deviation) and splits any piece that exceeds `τ`. The tolerance
 //! is therefore guaranteed, and the count stays close to the asymptotic optimum.
 
 use crate::curve::{Curve, Differentiable};
@@ -16,7 +16,7 @@ use crate::spline::{BSpline, Spline};
 use crate::vector::{Float, FloatConst};
 use crate::vector::{Scalar, Vector};
 
-use super::{Polyline, piece_deviation, subdivide_flat};
+use super::{Polyline, subdivide_flat};
 
 /// Curves that can be flattened to a guaranteed tolerance.
 pub trait Flatten: Curve {
@@ -59,16 +59,24 @@ impl<P: Vector> Flatten for CubicBez<P> {
     fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
         let zero = P::Scalar::ZERO;
         let target = tol * P::Scalar::from_f64(0.9);
+        // Derivatives from the power form: Q' = (3a t + 2b) t + c, Q'' = 6a t + 2b.
+        let q = self.to_poly();
+        let (a3, b2, a6) = (
+            q.a * P::Scalar::from_f64(3.0),
+            q.b * P::Scalar::from_f64(2.0),
+            q.a * P::Scalar::from_f64(6.0),
+        );
+        let inv = P::Scalar::ONE / (P::Scalar::from_f64(8.0) * target).sqrt();
         let density = |t: P::Scalar| {
-            let d1 = self.derivative(t, 1);
-            let d2 = self.derivative(t, 2);
+            let d1 = (a3 * t + b2) * t + q.c;
+            let d2 = a6 * t + b2;
             let s2 = d1.length_squared();
             let across = if s2 > zero {
                 d2 - d1 * (d1.dot(d2) / s2)
             } else {
                 d2
             };
-            (across.length() / (P::Scalar::from_f64(8.0) * target)).sqrt()
+            across.length_squared().sqrt().sqrt() * inv
         };
         // Cumulative integral of the density by the trapezoid rule.
         let n = DENSITY_SAMPLES;
@@ -82,8 +90,10 @@ impl<P: Vector> Flatten for CubicBez<P> {
         }
         let total = cumulative[n];
         let count = total.ceil().to_f64().clamp(1.0, 1e7) as usize;
+        out.points.reserve(count + count / 8);
+        out.params.reserve(count + count / 8);
         let mut k = 0;
-        let mut t_prev = zero;
+        let (mut t_prev, mut p0, mut d0) = (zero, self.p0, self.start_tangent());
         for i in 1..=count {
             let t = if i == count {
                 P::Scalar::ONE
@@ -100,31 +110,103 @@ impl<P: Vector> Flatten for CubicBez<P> {
                 };
                 step * (P::Scalar::from_usize(k) + frac)
             };
-            emit_checked(self, t_prev, t, tol, offset, scale, out, 0);
-            t_prev = t;
+            let (p1, d1) = if i == count {
+                (self.p3, self.end_tangent())
+            } else {
+                (q.eval(t), (a3 * t + b2) * t + q.c)
+            };
+            emit_checked(
+                &q,
+                Piece {
+                    t0: t_prev,
+                    p0,
+                    d0,
+                    t1: t,
+                    p1,
+                    d1,
+                },
+                tol,
+                offset,
+                scale,
+                out,
+                0,
+            );
+            (t_prev, p0, d0) = (t, p1, d1);
         }
     }
 }
 
-/// Emits the piece `[t0, t1]` if it is within `tol` of its chord, else splits it.
-#[allow(clippy::too_many_arguments)]
-fn emit_checked<P: Vector>(
-    c: &CubicBez<P>,
+/// A piece of a cubic with its end points and end derivatives (carried from piece to
+/// piece so each point is evaluated once).
+#[derive(Clone, Copy)]
+struct Piece<P: Vector> {
     t0: P::Scalar,
+    p0: P,
+    d0: P,
     t1: P::Scalar,
+    p1: P,
+    d1: P,
+}
+
+/// Emits the piece if it is within `tol` of its chord, else splits it in two.
+fn emit_checked<P: Vector>(
+    q: &CubicPoly<P>,
+    piece: Piece<P>,
     tol: P::Scalar,
     offset: P::Scalar,
     scale: P::Scalar,
     out: &mut Polyline<P>,
     depth: u32,
 ) {
-    if depth < 32 && piece_deviation(c, t0, t1) > tol {
+    let Piece {
+        t0,
+        p0,
+        d0,
+        t1,
+        p1,
+        d1,
+    } = piece;
+    // The sub-curve's control points by blossoming: P0, P0 + h Q'(t0)/3, P1 - h Q'(t1)/3, P1.
+    let third = (t1 - t0) / P::Scalar::from_f64(3.0);
+    let sub = CubicBez::new(p0, p0 + d0 * third, p1 - d1 * third, p1);
+    if depth < 32 && super::deviation::chord_deviation(&sub) > tol {
         let m = (t0 + t1) * P::Scalar::from_f64(0.5);
-        emit_checked(c, t0, m, tol, offset, scale, out, depth + 1);
-        emit_checked(c, m, t1, tol, offset, scale, out, depth + 1);
+        let (pm, dm) = (q.eval(m), q.derivative(m, 1));
+        emit_checked(
+            q,
+            Piece {
+                t0,
+                p0,
+                d0,
+                t1: m,
+                p1: pm,
+                d1: dm,
+            },
+            tol,
+            offset,
+            scale,
+            out,
+            depth + 1,
+        );
+        emit_checked(
+            q,
+            Piece {
+                t0: m,
+                p0: pm,
+                d0: dm,
+                t1,
+                p1,
+                d1,
+            },
+            tol,
+            offset,
+            scale,
+            out,
+            depth + 1,
+        );
         return;
     }
-    out.points.push(c.eval(t1));
+    out.points.push(p1);
     out.params.push(offset + scale * t1);
 }
 
