@@ -145,6 +145,11 @@ pub(crate) fn chord_deviation<P: Vector>(s: &CubicBez<P>) -> P::Scalar {
                 // f(u) = 3[d1 u + (d2 - 2 d1) u² + (d1 - d2) u³]
                 let f = |u: P::Scalar| three * u * (one - u) * (d1 + (d2 - d1) * u);
                 // f'(u)/3 = d1 + 2(d2 - 2d1) u + 3(d1 - d2) u², solved in closed form.
+                // Equal offsets (the common case for a well-placed piece) peak at 3/4 d
+                // at u = 1/2.
+                if d1 == d2 {
+                    return (three / P::Scalar::from_f64(4.0) * d1).abs();
+                }
                 let (qa, qb, qc) = (
                     three * (d1 - d2),
                     P::Scalar::from_f64(2.0) * (d2 - P::Scalar::from_f64(2.0) * d1),
