@@ -136,7 +136,7 @@ pub enum Item {
         /// Stroke (the head is filled in the same colour).
         stroke: Stroke,
     },
-    /// A text label (SVG only; the PNG renderer has no font and skips it).
+    /// A text label (SVG text; in PNG filled from DejaVu Sans outlines).
     Text {
         /// Anchor point in world coordinates.
         at: DVec2,

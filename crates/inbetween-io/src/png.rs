@@ -1,7 +1,7 @@
 //! PNG output of a [`Figure`], anti-aliased by tiny-skia.
 //!
-//! Text labels are SVG-only (tiny-skia has no font rasteriser); everything else is drawn
-//! the same as in the SVG.
+//! Text labels are drawn from DejaVu Sans glyph outlines (shipped with the project), so
+//! the PNG shows the same labels as the SVG.
 
 use glam::DVec2;
 use tiny_skia::{Paint, PathBuilder, Pixmap, Stroke as SkStroke, StrokeDash, Transform};
@@ -69,6 +69,35 @@ pub fn to_png(fig: &Figure) -> Result<Vec<u8>, String> {
                 pm.stroke_path(&p, &paint(grid.color), &sk_stroke(&grid), id, None);
             }
         }
+        // Tick labels, as in the SVG.
+        let step = v.grid_steps();
+        let ticks = xs
+            .iter()
+            .map(|&x| {
+                (
+                    DVec2::new(v.to_px(DVec2::new(x, lo.y)).x, fig.height - 10.0),
+                    crate::svg::fmt_tick(x, step.x),
+                    crate::figure::Anchor::Middle,
+                )
+            })
+            .chain(ys.iter().map(|&y| {
+                (
+                    DVec2::new(30.0, v.to_px(DVec2::new(lo.x, y)).y + 3.5),
+                    crate::svg::fmt_tick(y, step.y),
+                    crate::figure::Anchor::End,
+                )
+            }));
+        for (at, text, anchor) in ticks {
+            if let Some(path) = text_path(&text, 10.0, at, anchor) {
+                pm.fill_path(
+                    &path,
+                    &paint(palette::CONTROL),
+                    tiny_skia::FillRule::Winding,
+                    id,
+                    None,
+                );
+            }
+        }
     }
     for item in &fig.items {
         match item {
@@ -131,10 +160,74 @@ pub fn to_png(fig: &Figure) -> Result<Vec<u8>, String> {
                     }
                 }
             }
-            Item::Text { .. } => {}
+            Item::Text {
+                at,
+                offset,
+                text,
+                size,
+                color,
+                anchor,
+            } => {
+                let q = crate::svg::keep_on_canvas(
+                    v.to_px(*at) + *offset,
+                    text,
+                    *size,
+                    *anchor,
+                    fig.width,
+                    fig.height,
+                );
+                if let Some(path) = text_path(text, *size, q, *anchor) {
+                    pm.fill_path(&path, &paint(*color), tiny_skia::FillRule::Winding, id, None);
+                }
+            }
         }
     }
     pm.encode_png().map_err(|e| e.to_string())
+}
+
+/// The label as a filled path of DejaVu Sans glyph outlines, baseline at `at` (pixels).
+fn text_path(text: &str, size: f64, at: DVec2, anchor: crate::figure::Anchor) -> Option<tiny_skia::Path> {
+    use crate::outline::{DEJAVU_SANS, text_outlines};
+    let glyphs = text_outlines(DEJAVU_SANS, text, size, "DejaVuSans.ttf").ok()?;
+    let width = glyphs
+        .iter()
+        .flatten()
+        .flat_map(|c| c.pieces.iter().flat_map(|p| p.points().iter().map(|q| q.x)))
+        .fold(0.0f64, f64::max);
+    let shift = match anchor {
+        crate::figure::Anchor::Start => 0.0,
+        crate::figure::Anchor::Middle => width / 2.0,
+        crate::figure::Anchor::End => width,
+    };
+    // Font units are y up; pixels are y down.
+    let px = |p: DVec2| ((at.x + p.x - shift) as f32, (at.y - p.y) as f32);
+    let mut pb = PathBuilder::new();
+    for contour in glyphs.iter().flatten() {
+        let Some(first) = contour.pieces.first() else {
+            continue;
+        };
+        let (x, y) = px(first.points()[0]);
+        pb.move_to(x, y);
+        for piece in &contour.pieces {
+            let p = piece.points();
+            match p.len() {
+                2 => {
+                    let (x, y) = px(p[1]);
+                    pb.line_to(x, y);
+                }
+                3 => {
+                    let ((x1, y1), (x, y)) = (px(p[1]), px(p[2]));
+                    pb.quad_to(x1, y1, x, y);
+                }
+                _ => {
+                    let ((x1, y1), (x2, y2), (x, y)) = (px(p[1]), px(p[2]), px(p[3]));
+                    pb.cubic_to(x1, y1, x2, y2, x, y);
+                }
+            }
+        }
+        pb.close();
+    }
+    pb.finish()
 }
 
 #[cfg(test)]
@@ -158,5 +251,23 @@ mod tests {
         assert!(px.red() > 200 && px.green() < 50, "{px:?}");
         let corner = pm.pixel(2, 2).unwrap();
         assert_eq!((corner.red(), corner.green(), corner.blue()), (255, 255, 255));
+    }
+
+    #[test]
+    fn labels_are_rasterised() {
+        use crate::figure::Anchor;
+        let mut f = Figure::new(200.0, 100.0);
+        f.grid = false;
+        f.push(Item::Text {
+            at: DVec2::ZERO,
+            offset: DVec2::ZERO,
+            text: "HHHH".into(),
+            size: 40.0,
+            color: Color::rgb(0, 0, 0),
+            anchor: Anchor::Middle,
+        });
+        let pm = Pixmap::decode_png(&to_png(&f).unwrap()).unwrap();
+        let dark = pm.pixels().iter().filter(|p| p.red() < 100).count();
+        assert!(dark > 300, "{dark} dark pixels");
     }
 }

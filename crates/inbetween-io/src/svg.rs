@@ -154,7 +154,14 @@ pub fn to_svg(fig: &Figure) -> String {
 }
 
 /// Moves a label's anchor so its (estimated) extent stays inside the canvas.
-fn keep_on_canvas(q: DVec2, text: &str, size: f64, anchor: Anchor, width: f64, height: f64) -> DVec2 {
+pub(crate) fn keep_on_canvas(
+    q: DVec2,
+    text: &str,
+    size: f64,
+    anchor: Anchor,
+    width: f64,
+    height: f64,
+) -> DVec2 {
     // Average glyph advance of a sans-serif face is about 0.6 em.
     let w = 0.6 * size * text.chars().count() as f64;
     let (left, right) = match anchor {

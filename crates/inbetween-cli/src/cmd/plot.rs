@@ -14,7 +14,7 @@ pub struct Args {
     /// Write an SVG here.
     #[arg(long)]
     svg: Option<PathBuf>,
-    /// Write a PNG here (labels are drawn in the SVG only).
+    /// Write a PNG here (anti-aliased; labels from DejaVu Sans outlines).
     #[arg(long)]
     png: Option<PathBuf>,
     /// Canvas width in pixels.
