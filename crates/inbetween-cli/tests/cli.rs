@@ -442,6 +442,9 @@ fn length_and_flatten() {
     let o = run(&["flatten", "--method", "flat"], Some(circle));
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("needs a curve made of polynomial Bezier pieces"));
+    let o = run(&["flatten", "--tolerance", "1e-12"], Some(cubic));
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("more than 5000000"), "{}", stderr(&o));
     let o = run(&["flatten", "--tolerance", "0"], Some(cubic));
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("--tolerance: must be a positive number"));

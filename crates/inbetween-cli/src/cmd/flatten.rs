@@ -104,6 +104,22 @@ fn render<P: Coords>(c: &Loaded<P>, args: &Args) -> Result<String, String> {
             "--method {name}: needs a curve made of polynomial Bezier pieces (not a circle, sine or NURBS)"
         )
     };
+    // Refuse work that no display needs: estimate the count first.
+    const MAX_SEGMENTS: f64 = 5_000_000.0;
+    let estimate: f64 = match args.method {
+        Method::Step => args.segments as f64,
+        Method::Subdivide => c.beziers.len().max(1) as f64 * 2f64.powi(args.depth as i32),
+        _ => c
+            .beziers
+            .iter()
+            .map(|(_, _, b)| draw::optimal_segments(b, args.tolerance))
+            .sum(),
+    };
+    if estimate > MAX_SEGMENTS {
+        return Err(format!(
+            "--tolerance/--segments/--depth: would produce about {estimate:.0} segments, more than {MAX_SEGMENTS:.0}"
+        ));
+    }
     let poly = match args.method {
         Method::Adaptive if !c.beziers.is_empty() => join(
             c.beziers

@@ -313,6 +313,11 @@ pub fn flatten_sampled<C: Curve>(curve: &C, tolerance: <C::Point as Vector>::Sca
     out
 }
 
+/// [`flatten_sampled`] halves each of its 8 starting pieces at most this many times
+/// (at most 8 · 2¹³ = 65,536 segments): a tolerance far below the curve's scale would
+/// otherwise split without end. The limit is uniform, so the output stays even.
+pub const SAMPLED_MAX_DEPTH: u32 = 13;
+
 fn sampled_rec<C: Curve>(
     c: &C,
     t0: <C::Point as Vector>::Scalar,
@@ -326,7 +331,7 @@ fn sampled_rec<C: Curve>(
         points: vec![p0, p1],
         params: vec![t0, t1],
     };
-    if depth < 30 && super::deviation(c, &piece).distance > tol {
+    if depth < SAMPLED_MAX_DEPTH && super::deviation(c, &piece).distance > tol {
         let m = (t0 + t1) * <C::Point as Vector>::Scalar::from_f64(0.5);
         sampled_rec(c, t0, m, tol, out, depth + 1);
         sampled_rec(c, m, t1, tol, out, depth + 1);

@@ -13,7 +13,7 @@ mod deviation;
 mod flatten;
 
 pub use deviation::{Deviation, deviation, piece_deviation};
-pub use flatten::{Flatten, flatten, flatten_sampled};
+pub use flatten::{Flatten, SAMPLED_MAX_DEPTH, flatten, flatten_sampled};
 
 use crate::batch;
 use crate::curve::{Curve, ScalarOf};
@@ -183,11 +183,12 @@ pub fn subdivide_depth<P: Vector>(curve: &Bezier<P>, depth: u32) -> Subdivision<
 /// De Casteljau subdivision until every piece's control polygon is flat: each inner
 /// control point within `tolerance` of the chord segment. By the convex hull property
 /// the curve is then within `tolerance` of the polyline (a guarantee, bought with more
-/// segments than [`flatten`] needs). Stops at depth 24 whatever the tolerance.
+/// segments than [`flatten`] needs). Stops at depth 20 (a million pieces) whatever the
+/// tolerance.
 pub fn subdivide_flat<P: Vector>(curve: &Bezier<P>, tolerance: P::Scalar) -> Subdivision<P> {
     let tol = tolerance.abs();
     let flat = |b: &Bezier<P>, depth: u32| {
-        if depth >= 24 {
+        if depth >= 20 {
             return true;
         }
         let pts = b.points();
