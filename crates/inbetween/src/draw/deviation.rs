@@ -129,19 +129,31 @@ pub(crate) fn chord_deviation<P: Vector>(s: &CubicBez<P>) -> P::Scalar {
         let (v1, v2) = (s.p1 - a, s.p2 - a);
         let (a1, a2) = (v1.dot(e) / l2, v2.dot(e) / l2);
         if a1 >= zero && a1 <= one && a2 >= zero && a2 <= one {
-            let (d1v, d2v) = (v1 - e * a1, v2 - e * a2);
-            let n1 = d1v.length_squared().sqrt();
-            let n2 = d2v.length_squared().sqrt();
-            let dot = d1v.dot(d2v);
-            let parallel =
-                (n1 * n2 - dot.abs()) <= P::Scalar::epsilon() * P::Scalar::from_f64(64.0) * (n1 * n2);
-            if P::DIM <= 2 || parallel || n1 == zero || n2 == zero {
-                // Signed distances along one perpendicular direction.
-                let (d1, d2) = if n1 >= n2 {
-                    (n1, if n1 > zero { dot / n1 } else { zero })
+            // Signed distances of P1, P2 from the chord line, along one perpendicular
+            // direction: directly by the 2-D cross product in the plane; in space when
+            // the two offsets are parallel (otherwise the non-planar case below).
+            let planar = if P::DIM == 2 {
+                let inv = one / l2.sqrt();
+                let cross = |v: P| (e.component(0) * v.component(1) - e.component(1) * v.component(0)) * inv;
+                Some((cross(v1), cross(v2)))
+            } else {
+                let (d1v, d2v) = (v1 - e * a1, v2 - e * a2);
+                let n1 = d1v.length_squared().sqrt();
+                let n2 = d2v.length_squared().sqrt();
+                let dot = d1v.dot(d2v);
+                let parallel =
+                    (n1 * n2 - dot.abs()) <= P::Scalar::epsilon() * P::Scalar::from_f64(64.0) * (n1 * n2);
+                if P::DIM < 2 || parallel || n1 == zero || n2 == zero {
+                    Some(if n1 >= n2 {
+                        (n1, if n1 > zero { dot / n1 } else { zero })
+                    } else {
+                        (if n2 > zero { dot / n2 } else { zero }, n2)
+                    })
                 } else {
-                    (if n2 > zero { dot / n2 } else { zero }, n2)
-                };
+                    None
+                }
+            };
+            if let Some((d1, d2)) = planar {
                 // f(u) = 3[d1 u + (d2 - 2 d1) u² + (d1 - d2) u³]
                 let f = |u: P::Scalar| three * u * (one - u) * (d1 + (d2 - d1) * u);
                 // f'(u)/3 = d1 + 2(d2 - 2d1) u + 3(d1 - d2) u², solved in closed form.
@@ -178,8 +190,9 @@ pub(crate) fn chord_deviation<P: Vector>(s: &CubicBez<P>) -> P::Scalar {
                 }
                 return best;
             }
-            // 3-D, not coplanar: maximise 9u²(1-u)²|(1-u)D1 + uD2|² via its derivative.
-            let (p, q, r) = (n1 * n1, dot, n2 * n2);
+            // 3-D, not coplanar: maximise 3u(1-u)|(1-u)D1 + uD2| numerically.
+            let (d1v, d2v) = (v1 - e * a1, v2 - e * a2);
+            let (p, q, r) = (d1v.length_squared(), d1v.dot(d2v), d2v.length_squared());
             let g = |u: P::Scalar| {
                 let w = one - u;
                 (three * u * w)
