@@ -294,11 +294,38 @@ impl Viewport {
         )
     }
 
+    /// The tick labels of the grid: pixel position of each label's anchor, its text and
+    /// alignment (x values along the bottom edge, y values right-aligned at the left).
+    pub fn tick_labels(&self, canvas_height: f64) -> Vec<(DVec2, String, Anchor)> {
+        let step = self.grid_steps();
+        let (xs, ys) = self.grid_lines();
+        let x_labels = xs.iter().map(|&x| {
+            let px = self.to_px(DVec2::new(x, self.world_min.y)).x;
+            (
+                DVec2::new(px, canvas_height - 10.0),
+                fmt_tick(x, step.x),
+                Anchor::Middle,
+            )
+        });
+        let y_labels = ys.iter().map(|&y| {
+            let py = self.to_px(DVec2::new(self.world_min.x, y)).y;
+            (DVec2::new(30.0, py + 3.5), fmt_tick(y, step.y), Anchor::End)
+        });
+        x_labels.chain(y_labels).collect()
+    }
+
     /// The grid spacing along x and y.
     pub fn grid_steps(&self) -> DVec2 {
         let size = self.world_max - self.world_min;
         DVec2::new(nice_step(size.x, 6.0), nice_step(size.y, 5.0))
     }
+}
+
+/// A tick label with as many decimals as the step needs.
+pub fn fmt_tick(value: f64, step: f64) -> String {
+    let decimals = (-step.log10().floor()).max(0.0) as usize;
+    let v = if value.abs() < step * 1e-9 { 0.0 } else { value };
+    format!("{v:.decimals$}")
 }
 
 /// Round grid spacing (1, 2 or 5 times a power of ten) giving about `target` lines.

@@ -70,23 +70,7 @@ pub fn to_png(fig: &Figure) -> Result<Vec<u8>, String> {
             }
         }
         // Tick labels, as in the SVG.
-        let step = v.grid_steps();
-        let ticks = xs
-            .iter()
-            .map(|&x| {
-                (
-                    DVec2::new(v.to_px(DVec2::new(x, lo.y)).x, fig.height - 10.0),
-                    crate::svg::fmt_tick(x, step.x),
-                    crate::figure::Anchor::Middle,
-                )
-            })
-            .chain(ys.iter().map(|&y| {
-                (
-                    DVec2::new(30.0, v.to_px(DVec2::new(lo.x, y)).y + 3.5),
-                    crate::svg::fmt_tick(y, step.y),
-                    crate::figure::Anchor::End,
-                )
-            }));
+        let ticks = v.tick_labels(fig.height);
         for (at, text, anchor) in ticks {
             if let Some(path) = text_path(&text, 10.0, at, anchor) {
                 pm.fill_path(

@@ -191,7 +191,6 @@ fn write_grid(s: &mut String, fig: &Figure, v: &Viewport) {
     let step = v.grid_steps();
     let (xs, ys) = v.grid_lines();
     let grid = palette::GRID.hex();
-    let label = palette::CONTROL.hex();
     let line = |s: &mut String, a: DVec2, b: DVec2, value: f64, step: f64| {
         let (a, b) = (v.to_px(a), v.to_px(b));
         let w = if value.abs() < 1e-9 * step { 1.5 } else { 1.0 };
@@ -203,32 +202,23 @@ fn write_grid(s: &mut String, fig: &Figure, v: &Viewport) {
         (a, b)
     };
     for x in xs {
-        let (a, _) = line(s, DVec2::new(x, lo.y), DVec2::new(x, hi.y), x, step.x);
-        let _ = writeln!(
-            s,
-            r#"<text x="{:.2}" y="{:.2}" font-size="10" fill="{label}" text-anchor="middle">{}</text>"#,
-            a.x,
-            fig.height - 10.0,
-            fmt_tick(x, step.x)
-        );
+        line(s, DVec2::new(x, lo.y), DVec2::new(x, hi.y), x, step.x);
     }
     for y in ys {
-        let (a, _) = line(s, DVec2::new(lo.x, y), DVec2::new(hi.x, y), y, step.y);
+        line(s, DVec2::new(lo.x, y), DVec2::new(hi.x, y), y, step.y);
+    }
+    let label = palette::CONTROL.hex();
+    for (at, text, anchor) in v.tick_labels(fig.height) {
+        let anchor = if anchor == Anchor::End { "end" } else { "middle" };
         let _ = writeln!(
             s,
-            r#"<text x="30" y="{:.2}" font-size="10" fill="{label}" text-anchor="end">{}</text>"#,
-            a.y + 3.5,
-            fmt_tick(y, step.y)
+            r#"<text x="{:.2}" y="{:.2}" font-size="10" fill="{label}" text-anchor="{anchor}">{text}</text>"#,
+            at.x, at.y
         );
     }
 }
 
-/// A tick label with as many decimals as the step needs.
-pub fn fmt_tick(value: f64, step: f64) -> String {
-    let decimals = (-step.log10().floor()).max(0.0) as usize;
-    let v = if value.abs() < step * 1e-9 { 0.0 } else { value };
-    format!("{v:.decimals$}")
-}
+pub use crate::figure::fmt_tick;
 
 #[cfg(test)]
 mod tests {
