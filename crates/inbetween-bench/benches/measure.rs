@@ -46,6 +46,21 @@ fn bench_flatten(c: &mut Criterion) {
         let count = |f: &dyn Fn() -> usize| f();
         let ours_segments = count(&|| ours.iter().map(|b| draw::flatten(b, tol).segments()).sum());
         g.throughput(Throughput::Elements(ours_segments as u64));
+        g.bench_function(BenchmarkId::new("inbetween flatten_to", ours_segments), |b| {
+            // One polyline reused across curves, as the peers stream to a callback.
+            let mut out = draw::Polyline {
+                points: Vec::new(),
+                params: Vec::new(),
+            };
+            b.iter(|| {
+                let mut n = 0;
+                for q in &ours {
+                    draw::flatten_to(q, tol, &mut out);
+                    n += out.points.len();
+                }
+                black_box(n)
+            })
+        });
         g.bench_function(BenchmarkId::new("inbetween flatten", ours_segments), |b| {
             b.iter(|| {
                 black_box(

@@ -93,7 +93,10 @@ fn flattener_honours_every_tolerance_on_hard_curves() {
         "segments / optimum: mean {mean:.3}, worst {worst:.3} over {} curves",
         ratios.len()
     );
-    assert!(worst <= 1.15, "worst ratio to the optimum {worst}");
+    // The mean is the flattener's claim; a single curve of 20-40 segments also pays for
+    // rounding its count up and for the odd split piece.
+    assert!(mean <= 1.10, "mean ratio to the optimum {mean}");
+    assert!(worst <= 1.2, "worst ratio to the optimum {worst}");
 }
 
 #[test]
@@ -328,4 +331,107 @@ fn fitted_curves_stay_within_tolerance_of_every_point() {
     );
     let samples: Vec<DVec3> = (0..=40).map(|i| q.eval(i as f64 / 40.0)).collect();
     assert_eq!(fit_curve(&samples, 0.05).unwrap().len(), 1);
+}
+
+/// A five-component value (wider than the flattener's structure-of-arrays batches, so
+/// it takes the one-piece-at-a-time path).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+struct Five([f64; 5]);
+
+impl std::ops::Add for Five {
+    type Output = Self;
+    fn add(self, o: Self) -> Self {
+        Five(std::array::from_fn(|i| self.0[i] + o.0[i]))
+    }
+}
+impl std::ops::Sub for Five {
+    type Output = Self;
+    fn sub(self, o: Self) -> Self {
+        Five(std::array::from_fn(|i| self.0[i] - o.0[i]))
+    }
+}
+impl std::ops::Neg for Five {
+    type Output = Self;
+    fn neg(self) -> Self {
+        Five(self.0.map(|x| -x))
+    }
+}
+impl std::ops::Mul<f64> for Five {
+    type Output = Self;
+    fn mul(self, s: f64) -> Self {
+        Five(self.0.map(|x| x * s))
+    }
+}
+impl std::ops::Div<f64> for Five {
+    type Output = Self;
+    fn div(self, s: f64) -> Self {
+        Five(self.0.map(|x| x / s))
+    }
+}
+impl std::ops::AddAssign for Five {
+    fn add_assign(&mut self, o: Self) {
+        *self = *self + o
+    }
+}
+impl std::ops::SubAssign for Five {
+    fn sub_assign(&mut self, o: Self) {
+        *self = *self - o
+    }
+}
+impl Vector for Five {
+    type Scalar = f64;
+    const DIM: usize = 5;
+    const ZERO: Self = Five([0.0; 5]);
+    fn component(self, axis: usize) -> f64 {
+        self.0[axis]
+    }
+    fn with_component(mut self, axis: usize, v: f64) -> Self {
+        self.0[axis] = v;
+        self
+    }
+}
+
+/// The flattener's guarantee in every dimension it handles: 1-D, `f32` and `f64` 2-D,
+/// 3-D, 4-D and a 5-component type.
+#[test]
+fn flattener_honours_the_tolerance_in_every_dimension() {
+    use glam::{DVec4, Vec2};
+    let mut state = 0x9E37_79B9_7F4A_7C15u64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        (state >> 11) as f64 / (1u64 << 53) as f64 * 1000.0
+    };
+    fn check<P: Vector<Scalar = S>, S: Scalar>(c: &CubicBez<P>, tol: S, slack: f64) {
+        let p = draw::flatten(c, tol);
+        let dev = draw::deviation(c, &p).distance.to_f64();
+        assert!(
+            dev <= tol.to_f64() * (1.0 + slack),
+            "{}: deviation {dev} over {tol:?} for {c:?}",
+            std::any::type_name::<P>()
+        );
+        assert!(p.params.windows(2).all(|w| w[0] < w[1]));
+        assert_eq!(*p.points.last().unwrap(), c.p3);
+    }
+    for _ in 0..20 {
+        let mut four = || [next(), next(), next(), next()];
+        let (a, b, c, d) = (four(), four(), four(), four());
+        for tol in [1.0, 0.1, 0.01] {
+            check(&CubicBez::new(a[0], b[0], c[0], d[0]), tol, 1e-9);
+            let v2 = |p: [f64; 4]| DVec2::new(p[0], p[1]);
+            check(&CubicBez::new(v2(a), v2(b), v2(c), v2(d)), tol, 1e-9);
+            let f2 = |p: [f64; 4]| Vec2::new(p[0] as f32, p[1] as f32);
+            // In f32 the points (and the measure itself) round to 2⁻²⁴ of 1000 units,
+            // 6e-5: allow a few of those.
+            let rounding = 8.0 * 1000.0 * f32::EPSILON as f64 / tol;
+            check(&CubicBez::new(f2(a), f2(b), f2(c), f2(d)), tol as f32, rounding);
+            let v3 = |p: [f64; 4]| DVec3::new(p[0], p[1], p[2]);
+            check(&CubicBez::new(v3(a), v3(b), v3(c), v3(d)), tol, 1e-9);
+            let v4 = |p: [f64; 4]| DVec4::new(p[0], p[1], p[2], p[3]);
+            check(&CubicBez::new(v4(a), v4(b), v4(c), v4(d)), tol, 1e-9);
+            let v5 = |p: [f64; 4]| Five([p[0], p[1], p[2], p[3], p[0] - p[1]]);
+            check(&CubicBez::new(v5(a), v5(b), v5(c), v5(d)), tol, 1e-9);
+        }
+    }
 }

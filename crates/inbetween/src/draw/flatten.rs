@@ -3,11 +3,14 @@
 //! For a cubic the distance between a short piece of parameter length `h` and its chord
 //! is about `h² |Q''⊥| / 8`, where `Q''⊥` is the part of `Q''` across the curve, so the
 //! fewest segments that honour a tolerance `τ` follow the density
-//! `g(t) = √(|Q''⊥(t)| / 8τ)` (in arc length, `√(|κ| / 8τ) ds`). The flattener
-//! integrates `g`, places `⌈∫g⌉` vertices at equal steps of that integral (aiming at
-//! `0.9 τ` to leave room for the approximation), then checks every piece with the exact
-//! deviation of [`piece_deviation`](super::piece_deviation) and splits any piece that exceeds `τ`. The tolerance
-//! is therefore guaranteed, and the count stays close to the asymptotic optimum.
+//! `g(t) = √(|Q''⊥(t)| / 8τ)` (in arc length, `√(|κ| / 8τ) ds`). The flattener samples
+//! `g` at the ends of a few cells, takes it as linear within each, places `⌈∫g⌉`
+//! vertices at equal steps of the integral (aiming at `0.9 τ` to leave room for the
+//! approximation), then proves every piece within `τ`: first with a cheap bound from the
+//! piece's control points (no square root, vectorised over 32 pieces at a time), then,
+//! for the few it cannot prove, with the exact deviation, splitting any piece that
+//! really exceeds `τ`. The tolerance is therefore guaranteed, and the count stays close
+//! to the asymptotic optimum.
 
 use crate::curve::{Curve, Differentiable};
 use crate::curves::{Bezier, CubicBez, CubicHermite, CubicPoly, Line, Polynomial, QuadBez};
@@ -42,98 +45,599 @@ pub trait Flatten: Curve {
 /// assert!(draw::deviation(&q, &p).distance <= 0.1);
 /// ```
 pub fn flatten<C: Flatten>(curve: &C, tolerance: <C::Point as Vector>::Scalar) -> Polyline<C::Point> {
-    let (a, b) = curve.domain();
     let mut out = Polyline {
-        points: vec![curve.eval(a)],
-        params: vec![a],
+        points: Vec::new(),
+        params: Vec::new(),
     };
-    let tol = tolerance.abs().max(<C::Point as Vector>::Scalar::epsilon());
-    curve.flatten_into(tol, a, b - a, &mut out);
+    flatten_to(curve, tolerance, &mut out);
     out
 }
 
-/// Number of density samples across a cubic.
-const DENSITY_SAMPLES: usize = 64;
+/// [`flatten`] into an existing polyline, replacing its contents and reusing its
+/// allocations (for flattening many curves in a loop).
+///
+/// ```
+/// use inbetween::{CubicBez, draw};
+/// use glam::DVec2;
+/// let mut out = draw::Polyline { points: Vec::new(), params: Vec::new() };
+/// for k in 1..4 {
+///     let h = 50.0 * k as f64;
+///     let q = CubicBez::new(DVec2::ZERO, DVec2::new(0.0, h), DVec2::new(100.0, h), DVec2::new(100.0, 0.0));
+///     draw::flatten_to(&q, 0.1, &mut out);
+///     assert!(draw::deviation(&q, &out).distance <= 0.1);
+/// }
+/// ```
+pub fn flatten_to<C: Flatten>(
+    curve: &C,
+    tolerance: <C::Point as Vector>::Scalar,
+    out: &mut Polyline<C::Point>,
+) {
+    let (a, b) = curve.domain();
+    out.points.clear();
+    out.params.clear();
+    out.points.push(curve.eval(a));
+    out.params.push(a);
+    let tol = tolerance.abs().max(<C::Point as Vector>::Scalar::epsilon());
+    curve.flatten_into(tol, a, b - a, out);
+}
+
+/// The most cells a cubic's parameter range is cut into for its density.
+const MAX_CELLS: usize = 32;
+
+/// The vertices aim at this share of the tolerance (deviation grows with the square of
+/// the spacing), leaving room for the density's approximation.
+const AIM: f64 = 0.9;
+
+/// Pieces are evaluated and tested this many at a time, in structure-of-arrays form.
+const CHUNK: usize = 32;
 
 impl<P: Vector> Flatten for CubicBez<P> {
+    /// The cubic flattener.
+    ///
+    /// The fewest segments follow the density `ρ(t) = √(|Q''⊥| / 8τ)` (the part of
+    /// `Q''` across the tangent). `ρ` is sampled at the ends of up to 32 cells (one per
+    /// four segments of Wang's uniform count `√(max|Q''| / 8τ)`), taken as linear
+    /// within each cell, and the vertices placed at equal steps of its integral (the
+    /// inverse of a quadratic within a cell), aiming at `0.9 τ`. Every piece is then
+    /// tested with a cheap rigorous bound from its control points (see
+    /// `cheap_bound_holds`), 32 pieces at a time in structure-of-arrays `f64` so the
+    /// arithmetic vectorises (AVX2 where the processor has it); the few it cannot prove
+    /// get the exact deviation and are split in two until they pass.
     fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
-        let zero = P::Scalar::ZERO;
-        let target = tol * P::Scalar::from_f64(0.9);
-        // Derivatives from the power form: Q' = (3a t + 2b) t + c, Q'' = 6a t + 2b.
-        let q = self.to_poly();
-        let (a3, b2, a6) = (
-            q.a * P::Scalar::from_f64(3.0),
-            q.b * P::Scalar::from_f64(2.0),
-            q.a * P::Scalar::from_f64(6.0),
-        );
-        let inv = P::Scalar::ONE / (P::Scalar::from_f64(8.0) * target).sqrt();
-        let density = |t: P::Scalar| {
-            let d1 = (a3 * t + b2) * t + q.c;
-            let d2 = a6 * t + b2;
-            let s2 = d1.length_squared();
-            let across = if s2 > zero {
-                d2 - d1 * (d1.dot(d2) / s2)
-            } else {
-                d2
-            };
-            across.length_squared().sqrt().sqrt() * inv
-        };
-        // Cumulative integral of the density by the trapezoid rule.
-        let n = DENSITY_SAMPLES;
-        let step = P::Scalar::ONE / P::Scalar::from_usize(n);
-        let mut cumulative = [zero; DENSITY_SAMPLES + 1];
-        let mut prev = density(zero);
-        for k in 1..=n {
-            let g = density(step * P::Scalar::from_usize(k));
-            cumulative[k] = cumulative[k - 1] + (prev + g) * step * P::Scalar::from_f64(0.5);
-            prev = g;
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx2") {
+                // SAFETY: the CPU supports AVX2, checked just above.
+                unsafe { flatten_cubic_avx2(self, tol, offset, scale, out) };
+                return;
+            }
         }
-        let total = cumulative[n];
-        let count = total.ceil().to_f64().clamp(1.0, 1e7) as usize;
-        out.points.reserve(count + count / 8);
-        out.params.reserve(count + count / 8);
-        let mut k = 0;
-        let (mut t_prev, mut p0, mut d0) = (zero, self.p0, self.start_tangent());
-        for i in 1..=count {
-            let t = if i == count {
-                P::Scalar::ONE
-            } else {
-                let target_g = total * P::Scalar::from_usize(i) / P::Scalar::from_usize(count);
-                while k + 1 < n && cumulative[k + 1] < target_g {
-                    k += 1;
-                }
-                let span = cumulative[k + 1] - cumulative[k];
-                let frac = if span > zero {
-                    (target_g - cumulative[k]) / span
-                } else {
-                    zero
-                };
-                step * (P::Scalar::from_usize(k) + frac)
-            };
-            let (p1, d1) = if i == count {
-                (self.p3, self.end_tangent())
-            } else {
-                (q.eval(t), (a3 * t + b2) * t + q.c)
-            };
-            emit_checked(
-                &q,
-                Piece {
-                    t0: t_prev,
-                    p0,
-                    d0,
-                    t1: t,
-                    p1,
-                    d1,
-                },
-                tol,
-                offset,
-                scale,
-                out,
-                0,
-            );
-            (t_prev, p0, d0) = (t, p1, d1);
+        flatten_cubic(self, tol, offset, scale, out);
+    }
+}
+
+/// [`flatten_cubic`] compiled for AVX2 (four `f64` lanes in the evaluation and tests).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn flatten_cubic_avx2<P: Vector>(
+    curve: &CubicBez<P>,
+    tol: P::Scalar,
+    offset: P::Scalar,
+    scale: P::Scalar,
+    out: &mut Polyline<P>,
+) {
+    flatten_cubic(curve, tol, offset, scale, out);
+}
+
+/// The body of the cubic flattener (see the [`Flatten`] implementation of [`CubicBez`]).
+#[inline(always)]
+fn flatten_cubic<P: Vector>(
+    this: &CubicBez<P>,
+    tol: P::Scalar,
+    offset: P::Scalar,
+    scale: P::Scalar,
+    out: &mut Polyline<P>,
+) {
+    let zero = P::Scalar::ZERO;
+    let one = P::Scalar::ONE;
+    let half = P::Scalar::from_f64(0.5);
+    let two = P::Scalar::from_f64(2.0);
+    // Power form: Q' = A t² + B t + C, Q'' = 2A t + B.
+    let q = this.to_poly();
+    let (a3, b2, a6) = (
+        q.a * P::Scalar::from_f64(3.0),
+        q.b * two,
+        q.a * P::Scalar::from_f64(6.0),
+    );
+    let eight_tol = P::Scalar::from_f64(8.0) * tol;
+    let wang = ((a6 + b2).length().max(b2.length()) / eight_tol).sqrt();
+    let n = ((wang.to_f64() / 4.0).ceil() as usize).clamp(4, MAX_CELLS);
+    let width = one / P::Scalar::from_usize(n);
+    let inv = one / (P::Scalar::from_f64(AIM) * eight_tol).sqrt();
+    let mut rho = [zero; MAX_CELLS + 1];
+    for (k, r) in rho.iter_mut().enumerate().take(n + 1) {
+        let t = width * P::Scalar::from_usize(k);
+        let d1 = (a3 * t + b2) * t + q.c;
+        let d2 = a6 * t + b2;
+        let (s2, a2, dot) = (d1.length_squared(), d2.length_squared(), d1.dot(d2));
+        let across2 = if s2 > zero { a2 - dot * dot / s2 } else { a2 };
+        *r = across2.max(zero).sqrt().sqrt() * inv;
+    }
+    let mut density = [zero; MAX_CELLS];
+    let mut cumulative = [zero; MAX_CELLS + 1];
+    for k in 0..n {
+        density[k] = (rho[k] + rho[k + 1]) * half;
+        cumulative[k + 1] = cumulative[k] + density[k] * width;
+    }
+    let total = cumulative[n];
+    let count = total.ceil().to_f64().clamp(1.0, 1e7) as usize;
+    out.points.reserve(count + 1);
+    out.params.reserve(count + 1);
+    let step = total / P::Scalar::from_usize(count);
+    let inv_step = if total > zero {
+        P::Scalar::from_usize(count) / total
+    } else {
+        zero
+    };
+    let plan = Plan {
+        n,
+        width: width.to_f64(),
+        rho: &rho,
+        cumulative: &cumulative,
+        density: &density,
+        count,
+        step,
+        inv_step,
+    };
+    let parts = Parts {
+        q,
+        a3,
+        b2,
+        a6,
+        tol,
+        offset,
+        scale,
+    };
+    match P::DIM {
+        1 => place::<P, 1>(this, &plan, parts, out),
+        2 => place::<P, 2>(this, &plan, parts, out),
+        3 => place::<P, 3>(this, &plan, parts, out),
+        4 => place::<P, 4>(this, &plan, parts, out),
+        _ => place::<P, 0>(this, &plan, parts, out),
+    }
+}
+
+/// Where a cubic's vertices go: the density cells and the integral's steps.
+#[derive(Clone, Copy)]
+struct Plan<'a, S> {
+    n: usize,
+    width: f64,
+    rho: &'a [S],
+    cumulative: &'a [S],
+    density: &'a [S],
+    count: usize,
+    step: S,
+    inv_step: S,
+}
+
+/// The cubic in the forms the batch needs, and the output mapping.
+struct Parts<P: Vector> {
+    q: CubicPoly<P>,
+    a3: P,
+    b2: P,
+    a6: P,
+    tol: P::Scalar,
+    offset: P::Scalar,
+    scale: P::Scalar,
+}
+
+/// Places the vertices (vertex `i` where the integral of the density reaches `i·step`)
+/// and sends them through a batch of `D` components (`D = 0`: one by one).
+#[inline(always)]
+fn place<P: Vector, const D: usize>(
+    this: &CubicBez<P>,
+    plan: &Plan<'_, P::Scalar>,
+    parts: Parts<P>,
+    out: &mut Polyline<P>,
+) {
+    let zero = P::Scalar::ZERO;
+    let Plan {
+        n,
+        width: w,
+        rho,
+        cumulative,
+        density,
+        count,
+        step,
+        inv_step,
+    } = *plan;
+    let mut batch = Batch::<P, D>::new(this, parts);
+    let mut i = 1;
+    for k in 0..n {
+        if i >= count {
+            break;
+        }
+        let last = ((cumulative[k + 1] * inv_step).to_f64() as usize).min(count - 1);
+        if last < i || density[k] <= zero {
+            continue;
+        }
+        // Within the cell the density is linear, ρ0 + σx, so the integral from the
+        // cell's start is ρ0 x + σx²/2 and x = 2g / (ρ0 + √(ρ0² + 2σg)).
+        let (r0, r1) = (rho[k].to_f64(), rho[k + 1].to_f64());
+        let start = w * k as f64;
+        batch.extend_cell(
+            Cell {
+                r0,
+                sigma2: 2.0 * (r1 - r0) / w,
+                start,
+                end: start + w,
+                g0: (step * P::Scalar::from_usize(i) - cumulative[k]).to_f64(),
+                step: step.to_f64(),
+            },
+            last - i + 1,
+            out,
+        );
+        i = last + 1;
+    }
+    batch.finish(this.p3, out);
+}
+
+/// A cell of the density: linear from `r0` with twice its slope `sigma2`, over
+/// `[start, end]`, and the integral targets `g0 + m·step` measured from its start.
+struct Cell {
+    r0: f64,
+    sigma2: f64,
+    start: f64,
+    end: f64,
+    g0: f64,
+    step: f64,
+}
+
+/// Pieces of a cubic waiting to be evaluated and tested, in structure-of-arrays form
+/// over its `D` components and in `f64` (exact for `f32` and `f64` inputs). Slot 0 holds
+/// the previous vertex.
+struct Batch<P: Vector, const D: usize> {
+    parts: Parts<P>,
+    /// Power coefficients per component: `[a, b, c, d]`, and `Q'` as `[3a, 2b, c]`.
+    coef: [[f64; 4]; D],
+    first: [[f64; 3]; D],
+    len: usize,
+    t: [f64; CHUNK + 1],
+    x: [[f64; CHUNK + 1]; D],
+    v: [[f64; CHUNK + 1]; D],
+    ok: [bool; CHUNK + 1],
+    /// The previous vertex, for values of more than four components.
+    prev: P,
+}
+
+impl<P: Vector, const D: usize> Batch<P, D> {
+    fn new(curve: &CubicBez<P>, parts: Parts<P>) -> Self {
+        let mut batch = Batch {
+            coef: [[0.0; 4]; D],
+            first: [[0.0; 3]; D],
+            len: 0,
+            t: [0.0; CHUNK + 1],
+            x: [[0.0; CHUNK + 1]; D],
+            v: [[0.0; CHUNK + 1]; D],
+            ok: [false; CHUNK + 1],
+            prev: curve.p0,
+            parts,
+        };
+        let q = batch.parts.q;
+        for d in 0..D {
+            let f = |v: P| v.component(d).to_f64();
+            batch.coef[d] = [f(q.a), f(q.b), f(q.c), f(q.d)];
+            batch.first[d] = [f(batch.parts.a3), f(batch.parts.b2), f(q.c)];
+            batch.x[d][0] = f(curve.p0);
+            batch.v[d][0] = f(q.c);
+        }
+        batch
+    }
+
+    /// Queues `count` vertices of a cell (processing each batch as it fills): the `m`-th
+    /// where the integral from the cell's start reaches `g0 + m·step`.
+    #[inline(always)]
+    fn extend_cell(&mut self, cell: Cell, count: usize, out: &mut Polyline<P>) {
+        let mut done = 0;
+        while done < count {
+            let take = (CHUNK - self.len).min(count - done);
+            let base = self.len + 1;
+            let first = cell.g0 + cell.step * done as f64;
+            for (j, slot) in self.t[base..base + take].iter_mut().enumerate() {
+                let g = (first + cell.step * j as f64).max(0.0);
+                let denom = cell.r0 + (cell.r0 * cell.r0 + cell.sigma2 * g).max(0.0).sqrt();
+                let x = if denom > 0.0 { 2.0 * g / denom } else { 0.0 };
+                *slot = (cell.start + x).min(cell.end);
+            }
+            self.len += take;
+            done += take;
+            if self.len == CHUNK {
+                self.process(None, out);
+            }
         }
     }
+
+    /// Queues the curve's end point `end` (at `t = 1`) and processes what is queued.
+    fn finish(&mut self, end: P, out: &mut Polyline<P>) {
+        // A full batch is processed as soon as it fills, so there is room.
+        self.len += 1;
+        self.t[self.len] = 1.0;
+        self.process(Some(end), out);
+    }
+
+    #[inline(always)]
+    fn process(&mut self, end: Option<P>, out: &mut Polyline<P>) {
+        let m = self.len;
+        if m == 0 {
+            return;
+        }
+        if D == 0 {
+            return self.process_one_by_one(end, out);
+        }
+        let passed = self.evaluate_and_test(m, end);
+        let (offset, scale) = (self.parts.offset, self.parts.scale);
+        if passed == m {
+            // Every piece passed (the common case): append without per-vertex tests.
+            out.points.extend((1..m + 1).map(|j| self.point(j)));
+            out.params.extend(
+                self.t[1..m + 1]
+                    .iter()
+                    .map(|&t| offset + scale * P::Scalar::from_f64(t)),
+            );
+        } else {
+            self.emit_tested(m, out);
+        }
+        // The last vertex becomes the next batch's start.
+        self.t[0] = self.t[m];
+        for d in 0..D {
+            self.x[d][0] = self.x[d][m];
+            self.v[d][0] = self.v[d][m];
+        }
+        self.len = 0;
+    }
+
+    /// Evaluates the queued vertices `1..=m` (Horner for the points and for `Q'`; the
+    /// last point replaced by `end` where given) and tests every piece with the cheap
+    /// bound, returning how many passed. Plain loops over arrays, so they vectorise.
+    #[inline(always)]
+    fn evaluate_and_test(&mut self, m: usize, end: Option<P>) -> usize {
+        let m = m.min(CHUNK);
+        let t = &self.t;
+        for d in 0..D {
+            let [a, b, c, e] = self.coef[d];
+            let [d3, d2, d1] = self.first[d];
+            let (x, v) = (&mut self.x[d], &mut self.v[d]);
+            for j in 1..m + 1 {
+                let tj = t[j];
+                x[j] = ((a * tj + b) * tj + c) * tj + e;
+                v[j] = (d3 * tj + d2) * tj + d1;
+            }
+            if let Some(end) = end {
+                x[m] = end.component(d).to_f64();
+            }
+        }
+        let tol2 = self.parts.tol.to_f64() * self.parts.tol.to_f64();
+        let (x, v, ok) = (&self.x, &self.v, &mut self.ok);
+        let mut passed = 0;
+        if D == 2 {
+            // The plane: the cross product directly (the common case, written out so it
+            // vectorises).
+            let (px, py, vx, vy) = (&x[0], &x[1], &v[0], &v[1.min(D - 1)]);
+            for j in 1..m + 1 {
+                let h = t[j] - t[j - 1];
+                let (cx, cy) = (px[j] - px[j - 1], py[j] - py[j - 1]);
+                let l2 = cx * cx + cy * cy;
+                let e0 = h * (cx * vx[j - 1] + cy * vy[j - 1]);
+                let e1 = h * (cx * vx[j] + cy * vy[j]);
+                let sigma0 = cx * vy[j - 1] - cy * vx[j - 1];
+                let sigma1 = cx * vy[j] - cy * vx[j];
+                let (x0, x1) = (h * sigma0.abs(), h * sigma1.abs());
+                // Inner control points on opposite sides of the chord (an inflection)
+                // when the crosses have the same sign (the second point is P3 - h/3 Q').
+                let opposite = sigma0 * sigma1 > 0.0;
+                ok[j] = cheap_bound_holds(l2, e0, e1, x0, x1, opposite, tol2);
+                passed += ok[j] as usize;
+            }
+        } else {
+            for j in 1..m + 1 {
+                let h = t[j] - t[j - 1];
+                let (mut l2, mut dot0, mut dot1, mut n0, mut n1) = (0.0, 0.0, 0.0, 0.0, 0.0);
+                for d in 0..D {
+                    let c = x[d][j] - x[d][j - 1];
+                    l2 += c * c;
+                    dot0 += c * v[d][j - 1];
+                    dot1 += c * v[d][j];
+                    n0 += v[d][j - 1] * v[d][j - 1];
+                    n1 += v[d][j] * v[d][j];
+                }
+                // |c × v| = √(|c|²|v|² - (c·v)²) (Lagrange).
+                let root = |m: f64| (if m > 0.0 { m } else { 0.0 }).sqrt();
+                let (x0, x1) = (h * root(l2 * n0 - dot0 * dot0), h * root(l2 * n1 - dot1 * dot1));
+                ok[j] = cheap_bound_holds(l2, h * dot0, h * dot1, x0, x1, false, tol2);
+                passed += ok[j] as usize;
+            }
+        }
+        passed
+    }
+
+    /// Emits the batch piece by piece, sending the failures to the exact test.
+    #[cold]
+    fn emit_tested(&self, m: usize, out: &mut Polyline<P>) {
+        let (offset, scale) = (self.parts.offset, self.parts.scale);
+        let mut prev = self.point(0);
+        for j in 1..m + 1 {
+            let p1 = self.point(j);
+            let t1 = P::Scalar::from_f64(self.t[j]);
+            if self.ok[j] || (D == 2 && self.planar_exact_holds(j)) {
+                out.points.push(p1);
+                out.params.push(offset + scale * t1);
+            } else {
+                self.exact(P::Scalar::from_f64(self.t[j - 1]), prev, t1, p1, out);
+            }
+            prev = p1;
+        }
+    }
+
+    /// The exact test for piece `j` of a plane cubic: its inner control points project
+    /// onto the chord and the largest offset `max |3u(1-u)((1-u) d1 + u d2)|` (from the
+    /// root of a quadratic) is within the tolerance.
+    fn planar_exact_holds(&self, j: usize) -> bool {
+        let (x, y) = (&self.x[0], &self.x[1.min(D - 1)]);
+        let (vx, vy) = (&self.v[0], &self.v[1.min(D - 1)]);
+        let h = self.t[j] - self.t[j - 1];
+        let (cx, cy) = (x[j] - x[j - 1], y[j] - y[j - 1]);
+        let l2 = cx * cx + cy * cy;
+        let (e0, e1) = (
+            h * (cx * vx[j - 1] + cy * vy[j - 1]),
+            h * (cx * vx[j] + cy * vy[j]),
+        );
+        if !(l2 > 0.0 && e0 >= 0.0 && e0 <= 3.0 * l2 && e1 >= 0.0 && e1 <= 3.0 * l2) {
+            return false;
+        }
+        // Offsets times |c|: d1 = h/3 c×Q'(t0), d2 = -h/3 c×Q'(t1).
+        let d1 = h / 3.0 * (cx * vy[j - 1] - cy * vx[j - 1]);
+        let d2 = -h / 3.0 * (cx * vy[j] - cy * vx[j]);
+        let k = d2 - d1;
+        let g = |u: f64| 3.0 * u * (1.0 - u) * (d1 + k * u);
+        // g'/3 = d1 + 2(k - d1) u - 3k u².
+        let mut best = g(0.5).abs();
+        if k.abs() > 1e-300 {
+            let disc = ((k - d1) * (k - d1) + 3.0 * k * d1).max(0.0).sqrt();
+            for u in [((k - d1) + disc) / (3.0 * k), ((k - d1) - disc) / (3.0 * k)] {
+                if u > 0.0 && u < 1.0 {
+                    best = best.max(g(u).abs());
+                }
+            }
+        }
+        let tol = self.parts.tol.to_f64();
+        best * best <= tol * tol * l2
+    }
+
+    #[inline(always)]
+    fn point(&self, j: usize) -> P {
+        let mut p = P::ZERO;
+        for d in 0..D {
+            p = p.with_component(d, P::Scalar::from_f64(self.x[d][j]));
+        }
+        p
+    }
+
+    /// The same steps, one piece at a time, for values of more than four components.
+    #[cold]
+    fn process_one_by_one(&mut self, end: Option<P>, out: &mut Polyline<P>) {
+        let m = self.len;
+        let Parts {
+            q,
+            a3,
+            b2,
+            a6,
+            tol,
+            offset,
+            scale,
+        } = self.parts;
+        let mut t0 = P::Scalar::from_f64(self.t[0]);
+        let mut p0 = self.prev;
+        for j in 1..m + 1 {
+            let t1 = P::Scalar::from_f64(self.t[j]);
+            let p1 = match end {
+                Some(e) if j == m => e,
+                _ => q.eval(t1),
+            };
+            let h = t1 - t0;
+            let (s0, s1) = (a6 * t0 + b2, a6 * t1 + b2);
+            let _ = a3;
+            if exact_or_split_needed(p1 - p0, h, s0, s1, tol) {
+                self.exact(t0, p0, t1, p1, out);
+            } else {
+                out.points.push(p1);
+                out.params.push(offset + scale * t1);
+            }
+            (t0, p0) = (t1, p1);
+        }
+        self.t[0] = self.t[m];
+        self.prev = p0;
+        self.len = 0;
+    }
+
+    #[inline(never)]
+    fn exact(&self, t0: P::Scalar, p0: P, t1: P::Scalar, p1: P, out: &mut Polyline<P>) {
+        let Parts {
+            q,
+            a3,
+            b2,
+            tol,
+            offset,
+            scale,
+            ..
+        } = self.parts;
+        let d0 = (a3 * t0 + b2) * t0 + q.c;
+        let d1 = (a3 * t1 + b2) * t1 + q.c;
+        emit_checked(
+            &q,
+            Piece {
+                t0,
+                p0,
+                d0,
+                t1,
+                p1,
+                d1,
+            },
+            tol,
+            offset,
+            scale,
+            out,
+            0,
+        );
+    }
+}
+
+/// Whether a piece of a value type of more than four components needs the exact test: the
+/// same bound as `cheap_bound_holds` with the Lagrange identity for the cross product.
+fn exact_or_split_needed<P: Vector>(c: P, h: P::Scalar, s0: P, s1: P, tol: P::Scalar) -> bool {
+    let zero = P::Scalar::ZERO;
+    let l2 = c.length_squared();
+    let (dot0, dot1) = (c.dot(s0), c.dot(s1));
+    let h2 = h * h;
+    let on_chord = h2 * dot0.abs().max(dot1.abs()) <= P::Scalar::from_f64(2.0) * l2;
+    let x0 = (l2 * s0.length_squared() - dot0 * dot0).max(zero).sqrt();
+    let x1 = (l2 * s1.length_squared() - dot1 * dot1).max(zero).sqrt();
+    let m = h2 * (P::Scalar::from_f64(0.125) * x0.max(x1)).min(P::Scalar::from_f64(0.064_150_03) * (x0 + x1));
+    !(l2 > zero && on_chord && m * m <= tol * tol * l2)
+}
+
+/// A rigorous, cheap test that a cubic's piece is within `tol` of its chord, from the
+/// chord `c` and the first derivatives `Q'(t0)`, `Q'(t1)` at its ends (`h = t1 - t0`).
+///
+/// The piece's control points are `P0`, `P0 + h/3 Q'(t0)`, `P3 - h/3 Q'(t1)`, `P3`. Its
+/// projection onto the chord has Bernstein coefficients `0, a1, a2, 1` with
+/// `a1 = h Q'(t0)·c / 3|c|²` and `1 - a2 = h Q'(t1)·c / 3|c|²`; when both lie in `[0, 1]`
+/// the projection stays on the chord (convex hull) and the distance to the segment is
+/// the distance to its line, `|3u(1-u)((1-u) D1 + u D2)|` with `D1`, `D2` the offsets of
+/// the inner control points across the chord, `|Dk| = h/3 |c × Q'(tk)| / |c|`. That is
+/// at most `3/4 max(|D1|, |D2|)` (exact when `D1 = D2`, the common case for a short
+/// piece) and at most `4/9 (|D1| + |D2|)`; when the inner points lie on opposite sides
+/// (`opposite`, known in the plane from the signs of the cross products) the two terms
+/// of `(1-u) D1 + u D2` cancel and the distance is at most `4/9 max(|D1|, |D2|)`. The
+/// arguments are `l2 = |c|²`, `e_k = h Q'(tk)·c` and `x_k = h |c × Q'(tk)|`; nothing is
+/// divided by `|c|`: the test is `0 ≤ e_k ≤ 3|c|²` and `m² ≤ τ²|c|²` with
+/// `m = min(¼ max(x0, x1), 4/27 (x0 + x1))`, or `4/27 max(x0, x1)` for opposite sides.
+#[inline(always)]
+fn cheap_bound_holds(l2: f64, e0: f64, e1: f64, x0: f64, x1: f64, opposite: bool, tol2: f64) -> bool {
+    // Plain comparisons rather than `max` (no NaN propagation needed: a NaN fails every
+    // test below and goes to the exact check) and `&` rather than `&&`, so the test is
+    // branch-free.
+    let larger = |a: f64, b: f64| if a > b { a } else { b };
+    let three_l2 = 3.0 * l2;
+    let on_chord = (e0 >= 0.0) & (e0 <= three_l2) & (e1 >= 0.0) & (e1 <= three_l2);
+    let by_max = 0.25 * larger(x0, x1);
+    let by_sum = (4.0 / 27.0) * (x0 + x1);
+    let same_side = if by_max < by_sum { by_max } else { by_sum };
+    let m = if opposite {
+        (4.0 / 27.0) * larger(x0, x1)
+    } else {
+        same_side
+    };
+    (l2 > 0.0) & on_chord & (m * m <= tol2 * l2)
 }
 
 /// A piece of a cubic with its end points and end derivatives (carried from piece to
@@ -169,7 +673,8 @@ fn emit_checked<P: Vector>(
     // The sub-curve's control points by blossoming: P0, P0 + h Q'(t0)/3, P1 - h Q'(t1)/3, P1.
     let third = (t1 - t0) / P::Scalar::from_f64(3.0);
     let sub = CubicBez::new(p0, p0 + d0 * third, p1 - d1 * third, p1);
-    if depth < 32 && super::deviation::chord_deviation(&sub) > tol {
+    let dev = super::deviation::chord_deviation(&sub);
+    if depth < 32 && dev > tol {
         let m = (t0 + t1) * P::Scalar::from_f64(0.5);
         let (pm, dm) = (q.eval(m), q.derivative(m, 1));
         emit_checked(
@@ -339,4 +844,131 @@ fn sampled_rec<C: Curve>(
     }
     out.points.push(p1);
     out.params.push(t1);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::curve::Hodograph;
+    use crate::draw::piece_deviation;
+    use glam::{DVec2, DVec3};
+
+    /// The cheap test is a proof: on random pieces of random cubics (2-D and 3-D), it
+    /// never accepts a piece whose exact deviation exceeds the tolerance, and it accepts
+    /// most pieces whose deviation is comfortably inside.
+    #[test]
+    fn cheap_bound_never_accepts_a_piece_over_the_tolerance() {
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut accepted, mut comfortable) = (0, 0);
+        for _ in 0..4000 {
+            let mut p = || DVec3::new(next() * 1000.0, next() * 1000.0, next() * 1000.0);
+            let c3 = CubicBez::new(p(), p(), p(), p());
+            let c2 = CubicBez::new(
+                c3.p0.truncate(),
+                c3.p1.truncate(),
+                c3.p2.truncate(),
+                c3.p3.truncate(),
+            );
+            let t0 = next();
+            let t1 = (t0 + next() * 0.1).min(1.0);
+            let h = t1 - t0;
+            let tol = 0.01 + next();
+            // 2-D, as the batch computes it.
+            let (q, d) = (c2.to_poly(), c2.hodograph());
+            let (p0, p1, v0, v1) = (q.eval(t0), q.eval(t1), d.eval(t0), d.eval(t1));
+            let c = p1 - p0;
+            let (s0, s1) = (c.perp_dot(v0), c.perp_dot(v1));
+            let ok2 = cheap_bound_holds(
+                c.length_squared(),
+                h * c.dot(v0),
+                h * c.dot(v1),
+                h * s0.abs(),
+                h * s1.abs(),
+                s0 * s1 > 0.0,
+                tol * tol,
+            );
+            let exact2 = piece_deviation(&c2, t0, t1);
+            assert!(
+                !ok2 || exact2 <= tol * (1.0 + 1e-12),
+                "2-D: accepted {exact2} over {tol}"
+            );
+            if exact2 < 0.7 * tol {
+                comfortable += 1;
+                accepted += ok2 as usize;
+            }
+            // 3-D, with the cross product by Lagrange's identity.
+            let (q, d) = (c3.to_poly(), c3.hodograph());
+            let (p0, p1, v0, v1) = (q.eval(t0), q.eval(t1), d.eval(t0), d.eval(t1));
+            let c = p1 - p0;
+            let ok3 = cheap_bound_holds(
+                c.length_squared(),
+                h * c.dot(v0),
+                h * c.dot(v1),
+                h * c.cross(v0).length(),
+                h * c.cross(v1).length(),
+                false,
+                tol * tol,
+            );
+            let exact3 = piece_deviation(&c3, t0, t1);
+            assert!(
+                !ok3 || exact3 <= tol * (1.0 + 1e-12),
+                "3-D: accepted {exact3} over {tol}"
+            );
+        }
+        assert!(
+            accepted * 10 >= comfortable * 7,
+            "{accepted} of {comfortable} accepted"
+        );
+    }
+
+    /// The exact planar test agrees with [`piece_deviation`] where the projection stays
+    /// on the chord.
+    #[test]
+    fn planar_exact_test_matches_the_exact_deviation() {
+        let c = CubicBez::new(
+            DVec2::new(0.0, 0.0),
+            DVec2::new(300.0, 900.0),
+            DVec2::new(700.0, -900.0),
+            DVec2::new(1000.0, 0.0),
+        );
+        for (t0, t1) in [(0.1, 0.2), (0.45, 0.55), (0.0, 0.05), (0.3, 0.7)] {
+            let exact = piece_deviation(&c, t0, t1);
+            for (tol, expect) in [(exact * 1.001, true), (exact * 0.999, false)] {
+                let parts = {
+                    let q = c.to_poly();
+                    Parts {
+                        q,
+                        a3: q.a * 3.0,
+                        b2: q.b * 2.0,
+                        a6: q.a * 6.0,
+                        tol,
+                        offset: 0.0,
+                        scale: 1.0,
+                    }
+                };
+                let mut b = Batch::<DVec2, 2>::new(&c, parts);
+                b.t[0] = t0;
+                b.t[1] = t1;
+                b.len = 1;
+                b.evaluate_and_test(1, None);
+                let inside = {
+                    let q = c.to_poly();
+                    let p = q.eval(t0);
+                    b.x[0][0] = p.x;
+                    b.x[1][0] = p.y;
+                    let v = c.hodograph().eval(t0);
+                    b.v[0][0] = v.x;
+                    b.v[1][0] = v.y;
+                    b.planar_exact_holds(1)
+                };
+                assert_eq!(inside, expect, "piece {t0}..{t1}, deviation {exact}, tol {tol}");
+            }
+        }
+    }
 }

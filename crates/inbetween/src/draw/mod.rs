@@ -13,7 +13,7 @@ mod deviation;
 mod flatten;
 
 pub use deviation::{Deviation, deviation, piece_deviation};
-pub use flatten::{Flatten, SAMPLED_MAX_DEPTH, flatten, flatten_sampled};
+pub use flatten::{Flatten, SAMPLED_MAX_DEPTH, flatten, flatten_sampled, flatten_to};
 
 use crate::batch;
 use crate::curve::{Curve, ScalarOf};
