@@ -102,6 +102,41 @@ pub trait Differentiable: Curve {
         8
     }
 
+    /// `Some(d)` when the curve is one polynomial of degree at most `d` over its whole
+    /// domain, so that its derivatives beyond order `d` vanish and the squared speed
+    /// `|Q'|²` is a polynomial of degree `2(d - 1)`; `None` (the default) otherwise.
+    /// Arc length uses it for an a-priori error bound (see
+    /// [`polynomial_speed_integral`](crate::measure::polynomial_speed_integral)).
+    fn polynomial_degree(&self) -> Option<usize> {
+        None
+    }
+
+    /// The arc length between two parameters, `∫ |Q'(t)| dt` from `t0` to `t1`
+    /// (negative when `t1 < t0`), within `accuracy`: by
+    /// [`polynomial_speed_integral`](crate::measure::polynomial_speed_integral) when
+    /// [`polynomial_degree`](Differentiable::polynomial_degree) is known, else by adaptive
+    /// Gauss-Kronrod ([`integrate`](crate::measure::integrate)). Piecewise curves
+    /// override it to sum their pieces. [`ArcLength`](crate::measure::ArcLength) is the
+    /// interface to call.
+    fn speed_integral(
+        &self,
+        t0: ScalarOf<Self>,
+        t1: ScalarOf<Self>,
+        accuracy: ScalarOf<Self>,
+    ) -> ScalarOf<Self> {
+        match self.polynomial_degree() {
+            Some(d) if d <= crate::measure::MAX_POLYNOMIAL_DEGREE => {
+                crate::measure::polynomial_speed_integral(self, d, t0, t1, accuracy)
+            }
+            _ => crate::measure::integrate(
+                &|t| self.derivative(t, 1).length_squared().sqrt(),
+                t0,
+                t1,
+                accuracy,
+            ),
+        }
+    }
+
     /// The unit tangent `Q'(t) / |Q'(t)|`.
     ///
     /// Where `Q'(t) = 0` (a zero-length end tangent `P1 = P0`, a cusp) the direction is the
@@ -212,5 +247,16 @@ impl<C: Differentiable + ?Sized> Differentiable for &C {
     }
     fn max_derivative_order(&self) -> usize {
         (**self).max_derivative_order()
+    }
+    fn polynomial_degree(&self) -> Option<usize> {
+        (**self).polynomial_degree()
+    }
+    fn speed_integral(
+        &self,
+        t0: ScalarOf<Self>,
+        t1: ScalarOf<Self>,
+        accuracy: ScalarOf<Self>,
+    ) -> ScalarOf<Self> {
+        (**self).speed_integral(t0, t1, accuracy)
     }
 }

@@ -118,6 +118,9 @@ impl<C: Differentiable, A: AffineMap<C::Point>> Differentiable for Transformed<C
     fn max_derivative_order(&self) -> usize {
         self.curve.max_derivative_order()
     }
+    fn polynomial_degree(&self) -> Option<usize> {
+        self.curve.polynomial_degree()
+    }
 }
 
 /// Maps a list of control points.

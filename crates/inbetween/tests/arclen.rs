@@ -139,3 +139,101 @@ fn arclen_of_every_curve_type() {
     let degenerate = CubicBez::new(DVec2::ONE, DVec2::ONE, DVec2::ONE, DVec2::ONE);
     assert_eq!(degenerate.arclen(1e-9), 0.0);
 }
+
+/// The parabola `(t, t²)` from 0 to `x` has the closed-form length
+/// `(x√(1+4x²))/2 + asinh(2x)/4`: the polynomial path (a quadratic) against it.
+#[test]
+fn parabola_length_matches_its_closed_form() {
+    for x in [0.1f64, 1.0, 3.0, 25.0] {
+        let q = QuadBez::new(DVec2::ZERO, DVec2::new(x / 2.0, 0.0), DVec2::new(x, x * x));
+        let want = x * (1.0 + 4.0 * x * x).sqrt() / 2.0 + (2.0 * x).asinh() / 4.0;
+        for acc in [1e-6, 1e-12] {
+            let got = q.arclen(acc);
+            assert!((got - want).abs() <= acc + 1e-13 * want, "x {x}: {got} vs {want}");
+        }
+        // Also as f32, to its precision.
+        let f = |v: DVec2| glam::Vec2::new(v.x as f32, v.y as f32);
+        let q32 = QuadBez::new(f(q.p0), f(q.p1), f(q.p2));
+        assert!(((q32.arclen(1e-3) as f64) - want).abs() <= 1e-3 + 1e-5 * want);
+    }
+}
+
+/// Every polynomial type and splines of them, against the independent adaptive
+/// Gauss-Kronrod integration of the speed at 1e-13: quintic Bezier (the general-degree
+/// path), a 4-D cubic, a Catmull-Rom spline (segment by segment), a B-spline, a
+/// sub-range and a reversed range.
+#[test]
+fn polynomial_lengths_agree_with_gauss_kronrod() {
+    use inbetween::measure::integrate;
+    fn reference<C: Differentiable<Point = P>, P: Vector<Scalar = f64>>(c: &C, t0: f64, t1: f64) -> f64 {
+        // Split at a fine grid so knots and cusps fall on piece ends.
+        let n = 64;
+        (0..n)
+            .map(|i| {
+                let (a, b) = (
+                    t0 + (t1 - t0) * i as f64 / n as f64,
+                    t0 + (t1 - t0) * (i + 1) as f64 / n as f64,
+                );
+                integrate(&|t| c.derivative(t, 1).length(), a, b, 1e-15)
+            })
+            .sum()
+    }
+    fn check<C: Differentiable<Point = P>, P: Vector<Scalar = f64>>(name: &str, c: &C) {
+        let (a, b) = c.domain();
+        let mid = a + (b - a) * 0.37;
+        for (t0, t1) in [(a, b), (mid, b), (b, mid)] {
+            let want = reference(c, t0, t1);
+            for acc in [1e-3, 1e-6, 1e-9] {
+                let got = c.arclen_range(t0, t1, acc);
+                assert!(
+                    (got - want).abs() <= acc,
+                    "{name} {t0}..{t1} at {acc}: {got} vs {want}"
+                );
+            }
+        }
+    }
+    let quintic = Bezier::new(vec![
+        DVec2::ZERO,
+        DVec2::new(10.0, 30.0),
+        DVec2::new(20.0, -30.0),
+        DVec2::new(30.0, 30.0),
+        DVec2::new(40.0, -30.0),
+        DVec2::new(50.0, 0.0),
+    ])
+    .unwrap();
+    check("quintic", &quintic);
+    let v4 = |x: f64, y: f64, z: f64, w: f64| glam::DVec4::new(x, y, z, w);
+    check(
+        "4-D cubic",
+        &CubicBez::new(
+            v4(0.0, 0.0, 0.0, 0.0),
+            v4(5.0, 1.0, -2.0, 3.0),
+            v4(-1.0, 4.0, 2.0, 0.0),
+            v4(3.0, 3.0, 1.0, -1.0),
+        ),
+    );
+    let keys = [
+        DVec2::ZERO,
+        DVec2::new(100.0, 50.0),
+        DVec2::new(200.0, -50.0),
+        DVec2::new(300.0, 0.0),
+        DVec2::new(250.0, 80.0),
+    ];
+    let cr = inbetween::spline::catmull_rom(
+        &keys,
+        inbetween::spline::Parameterization::Centripetal,
+        inbetween::spline::EndCondition::Clamped,
+    )
+    .unwrap();
+    check("catmull-rom", &cr);
+    let b = inbetween::spline::BSpline::clamped(3, keys.to_vec()).unwrap();
+    check("b-spline", &b);
+    // A cusp exactly at the middle of the domain.
+    let cusp = CubicBez::new(
+        DVec2::ZERO,
+        DVec2::new(1.0, 1.0),
+        DVec2::new(0.0, 1.0),
+        DVec2::new(1.0, 0.0),
+    );
+    check("cusp", &cusp);
+}

@@ -565,14 +565,7 @@ fn spline_bounding_boxes_are_tight() {
         ],
     )
     .unwrap();
-    let bb = b.bounding_box();
-    let (lo, hi) = b.domain();
-    let samples: Vec<DVec2> = (0..=4000)
-        .map(|i| b.eval(lo + (hi - lo) * i as f64 / 4000.0))
-        .collect();
-    let seen = Aabb::from_points(&samples).unwrap();
-    assert!(bb.contains_box(&seen, 1e-12));
-    assert!((bb.min - seen.min).abs().max_element() < 1e-5 && (bb.max - seen.max).abs().max_element() < 1e-5);
+    assert_tight("b-spline", &b);
     let path = catmull_rom(
         &[DVec2::ZERO, DVec2::new(1.0, 2.0), DVec2::new(2.0, -1.0)],
         Parameterization::Centripetal,
@@ -581,4 +574,53 @@ fn spline_bounding_boxes_are_tight() {
     .unwrap();
     let pb = path.bounding_box();
     assert!(pb.max.y > 2.0 - 1e-12 && pb.min.y < -1.0 + 1e-12);
+}
+
+/// The box holds every sample and touches the samples' extremes (to the sampling step).
+fn assert_tight<C: Curve<Point = DVec2> + BoundingBox>(name: &str, c: &C) {
+    let bb = c.bounding_box();
+    let (lo, hi) = c.domain();
+    let samples: Vec<DVec2> = (0..=20000)
+        .map(|i| c.eval(lo + (hi - lo) * i as f64 / 20000.0))
+        .collect();
+    let seen = Aabb::from_points(&samples).unwrap();
+    assert!(bb.contains_box(&seen, 1e-9), "{name}: {bb:?} misses {seen:?}");
+    let slack = (bb.max - bb.min).max_element() * 1e-6;
+    assert!(
+        (bb.min - seen.min).abs().max_element() < slack && (bb.max - seen.max).abs().max_element() < slack,
+        "{name}: {bb:?} is loose around {seen:?}"
+    );
+}
+
+#[test]
+fn nurbs_circle_and_sine_bounding_boxes_are_tight() {
+    use inbetween::{Circle, Sine};
+    // Rational curves: a heavy-weighted conic, arcs, a general NURBS.
+    assert_tight(
+        "conic",
+        &Nurbs::conic(DVec2::ZERO, DVec2::new(2.0, 5.0), DVec2::new(4.0, 0.0), 3.0).unwrap(),
+    );
+    assert_tight("arc", &Nurbs::arc(DVec2::new(1.0, -2.0), 3.0, 0.3, 4.0).unwrap());
+    assert_tight("nurbs circle", &Nurbs::circle(DVec2::new(5.0, 5.0), 2.0).unwrap());
+    let general = Nurbs::new(
+        3,
+        vec![
+            DVec2::ZERO,
+            DVec2::new(1.0, 4.0),
+            DVec2::new(3.0, -3.0),
+            DVec2::new(5.0, 3.0),
+            DVec2::new(7.0, -1.0),
+            DVec2::new(8.0, 2.0),
+        ],
+        vec![1.0, 0.5, 4.0, 1.0, 0.2, 1.0],
+        vec![0.0, 0.0, 0.0, 0.0, 0.3, 0.7, 1.0, 1.0, 1.0, 1.0],
+    )
+    .unwrap();
+    assert_tight("general nurbs", &general);
+    assert_tight("circle", &Circle::new(DVec2::new(-1.0, 2.0), 0.5).unwrap());
+    // Sines: part of a cycle, several cycles, a phase, a negative amplitude component.
+    for (f, phase) in [(0.3, 0.0), (0.8, 1.0), (2.5, -0.4), (0.1, 2.0)] {
+        let s = Sine::new(DVec2::new(1.0, -1.0), DVec2::new(2.0, -0.5), f, phase).unwrap();
+        assert_tight(&format!("sine f={f} φ={phase}"), &s);
+    }
 }

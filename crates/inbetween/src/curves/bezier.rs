@@ -303,6 +303,9 @@ impl<P: Vector> Differentiable for Bezier<P> {
     fn max_derivative_order(&self) -> usize {
         self.degree()
     }
+    fn polynomial_degree(&self) -> Option<usize> {
+        Some(self.degree())
+    }
 }
 
 impl<P: Vector> Hodograph for Bezier<P> {

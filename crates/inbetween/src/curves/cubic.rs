@@ -213,6 +213,9 @@ impl<P: Vector> Differentiable for CubicBez<P> {
     fn max_derivative_order(&self) -> usize {
         3
     }
+    fn polynomial_degree(&self) -> Option<usize> {
+        Some(3)
+    }
 }
 
 impl<P: Vector> Hodograph for CubicBez<P> {

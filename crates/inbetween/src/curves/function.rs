@@ -120,6 +120,56 @@ impl<P: Vector> Differentiable for Sine<P> {
     }
 }
 
+impl<P: Vector> crate::curve::BoundingBox for Sine<P> {
+    /// Exact: every coordinate follows the same `sin θ`, `θ = ωt + φ`, so the box is
+    /// `center + amplitude · [min sin θ, max sin θ]` over the domain's range of `θ` (the
+    /// ends, and the peaks `θ = π/2 + kπ` inside it).
+    ///
+    /// ```
+    /// use inbetween::{BoundingBox, Sine};
+    /// // A quarter cycle from the middle up to the peak.
+    /// let s = Sine::new(1.0f64, 2.0, 0.25, 0.0).unwrap();
+    /// let b = s.bounding_box();
+    /// assert!((b.min - 1.0).abs() < 1e-15 && (b.max - 3.0).abs() < 1e-15);
+    /// ```
+    fn bounding_box(&self) -> crate::measure::Aabb<P> {
+        let (t0, t1) = self.domain();
+        let (w, phase) = (self.omega(), self.phase);
+        let (a, b) = (w * t0 + phase, w * t1 + phase);
+        let (lo_angle, hi_angle) = if a <= b { (a, b) } else { (b, a) };
+        let (mut lo, mut hi) = (
+            lo_angle.sin().min(hi_angle.sin()),
+            lo_angle.sin().max(hi_angle.sin()),
+        );
+        let pi = P::Scalar::PI();
+        if hi_angle - lo_angle >= P::Scalar::TAU() {
+            lo = -P::Scalar::ONE;
+            hi = P::Scalar::ONE;
+        } else {
+            // Peaks π/2 + kπ inside: sin is +1 for even k, -1 for odd k.
+            let first = ((lo_angle - pi * P::Scalar::from_f64(0.5)) / pi).ceil();
+            let mut k = first;
+            while pi * P::Scalar::from_f64(0.5) + k * pi <= hi_angle {
+                let even = (k.to_f64().rem_euclid(2.0)) < 0.5;
+                if even {
+                    hi = P::Scalar::ONE;
+                } else {
+                    lo = -P::Scalar::ONE;
+                }
+                k += P::Scalar::ONE;
+            }
+        }
+        let (p, q) = (
+            self.center + self.amplitude * lo,
+            self.center + self.amplitude * hi,
+        );
+        crate::measure::Aabb {
+            min: p.min_by_component(q),
+            max: p.max_by_component(q),
+        }
+    }
+}
+
 /// A circle in the course's form `x = a + r sin t`, `y = b + r cos t`, `0 ≤ t ≤ 2π`.
 ///
 /// Starts at the top `(a, b + r)` and runs clockwise (for y up).
@@ -192,6 +242,17 @@ impl<P: Vector2> Differentiable for Circle<P> {
     }
     fn max_derivative_order(&self) -> usize {
         4
+    }
+}
+
+impl<P: Vector2> crate::curve::BoundingBox for Circle<P> {
+    /// The whole circle: `center ± r` on each axis (exact, the domain being `[0, 2π]`).
+    fn bounding_box(&self) -> crate::measure::Aabb<P> {
+        let r = P::new(self.radius, self.radius);
+        crate::measure::Aabb {
+            min: self.center - r,
+            max: self.center + r,
+        }
     }
 }
 

@@ -106,6 +106,9 @@ impl<P: Vector> Differentiable for CubicHermite<P> {
     fn max_derivative_order(&self) -> usize {
         3
     }
+    fn polynomial_degree(&self) -> Option<usize> {
+        Some(3)
+    }
 }
 
 impl<P: Vector> Hodograph for CubicHermite<P> {

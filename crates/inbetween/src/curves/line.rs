@@ -98,6 +98,9 @@ impl<P: Vector> Differentiable for Line<P> {
     fn max_derivative_order(&self) -> usize {
         1
     }
+    fn polynomial_degree(&self) -> Option<usize> {
+        Some(1)
+    }
 }
 
 impl<P: Vector> ControlPoints for Line<P> {

@@ -145,6 +145,9 @@ impl<P: Vector> Differentiable for Polynomial<P> {
     fn max_derivative_order(&self) -> usize {
         self.degree()
     }
+    fn polynomial_degree(&self) -> Option<usize> {
+        Some(self.degree())
+    }
 }
 
 impl<P: Vector> Hodograph for Polynomial<P> {
@@ -243,6 +246,9 @@ impl<P: Vector> Differentiable for CubicPoly<P> {
     }
     fn max_derivative_order(&self) -> usize {
         3
+    }
+    fn polynomial_degree(&self) -> Option<usize> {
+        Some(3)
     }
 }
 

@@ -105,6 +105,9 @@ impl<P: Vector> Differentiable for QuadBez<P> {
     fn max_derivative_order(&self) -> usize {
         2
     }
+    fn polynomial_degree(&self) -> Option<usize> {
+        Some(2)
+    }
 }
 
 impl<P: Vector> Hodograph for QuadBez<P> {

@@ -1,17 +1,24 @@
 //! Arc length, its inverse, and the arc-length (constant-speed) parameterisation.
 //!
-//! The length `L = ∫ |Q'(t)| dt` is integrated by adaptive Gauss-Kronrod quadrature
-//! (7-point Gauss nested in 15-point Kronrod, see [`integrate`]): an interval is accepted
-//! when the two rules agree to its share of the requested accuracy, otherwise it is
-//! halved. For smooth integrands the difference overestimates the error by orders of
-//! magnitude, so the result is within `accuracy` of the true length; kinks of the speed
-//! (cusps, where `|Q'|` touches zero) are resolved by the bisection. Tested against 30-digit
-//! quadrature (`tests/data/arclen.json`).
+//! The length `L = ∫ |Q'(t)| dt` is [`Differentiable::speed_integral`]. Polynomial
+//! curves (lines, quadratics, cubics, Bezier curves and polynomials of degree up to 8,
+//! Hermite segments, and splines of them piece by piece) use
+//! [`polynomial_speed_integral`]: Gauss-Legendre rules whose order comes from an
+//! a-priori error bound, from the complex zeros of the squared speed (so the result is
+//! provably within the accuracy, and no work is spent on error estimates). Other curves
+//! (circles, sines, NURBS, closures) use adaptive Gauss-Kronrod ([`integrate`]). Both
+//! are tested against 30-digit quadrature (`tests/data/arclen.json`).
 
 use crate::curve::{Curve, Differentiable, ScalarOf};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
 use crate::vector::{Scalar, Vector};
+
+use super::complex_roots::{Complex, roots};
+use super::gauss_legendre::{
+    ORDERS, W4, W8, W12, W16, W20, W24, W28, W32, W40, W48, W56, W64, X4, X8, X12, X16, X20, X24, X28, X32,
+    X40, X48, X56, X64,
+};
 
 /// Positive Kronrod nodes, outermost first (the last is 0).
 const XK: [f64; 8] = [
@@ -92,6 +99,360 @@ pub fn integrate<S: Scalar>(f: &impl Fn(S) -> S, a: S, b: S, accuracy: S) -> S {
     rec(f, a, m, half, &mut budget) + rec(f, m, b, half, &mut budget)
 }
 
+/// The largest degree [`polynomial_speed_integral`] handles (higher degrees use
+/// [`integrate`]).
+pub const MAX_POLYNOMIAL_DEGREE: usize = 8;
+
+/// The arc length `∫ |Q'(t)| dt` over `[t0, t1]` of a curve that is one polynomial of
+/// degree at most `degree`, within `accuracy`, by Gauss-Legendre quadrature with an
+/// a-priori error bound.
+///
+/// The squared speed `p(t) = |Q'(t)|²` is a polynomial, so the speed `√p` is analytic
+/// away from the complex zeros of `p`. They are found once: in the plane `p = z z̄` with
+/// `z = x' + i y'`, so they are the roots of `z` (a quadratic for a cubic, in closed
+/// form) and their conjugates; in other dimensions the roots of `p` (Aberth-Ehrlich).
+/// On a piece `[m - h, m + h]` the nearest zero `w` (in units of `h` from `m`) fixes the
+/// Bernstein ellipse `ρ = |w ± √(w² - 1)|` in which `√p` is analytic, with
+/// `|√p| ≤ M = √(|lead| Πⱼ (h a + |m - zⱼ|))` on it (`a = (ρ + 1/ρ)/2` its semi-major
+/// axis), and the `n`-point Gauss rule is then within `(64/15) M h ρ⁻²ⁿ / (ρ² - 1)` of the
+/// integral (Trefethen, *Approximation Theory and Approximation Practice*, Theorem
+/// 19.3). The smallest order of 4, 8, ..., 32, 40, 48, 56, 64 that meets the piece's share of the
+/// accuracy is used; otherwise (a cusp or a tight turn nearby) the piece is halved. A
+/// piece so small that `2h · max √p` is within its share is accepted as it is. The result
+/// is within `accuracy` of the exact length (rounding aside: the accuracy is floored at
+/// 64 ulp of the length).
+///
+/// ```
+/// use inbetween::{CubicBez, measure};
+/// use glam::DVec2;
+/// // A straight cubic with evenly spaced control points has length 3.
+/// let q = CubicBez::new(DVec2::ZERO, DVec2::X, DVec2::X * 2.0, DVec2::X * 3.0);
+/// let l = measure::polynomial_speed_integral(&q, 3, 0.0, 1.0, 1e-12);
+/// assert!((l - 3.0).abs() < 1e-12);
+/// ```
+pub fn polynomial_speed_integral<C: Differentiable + ?Sized>(
+    curve: &C,
+    degree: usize,
+    t0: ScalarOf<C>,
+    t1: ScalarOf<C>,
+    accuracy: ScalarOf<C>,
+) -> ScalarOf<C> {
+    if t1 < t0 {
+        return -polynomial_speed_integral(curve, degree, t1, t0, accuracy);
+    }
+    if degree == 0 || !(t1 > t0) {
+        return ScalarOf::<C>::ZERO;
+    }
+    let degree = degree.min(MAX_POLYNOMIAL_DEGREE);
+    let speed = SpeedZeros::new(curve, degree, t0, t1);
+    let (a, b) = (t0.to_f64(), t1.to_f64());
+    // An upper bound of the length, (b - a) max √p, sets the rounding floor.
+    let (h, m) = ((b - a) * 0.5, (a + b) * 0.5);
+    let max_p = speed.max_on_disk(m, h);
+    let floor = ScalarOf::<C>::epsilon().to_f64() * 64.0 * (b - a) * max_p.sqrt();
+    let tol = accuracy.abs().to_f64().max(floor).max(f64::MIN_POSITIVE);
+    let mut budget = 4096usize;
+    polynomial_rec(curve, degree, &speed, a, b, tol, &mut budget)
+}
+
+/// The complex zeros of a polynomial curve's squared speed and its leading coefficient
+/// (`|p(z)| = |lead| Πⱼ |z - zⱼ|`), in `f64`. In the plane only the zeros of
+/// `x' + i y'` are kept (`paired`): `p` has each of them and its conjugate, which lie at
+/// the same distances from any real point.
+struct SpeedZeros {
+    zeros: [Complex; 2 * MAX_POLYNOMIAL_DEGREE],
+    count: usize,
+    lead: f64,
+    paired: bool,
+    /// For cubics and lower degrees in up to four dimensions: `Q'` about `centre` as
+    /// `V0 + V1 s + V2 s²`, per component, in `f64`.
+    taylor: Option<[[f64; 4]; 3]>,
+    centre: f64,
+}
+
+impl SpeedZeros {
+    fn new<C: Differentiable + ?Sized>(curve: &C, degree: usize, t0: ScalarOf<C>, t1: ScalarOf<C>) -> Self {
+        // Taylor coefficients of Q' about the middle: V_i = Q^(i+1)(c) / i!.
+        let c = (t0 + t1) * ScalarOf::<C>::from_f64(0.5);
+        let centre = c.to_f64();
+        let v = taylor_of_derivative(curve, degree, c);
+        let shift = |z: Complex| Complex::new(z.re + centre, z.im);
+        let dim = <C::Point as Vector>::DIM;
+        let taylor = (degree <= 3 && dim <= 4).then(|| {
+            let mut t = [[0.0; 4]; 3];
+            for (i, ti) in t.iter_mut().enumerate().take(degree) {
+                for (d, x) in ti.iter_mut().enumerate().take(dim) {
+                    *x = v[i].component(d).to_f64();
+                }
+            }
+            t
+        });
+        let mut out = SpeedZeros {
+            zeros: [Complex::ZERO; 2 * MAX_POLYNOMIAL_DEGREE],
+            count: 0,
+            lead: 0.0,
+            paired: dim == 2,
+            taylor,
+            centre,
+        };
+        if out.paired {
+            // p = z z̄ with z = x' + i y'.
+            let mut coef = [Complex::ZERO; MAX_POLYNOMIAL_DEGREE];
+            for (k, vi) in v.iter().enumerate().take(degree) {
+                coef[k] = Complex::new(vi.component(0).to_f64(), vi.component(1).to_f64());
+            }
+            let zs = roots(&coef[..degree]);
+            let lead = coef.get(zs.as_slice().len()).map_or(0.0, |l| l.abs());
+            for &z in zs.as_slice() {
+                out.zeros[out.count] = shift(z);
+                out.count += 1;
+            }
+            out.lead = lead * lead;
+        } else {
+            let mut p = [Complex::ZERO; 2 * MAX_POLYNOMIAL_DEGREE - 1];
+            for i in 0..degree {
+                for j in 0..degree {
+                    p[i + j].re += v[i].dot(v[j]).to_f64();
+                }
+            }
+            let zs = roots(&p[..2 * degree - 1]);
+            out.lead = p.get(zs.as_slice().len()).map_or(0.0, |l| l.abs());
+            for &z in zs.as_slice() {
+                out.zeros[out.count] = shift(z);
+                out.count += 1;
+            }
+        }
+        out
+    }
+
+    fn zeros(&self) -> &[Complex] {
+        &self.zeros[..self.count]
+    }
+
+    /// An upper bound of `|p|` on the disk of radius `r` about the real point `m`.
+    fn max_on_disk(&self, m: f64, r: f64) -> f64 {
+        let product = self.zeros().iter().fold(1.0, |acc, z| {
+            let d = r + Complex::new(z.re - m, z.im).abs();
+            acc * if self.paired { d * d } else { d }
+        });
+        self.lead * product
+    }
+}
+
+/// `V_i = Q^(i+1)(t) / i!` for `i < degree`: the Taylor coefficients of `Q'` about `t`.
+#[inline]
+fn taylor_of_derivative<C: Differentiable + ?Sized>(
+    curve: &C,
+    degree: usize,
+    t: ScalarOf<C>,
+) -> [C::Point; MAX_POLYNOMIAL_DEGREE] {
+    let mut v = [<C::Point as Vector>::ZERO; MAX_POLYNOMIAL_DEGREE];
+    let mut factorial = ScalarOf::<C>::ONE;
+    for (i, vi) in v.iter_mut().enumerate().take(degree) {
+        if i > 0 {
+            factorial *= ScalarOf::<C>::from_usize(i);
+        }
+        *vi = curve.derivative(t, i + 1) / factorial;
+    }
+    v
+}
+
+fn polynomial_rec<C: Differentiable + ?Sized>(
+    curve: &C,
+    degree: usize,
+    speed: &SpeedZeros,
+    a: f64,
+    b: f64,
+    tol: f64,
+    budget: &mut usize,
+) -> ScalarOf<C> {
+    let h = (b - a) * 0.5;
+    let m = a + h;
+    // The largest Bernstein ellipse about [a, b] free of zeros: for a zero w (in units
+    // of h from m), ρ = max |w ± √(w² - 1)|.
+    let mut rho = f64::INFINITY;
+    let mut nearest = m;
+    for &z in speed.zeros() {
+        // The ellipse through w with foci ±1 has semi-major axis (|w - 1| + |w + 1|)/2.
+        let (x, y) = ((z.re - m) / h, z.im / h);
+        let semi = 0.5 * (((x - 1.0) * (x - 1.0) + y * y).sqrt() + ((x + 1.0) * (x + 1.0) + y * y).sqrt());
+        let r = semi + (semi * semi - 1.0).max(0.0).sqrt();
+        if r < rho {
+            rho = r;
+            nearest = z.re;
+        }
+    }
+    if !(rho < 1e3) {
+        // No zero near (constant speed, or all far away): the bound at ρ = 1000.
+        rho = 1e3;
+    }
+    if rho > 1.0 + 1e-9 {
+        let semi = (rho + 1.0 / rho) * 0.5;
+        let bound_m = speed.max_on_disk(m, h * semi).sqrt();
+        // (64/15) M h ρ^(-2n) / (ρ² - 1) ≤ tol  ⇔  ρ^(2n) ≥ need.
+        let need = 64.0 / 15.0 * bound_m * h / ((rho * rho - 1.0) * tol);
+        // ρ^(2n) for the orders in turn (all multiples of 4).
+        let q4 = (rho * rho) * (rho * rho);
+        let step = q4 * q4;
+        let mut power = 1.0;
+        let mut reached = 0;
+        for n in ORDERS {
+            while reached < n {
+                power *= step;
+                reached += 4;
+            }
+            if !(need > power) {
+                return speed_rule(curve, speed, degree, n, a, b);
+            }
+        }
+    }
+    // Too close to a zero of the speed for a rule of order 64. A piece whose crude bound
+    // (integral and rule both within [0, 2h max √p]) already meets its share is done.
+    let max_p = speed.max_on_disk(m, h);
+    let tiny = !(h > f64::EPSILON * (a.abs() + b.abs()) * 4.0);
+    if 2.0 * h * max_p.sqrt() <= tol || *budget == 0 || tiny {
+        return speed_rule(curve, speed, degree, 8, a, b);
+    }
+    *budget -= 1;
+    // Split under the nearest zero (so each half has it off its end), but not too close
+    // to an end; the accuracy is shared in proportion.
+    let cut = nearest.clamp(a + 0.2 * (b - a), b - 0.2 * (b - a));
+    let share = tol / (b - a);
+    polynomial_rec(curve, degree, speed, a, cut, share * (cut - a), budget)
+        + polynomial_rec(curve, degree, speed, cut, b, share * (b - cut), budget)
+}
+
+/// The nodes and weights of the `n`-point rule (`n` one of [`ORDERS`]).
+fn rule(n: usize) -> (&'static [f64], &'static [f64]) {
+    match n {
+        4 => (&X4, &W4),
+        8 => (&X8, &W8),
+        12 => (&X12, &W12),
+        16 => (&X16, &W16),
+        20 => (&X20, &W20),
+        24 => (&X24, &W24),
+        28 => (&X28, &W28),
+        32 => (&X32, &W32),
+        40 => (&X40, &W40),
+        48 => (&X48, &W48),
+        56 => (&X56, &W56),
+        _ => (&X64, &W64),
+    }
+}
+
+/// The `n`-point Gauss-Legendre rule for `∫ₐᵇ |Q'(t)| dt` of a polynomial curve of
+/// `degree`, from the Taylor expansion of `Q'` about the middle `m`: at the pair of
+/// nodes `m ± s`, `Q' = E ± O` with `E` the even and `O` the odd part in `s`, so each
+/// pair costs one polynomial in `s²` and two square roots. Cubics and lower degrees in up
+/// to four dimensions run in `f64` over plain arrays (the loop vectorises).
+fn speed_rule<C: Differentiable + ?Sized>(
+    curve: &C,
+    speed: &SpeedZeros,
+    degree: usize,
+    n: usize,
+    a: f64,
+    b: f64,
+) -> ScalarOf<C> {
+    type S<C> = ScalarOf<C>;
+    let (xs, ws) = rule(n);
+    let half = (b - a) * 0.5;
+    if let Some(t) = speed.taylor {
+        // Re-centre the expansion at the middle m: V0 + V1 δ + V2 δ², V1 + 2 V2 δ, V2.
+        let delta = a + half - speed.centre;
+        let mut c = [[0.0; 4]; 3];
+        for d in 0..4 {
+            c[0][d] = t[0][d] + delta * (t[1][d] + delta * t[2][d]);
+            c[1][d] = t[1][d] + 2.0 * delta * t[2][d];
+            c[2][d] = t[2][d];
+        }
+        let sum = match <C::Point as Vector>::DIM {
+            1 => cubic_rule::<1>(&c, xs, ws, half),
+            2 => cubic_rule::<2>(&c, xs, ws, half),
+            3 => cubic_rule::<3>(&c, xs, ws, half),
+            _ => cubic_rule::<4>(&c, xs, ws, half),
+        };
+        return S::<C>::from_f64(sum * half);
+    }
+    let m = S::<C>::from_f64(a + half);
+    let v = taylor_of_derivative(curve, degree, m);
+    let half = S::<C>::from_f64(half);
+    let mut sum = S::<C>::ZERO;
+    for (&x, &w) in xs.iter().zip(ws) {
+        let dx = half * S::<C>::from_f64(x);
+        let dx2 = dx * dx;
+        // Even part Σ V_2k s^2k and odd part s Σ V_2k+1 s^2k, by Horner in s².
+        let (mut even, mut odd) = (<C::Point as Vector>::ZERO, <C::Point as Vector>::ZERO);
+        for i in (0..degree).rev() {
+            if i % 2 == 0 {
+                even = even * dx2 + v[i];
+            } else {
+                odd = odd * dx2 + v[i];
+            }
+        }
+        let odd = odd * dx;
+        sum += ((even + odd).length_squared().sqrt() + (even - odd).length_squared().sqrt())
+            * S::<C>::from_f64(w);
+    }
+    sum * half
+}
+
+/// `Σ w (|E + O| + |E - O|)` over the nodes for `Q' = V0 + V1 s + V2 s²` in `D`
+/// components: `E = V0 + V2 s²`, `O = V1 s`. Four nodes at a time in separate lanes (a
+/// float sum is not reordered by the compiler, so the lanes are written out), compiled
+/// for AVX2 where the processor has it.
+#[inline]
+fn cubic_rule<const D: usize>(v: &[[f64; 4]; 3], xs: &[f64], ws: &[f64], half: f64) -> f64 {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2, checked just above.
+            return unsafe { cubic_rule_avx2::<D>(v, xs, ws, half) };
+        }
+    }
+    cubic_rule_lanes::<D>(v, xs, ws, half)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn cubic_rule_avx2<const D: usize>(v: &[[f64; 4]; 3], xs: &[f64], ws: &[f64], half: f64) -> f64 {
+    cubic_rule_lanes::<D>(v, xs, ws, half)
+}
+
+#[inline(always)]
+fn cubic_rule_lanes<const D: usize>(v: &[[f64; 4]; 3], xs: &[f64], ws: &[f64], half: f64) -> f64 {
+    const L: usize = 4;
+    let mut lanes = [0.0; L];
+    let full = xs.len() / L * L;
+    for (xc, wc) in xs[..full].chunks_exact(L).zip(ws[..full].chunks_exact(L)) {
+        let (mut plus, mut minus) = ([0.0; L], [0.0; L]);
+        for d in 0..D {
+            for k in 0..L {
+                let s = half * xc[k];
+                let e = v[0][d] + v[2][d] * (s * s);
+                let o = v[1][d] * s;
+                plus[k] += (e + o) * (e + o);
+                minus[k] += (e - o) * (e - o);
+            }
+        }
+        for k in 0..L {
+            lanes[k] += wc[k] * (plus[k].sqrt() + minus[k].sqrt());
+        }
+    }
+    let mut sum = (lanes[0] + lanes[1]) + (lanes[2] + lanes[3]);
+    for (&x, &w) in xs[full..].iter().zip(&ws[full..]) {
+        let s = half * x;
+        let (mut plus, mut minus) = (0.0, 0.0);
+        for d in 0..D {
+            let e = v[0][d] + v[2][d] * (s * s);
+            let o = v[1][d] * s;
+            plus += (e + o) * (e + o);
+            minus += (e - o) * (e - o);
+        }
+        sum += w * (plus.sqrt() + minus.sqrt());
+    }
+    sum
+}
+
 /// Arc length for every differentiable curve.
 pub trait ArcLength: Differentiable {
     /// The length of the whole curve, within `accuracy` (absolute, in the curve's units).
@@ -114,14 +475,7 @@ pub trait ArcLength: Differentiable {
         t1: ScalarOf<Self>,
         accuracy: ScalarOf<Self>,
     ) -> ScalarOf<Self> {
-        // sqrt(|Q'|²) directly: the robust `length` is slower and only matters for
-        // coordinates beyond 1e150.
-        integrate(
-            &|t| self.derivative(t, 1).length_squared().sqrt(),
-            t0,
-            t1,
-            accuracy,
-        )
+        self.speed_integral(t0, t1, accuracy)
     }
 
     /// The parameter where the length from the start of the domain reaches `s` (clamped

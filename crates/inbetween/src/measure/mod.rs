@@ -2,12 +2,14 @@
 
 mod aabb;
 mod arclen;
+mod complex_roots;
+mod gauss_legendre;
 mod hull;
 mod nearest;
 pub mod roots;
 
 pub use aabb::Aabb;
-pub use arclen::{ArcLength, ArcLengthParam, integrate};
+pub use arclen::{ArcLength, ArcLengthParam, MAX_POLYNOMIAL_DEGREE, integrate, polynomial_speed_integral};
 pub use hull::{ConvexHull2, ConvexHull3};
 pub use nearest::{Nearest, NearestPoint, nearest_sampled};
 

@@ -373,6 +373,10 @@ impl<P: Vector> Differentiable for BSpline<P> {
     fn max_derivative_order(&self) -> usize {
         self.degree
     }
+    /// Through the exact Bezier segments (each knot span is one polynomial).
+    fn speed_integral(&self, t0: P::Scalar, t1: P::Scalar, accuracy: P::Scalar) -> P::Scalar {
+        self.to_bezier().speed_integral(t0, t1, accuracy)
+    }
 }
 
 impl<P: Vector> ControlPoints for BSpline<P> {

@@ -123,6 +123,20 @@ impl<P: Vector> Differentiable for Interpolant<P> {
     fn max_derivative_order(&self) -> usize {
         3
     }
+    /// Segment by segment inside the keys; a periodic interpolant repeats, so its
+    /// length outside them is measured by the generic quadrature.
+    fn speed_integral(&self, t0: P::Scalar, t1: P::Scalar, accuracy: P::Scalar) -> P::Scalar {
+        let (a, b) = self.spline.domain();
+        if !self.periodic || (t0 >= a && t0 <= b && t1 >= a && t1 <= b) {
+            return self.spline.speed_integral(t0, t1, accuracy);
+        }
+        crate::measure::integrate(
+            &|t| self.derivative(t, 1).length_squared().sqrt(),
+            t0,
+            t1,
+            accuracy,
+        )
+    }
 }
 
 fn validate<P: Vector>(times: &[P::Scalar], values: &[P], needed: usize) -> Result<()> {

@@ -348,3 +348,63 @@ impl<P: Vector> Differentiable for Nurbs<P> {
         self.curve.degree() * 2 + 2
     }
 }
+
+impl<P: Vector> crate::curve::BoundingBox for Nurbs<P> {
+    /// Exact: on each rational Bezier segment `N(u)/W(u)` (from the knot spans), a
+    /// coordinate is extreme where `N' W - N W' = 0`, a polynomial of degree `2p - 2`
+    /// whose real roots in `[0, 1]` are found by
+    /// [`roots_in`](crate::measure::roots::roots_in); the box holds the segment ends and
+    /// the points there.
+    ///
+    /// ```
+    /// use inbetween::{BoundingBox, spline::Nurbs};
+    /// use glam::DVec2;
+    /// // The exact quarter circle from angle 0 to π/2 of radius 2.
+    /// let arc = Nurbs::arc(DVec2::ZERO, 2.0, 0.0, std::f64::consts::FRAC_PI_2).unwrap();
+    /// let b = arc.bounding_box();
+    /// assert!((b.min - DVec2::ZERO).length() < 1e-12 && (b.max - DVec2::new(2.0, 2.0)).length() < 1e-12);
+    /// ```
+    fn bounding_box(&self) -> crate::measure::Aabb<P> {
+        use crate::basis::power::bezier_to_power;
+        use crate::measure::roots::roots_in;
+        let (a, _) = self.domain();
+        let mut bb = crate::measure::Aabb::from_point(self.eval(a));
+        let pieces = self.curve.to_bezier();
+        for seg in pieces.segments() {
+            let points = seg.points();
+            bb = bb.including(points[points.len() - 1].project());
+            let coeffs = bezier_to_power(points);
+            let w: Vec<P::Scalar> = coeffs.iter().map(|c| c.w).collect();
+            let dw = derivative_coefficients(&w);
+            for d in 0..P::DIM {
+                let n: Vec<P::Scalar> = coeffs.iter().map(|c| c.wp.component(d)).collect();
+                let dn = derivative_coefficients(&n);
+                // N' W - N W' (ascending coefficients).
+                let mut f = vec![P::Scalar::ZERO; (n.len() + w.len()).saturating_sub(2).max(1)];
+                for (i, &x) in dn.iter().enumerate() {
+                    for (j, &y) in w.iter().enumerate() {
+                        f[i + j] += x * y;
+                    }
+                }
+                for (i, &x) in n.iter().enumerate() {
+                    for (j, &y) in dw.iter().enumerate() {
+                        f[i + j] -= x * y;
+                    }
+                }
+                for u in roots_in(&f, P::Scalar::ZERO, P::Scalar::ONE) {
+                    bb = bb.including(seg.eval(u).project());
+                }
+            }
+        }
+        bb
+    }
+}
+
+/// The coefficients of `p'` for `p = Σ cₖ uᵏ` (ascending).
+fn derivative_coefficients<S: Scalar>(c: &[S]) -> Vec<S> {
+    c.iter()
+        .enumerate()
+        .skip(1)
+        .map(|(k, &x)| x * S::from_usize(k))
+        .collect()
+}

@@ -199,6 +199,30 @@ impl<C: Differentiable> Differentiable for Spline<C> {
     fn max_derivative_order(&self) -> usize {
         self.segments[0].max_derivative_order()
     }
+    /// The sum over the segments (each in its own parameter, where it is smooth), the
+    /// accuracy shared in proportion to each segment's part of `[t0, t1]`.
+    fn speed_integral(&self, t0: ScalarOf<C>, t1: ScalarOf<C>, accuracy: ScalarOf<C>) -> ScalarOf<C> {
+        if t1 < t0 {
+            return -self.speed_integral(t1, t0, accuracy);
+        }
+        let span = t1 - t0;
+        if !(span > ScalarOf::<C>::ZERO) {
+            return ScalarOf::<C>::ZERO;
+        }
+        let (first, _) = self.locate(t0);
+        let (last, _) = self.locate(t1);
+        let mut total = ScalarOf::<C>::ZERO;
+        for i in first..=last {
+            // The first and last segments extend beyond the knots (extrapolation).
+            let lo = if i == first { t0 } else { self.knots[i] };
+            let hi = if i == last { t1 } else { self.knots[i + 1] };
+            if hi > lo {
+                let share = accuracy * (hi - lo) / span;
+                total += self.segments[i].speed_integral(self.local(i, lo), self.local(i, hi), share);
+            }
+        }
+        total
+    }
 }
 
 /// Sequential access to a [`Spline`]: remembers the last segment, so ordered sampling
