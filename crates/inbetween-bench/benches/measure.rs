@@ -1,5 +1,6 @@
 //! Flattening and arc length speed, side by side with kurbo and lyon_geom, on 10,000
-//! seeded random cubics in a 1000-unit box. Segments per µs for flattening (the output
+//! seeded random cubics in a 1000-unit box (and, for flattening, the glyph outlines of
+//! a pangram in DejaVu Sans). Segments per µs for flattening (the output
 //! counts differ: see `examples/flatten_report.rs` for counts and deviations), ns per
 //! curve for arc length.
 //!
@@ -11,11 +12,15 @@ use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_m
 use glam::DVec2;
 use inbetween::measure::ArcLength;
 use inbetween::{CubicBez, draw};
-use inbetween_bench::box_cubics;
+use inbetween_bench::{box_cubics, glyph_cubics};
 use kurbo::ParamCurveArclen;
 
 fn bench_flatten(c: &mut Criterion) {
-    let raw = box_cubics(10_000, 42);
+    flatten_set(c, "flatten", box_cubics(10_000, 42));
+    flatten_set(c, "flatten_glyphs", glyph_cubics());
+}
+
+fn flatten_set(c: &mut Criterion, name: &str, raw: Vec<[DVec2; 4]>) {
     let ours: Vec<CubicBez<DVec2>> = raw
         .iter()
         .map(|p| CubicBez::new(p[0], p[1], p[2], p[3]))
@@ -42,7 +47,7 @@ fn bench_flatten(c: &mut Criterion) {
         })
         .collect();
     for tol in [0.1, 0.01, 0.001] {
-        let mut g = c.benchmark_group(format!("flatten_tol_{tol}"));
+        let mut g = c.benchmark_group(format!("{name}_tol_{tol}"));
         let count = |f: &dyn Fn() -> usize| f();
         let ours_segments = count(&|| ours.iter().map(|b| draw::flatten(b, tol).segments()).sum());
         g.throughput(Throughput::Elements(ours_segments as u64));

@@ -7,7 +7,7 @@
 use glam::DVec2;
 use inbetween::draw::{self, Polyline};
 use inbetween::{CubicBez, Curve, Differentiable};
-use inbetween_bench::box_cubics;
+use inbetween_bench::{box_cubics, glyph_cubics};
 
 fn kurbo_flatten(c: &[DVec2; 4], tol: f64) -> Vec<DVec2> {
     let mut path = kurbo::BezPath::new();
@@ -84,32 +84,6 @@ fn with_params(curve: &CubicBez<DVec2>, points: Vec<DVec2>, slack: f64) -> Polyl
         }
     }
     Polyline { points, params }
-}
-
-/// The glyph outlines of a pangram in DejaVu Sans at 1000 units per em, as cubics
-/// (lines and quadratics elevated exactly).
-fn glyph_cubics() -> Vec<[DVec2; 4]> {
-    use inbetween_io::outline::{DEJAVU_SANS, text_outlines};
-    let glyphs = text_outlines(
-        DEJAVU_SANS,
-        "Sphinx of black quartz, judge my vow",
-        1000.0,
-        "DejaVuSans.ttf",
-    )
-    .unwrap();
-    let mut out = Vec::new();
-    for piece in glyphs.iter().flatten().flat_map(|c| c.pieces.iter()) {
-        let p = piece.points();
-        let cubic = match p.len() {
-            2 => inbetween::QuadBez::new(p[0], (p[0] + p[1]) * 0.5, p[1]).elevate(),
-            3 => inbetween::QuadBez::new(p[0], p[1], p[2]).elevate(),
-            _ => CubicBez::new(p[0], p[1], p[2], p[3]),
-        };
-        if cubic.p0 != cubic.p3 || cubic.p1 != cubic.p0 {
-            out.push(cubic.points());
-        }
-    }
-    out
 }
 
 fn main() {

@@ -42,6 +42,32 @@ pub fn box_cubics(n: usize, seed: u64) -> Vec<[DVec2; 4]> {
         .collect()
 }
 
+/// The glyph outlines of a pangram in DejaVu Sans at 1000 units per em, as cubics
+/// (lines and quadratics elevated exactly).
+pub fn glyph_cubics() -> Vec<[DVec2; 4]> {
+    use inbetween_io::outline::{DEJAVU_SANS, text_outlines};
+    let glyphs = text_outlines(
+        DEJAVU_SANS,
+        "Sphinx of black quartz, judge my vow",
+        1000.0,
+        "DejaVuSans.ttf",
+    )
+    .unwrap();
+    let mut out = Vec::new();
+    for piece in glyphs.iter().flatten().flat_map(|c| c.pieces.iter()) {
+        let p = piece.points();
+        let cubic = match p.len() {
+            2 => inbetween::QuadBez::new(p[0], (p[0] + p[1]) * 0.5, p[1]).elevate(),
+            3 => inbetween::QuadBez::new(p[0], p[1], p[2]).elevate(),
+            _ => inbetween::CubicBez::new(p[0], p[1], p[2], p[3]),
+        };
+        if cubic.p0 != cubic.p3 || cubic.p1 != cubic.p0 {
+            out.push(cubic.points());
+        }
+    }
+    out
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -138,6 +138,12 @@ fn flatten_cubic<P: Vector>(
     scale: P::Scalar,
     out: &mut Polyline<P>,
 ) {
+    if flat_within(this, tol) {
+        // One segment is enough (straight pieces of outlines, short curves).
+        out.points.push(this.p3);
+        out.params.push(offset + scale);
+        return;
+    }
     let zero = P::Scalar::ZERO;
     let one = P::Scalar::ONE;
     let half = P::Scalar::from_f64(0.5);
@@ -205,6 +211,31 @@ fn flatten_cubic<P: Vector>(
         4 => place::<P, 4>(this, &plan, parts, out),
         _ => place::<P, 0>(this, &plan, parts, out),
     }
+}
+
+/// Whether the whole cubic is within `tol` of its chord, by the cheap bound of
+/// `cheap_bound_holds` on its own control points (`h = 1`, `Q'(0) = 3(P1 - P0)`,
+/// `Q'(1) = 3(P3 - P2)`).
+#[inline(always)]
+fn flat_within<P: Vector>(c: &CubicBez<P>, tol: P::Scalar) -> bool {
+    let f = |s: P::Scalar| s.to_f64();
+    let chord = c.p3 - c.p0;
+    let (v0, v1) = ((c.p1 - c.p0) * P::Scalar::from_f64(3.0), (c.p3 - c.p2) * P::Scalar::from_f64(3.0));
+    let l2 = f(chord.length_squared());
+    let (e0, e1) = (f(chord.dot(v0)), f(chord.dot(v1)));
+    let (x0, x1, opposite) = if P::DIM == 2 {
+        let cross = |v: P| f(chord.component(0) * v.component(1) - chord.component(1) * v.component(0));
+        let (s0, s1) = (cross(v0), cross(v1));
+        (s0.abs(), s1.abs(), s0 * s1 > 0.0)
+    } else {
+        let root = |m: f64| (if m > 0.0 { m } else { 0.0 }).sqrt();
+        (
+            root(l2 * f(v0.length_squared()) - e0 * e0),
+            root(l2 * f(v1.length_squared()) - e1 * e1),
+            false,
+        )
+    };
+    cheap_bound_holds(l2, e0, e1, x0, x1, opposite, f(tol) * f(tol))
 }
 
 /// Where a cubic's vertices go: the density cells and the integral's steps.
