@@ -220,7 +220,10 @@ fn flatten_cubic<P: Vector>(
 fn flat_within<P: Vector>(c: &CubicBez<P>, tol: P::Scalar) -> bool {
     let f = |s: P::Scalar| s.to_f64();
     let chord = c.p3 - c.p0;
-    let (v0, v1) = ((c.p1 - c.p0) * P::Scalar::from_f64(3.0), (c.p3 - c.p2) * P::Scalar::from_f64(3.0));
+    let (v0, v1) = (
+        (c.p1 - c.p0) * P::Scalar::from_f64(3.0),
+        (c.p3 - c.p2) * P::Scalar::from_f64(3.0),
+    );
     let l2 = f(chord.length_squared());
     let (e0, e1) = (f(chord.dot(v0)), f(chord.dot(v1)));
     let (x0, x1, opposite) = if P::DIM == 2 {
