@@ -1,0 +1,273 @@
+//! Tracks and easing: CSS cubic-bezier against a 40-digit solve (tests/data/easing.json,
+//! made by tests/data/make_easing.py), the glTF Hermite semantics by cubic reproduction,
+//! the Bezier time solve against the curve itself, extrapolation seams, the cursor
+//! against random access, and typed errors for bad keys.
+
+use glam::DVec2;
+use inbetween_anim::easing::{CubicBezier, Easing};
+use inbetween_anim::{Error, Extrapolation, Interpolation, Key, Track};
+use proptest::prelude::*;
+use serde_json::Value;
+
+#[test]
+fn css_cubic_bezier_matches_a_high_precision_solve() {
+    let data: Value = serde_json::from_str(include_str!("data/easing.json")).unwrap();
+    let mut worst = 0.0f64;
+    for curve in data.as_array().unwrap() {
+        let p: Vec<f64> = curve["params"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .collect();
+        let c = CubicBezier::new(p[0], p[1], p[2], p[3]).unwrap();
+        for s in curve["samples"].as_array().unwrap() {
+            let (x, want) = (s[0].as_f64().unwrap(), s[1].as_f64().unwrap());
+            let got = c.eval(x);
+            worst = worst.max((got - want).abs());
+            assert!(
+                (got - want).abs() < 1e-9,
+                "{}: at {x} got {got}, want {want}",
+                curve["name"]
+            );
+        }
+    }
+    eprintln!("worst cubic-bezier error {worst:e}");
+}
+
+#[test]
+fn key_times_return_key_values_exactly() {
+    let modes = [
+        Interpolation::Constant,
+        Interpolation::Linear,
+        Interpolation::Bezier,
+        Interpolation::Hermite,
+        Interpolation::CatmullRom { tension: 0.0 },
+        Interpolation::Eased(Easing::CubicBezier(CubicBezier::EASE_IN_OUT)),
+    ];
+    for mode in modes {
+        let keys: Vec<Key<DVec2>> = [
+            (0.0, (0.1, 0.7)),
+            (0.3, (2.0, -1.0)),
+            (1.7, (-3.0, 0.25)),
+            (2.0, (1.0, 1.0)),
+        ]
+        .into_iter()
+        .map(|(t, (x, y))| {
+            Key::new(t, DVec2::new(x, y))
+                .with_interpolation(mode.clone())
+                .with_tangents(DVec2::new(1.0, -2.0), DVec2::new(0.5, 3.0))
+                .with_handles((-0.05, DVec2::new(-0.1, 0.2)), (0.1, DVec2::new(0.3, 0.1)))
+        })
+        .collect();
+        let track = Track::new(keys.clone()).unwrap();
+        for k in &keys {
+            assert_eq!(track.sample(k.time), k.value, "{mode:?} at {}", k.time);
+        }
+    }
+}
+
+/// glTF CUBICSPLINE: with each key's in and out tangents set to the derivative (per
+/// second) of a cubic polynomial, the track reproduces that polynomial exactly, with
+/// arbitrary key spacing (the tangents must be scaled by the key interval for that).
+#[test]
+fn hermite_tangents_are_per_second_as_in_gltf() {
+    let f = |t: f64| 2.0 * t * t * t - 3.0 * t * t + 0.5 * t + 1.0;
+    let df = |t: f64| 6.0 * t * t - 6.0 * t + 0.5;
+    let times = [0.0, 0.1, 0.45, 1.3, 2.0];
+    let keys = times
+        .iter()
+        .map(|&t| {
+            Key::new(t, f(t))
+                .with_interpolation(Interpolation::Hermite)
+                .with_tangents(df(t), df(t))
+        })
+        .collect();
+    let track = Track::new(keys).unwrap();
+    for i in 0..=200 {
+        let t = 2.0 * i as f64 / 200.0;
+        assert!((track.sample(t) - f(t)).abs() < 1e-12, "at {t}");
+    }
+}
+
+/// The Bezier segment: every point `(x(u), y(u))` of the (time, value) curve is what the
+/// track returns at time `x(u)`, also when the handles overreach and are limited.
+#[test]
+fn bezier_segments_follow_their_curve_in_time() {
+    for (right, left) in [
+        ((0.3, 2.0), (-0.3, -1.0)),
+        ((0.9, 5.0), (-0.8, 3.0)),
+        ((1.8, -4.0), (-1.9, 6.0)),
+        ((0.0, 0.0), (-1.0, 2.0)),
+    ] {
+        let keys = vec![
+            Key::new(1.0, 0.0f64)
+                .with_interpolation(Interpolation::Bezier)
+                .with_handles((0.0, 0.0), right),
+            Key::new(2.0, 1.0).with_handles(left, (0.0, 0.0)),
+        ];
+        let track = Track::new(keys).unwrap();
+        // Reproduce the limiting rule to know the curve.
+        let (mut a, mut da, mut b, mut db) = (right.0, right.1, -left.0, left.1);
+        let (h, middle) = (1.0, 1.0 - a - b);
+        if middle < 0.0 && middle * middle > a * b {
+            let k = h / (a + b - (a * b).sqrt());
+            (a, da, b, db) = (a * k, da * k, b * k, db * k);
+        }
+        let bez = |p: [f64; 4], u: f64| {
+            let v = 1.0 - u;
+            v * v * v * p[0] + 3.0 * u * v * v * p[1] + 3.0 * u * u * v * p[2] + u * u * u * p[3]
+        };
+        let (xs, ys) = ([1.0, 1.0 + a, 2.0 - b, 2.0], [0.0, da, 1.0 + db, 1.0]);
+        let mut prev_x = 1.0;
+        for i in 0..=400 {
+            let u = i as f64 / 400.0;
+            let (x, y) = (bez(xs, u), bez(ys, u));
+            assert!(
+                x >= prev_x - 1e-15,
+                "time must not run backwards ({right:?}, {left:?})"
+            );
+            prev_x = x;
+            let got = track.sample(x);
+            // Where x' vanishes the value is sensitive to the time; compare on the slope.
+            let tol = 1e-9 * (1.0 + ys.iter().map(|v| v.abs()).fold(0.0, f64::max));
+            let near = [u - 1e-4, u + 1e-4].map(|w| bez(ys, w.clamp(0.0, 1.0)));
+            let spread = (near[0] - near[1]).abs();
+            assert!((got - y).abs() <= tol + spread, "u {u}: got {got}, want {y}");
+        }
+    }
+}
+
+#[test]
+fn extrapolation_modes_and_their_seams() {
+    let keys = vec![
+        Key::new(1.0, DVec2::new(0.0, 0.0)),
+        Key::new(2.0, DVec2::new(1.0, 4.0)),
+        Key::new(3.0, DVec2::new(3.0, 4.0)),
+    ];
+    let track = |before, after| {
+        Track::new(keys.clone())
+            .unwrap()
+            .with_extrapolation(before, after)
+    };
+    let constant = track(Extrapolation::Constant, Extrapolation::Constant);
+    assert_eq!(constant.sample(-5.0), DVec2::ZERO);
+    assert_eq!(constant.sample(10.0), DVec2::new(3.0, 4.0));
+    let linear = track(Extrapolation::Linear, Extrapolation::Linear);
+    assert!((linear.sample(0.5) - DVec2::new(-0.5, -2.0)).length() < 1e-9);
+    assert!((linear.sample(4.0) - DVec2::new(5.0, 4.0)).length() < 1e-9);
+    let cycle = track(Extrapolation::Cycle, Extrapolation::Cycle);
+    for t in [1.25, 1.5, 2.75] {
+        assert!((cycle.sample(t + 2.0) - cycle.sample(t)).length() < 1e-12);
+        assert!((cycle.sample(t - 4.0) - cycle.sample(t)).length() < 1e-12);
+    }
+    let offset = track(Extrapolation::CycleWithOffset, Extrapolation::CycleWithOffset);
+    assert!((offset.sample(3.5) - (offset.sample(1.5) + DVec2::new(3.0, 4.0))).length() < 1e-12);
+    // The seam: continuous across the end of the span (the walk keeps going).
+    assert!((offset.sample(3.0 + 1e-9) - offset.sample(3.0)).length() < 1e-6);
+    let ping = track(Extrapolation::PingPong, Extrapolation::PingPong);
+    assert!((ping.sample(3.5) - ping.sample(2.5)).length() < 1e-12);
+    assert!((ping.sample(5.0) - ping.sample(1.0)).length() < 1e-12);
+    assert!((ping.sample(3.0 + 1e-9) - ping.sample(3.0)).length() < 1e-6);
+}
+
+#[test]
+fn jumps_steps_and_bake() {
+    // Two keys at t = 1: a jump, continuous from the right.
+    let track = Track::new(vec![
+        Key::new(0.0, 0.0f64),
+        Key::new(1.0, 1.0),
+        Key::new(1.0, 5.0),
+        Key::new(2.0, 5.0),
+    ])
+    .unwrap();
+    assert!((track.sample(1.0 - 1e-9) - 1.0).abs() < 1e-6);
+    assert_eq!(track.sample(1.0), 5.0);
+    let baked = track.bake(4.0);
+    assert_eq!(baked.len(), 9);
+    assert_eq!(baked[4], (1.0, 5.0));
+    assert_eq!(baked[2], (0.5, 0.5));
+}
+
+#[test]
+fn bad_keys_are_typed_errors() {
+    assert_eq!(Track::<f64>::new(vec![]).unwrap_err(), Error::EmptyTrack);
+    assert!(matches!(
+        Track::new(vec![Key::new(0.0, 0.0f64), Key::new(f64::NAN, 1.0)]),
+        Err(Error::NonFiniteTime { index: 1, .. })
+    ));
+    assert!(matches!(
+        Track::new(vec![Key::new(0.0, 0.0f64), Key::new(1.0, f64::INFINITY)]),
+        Err(Error::NonFiniteValue {
+            index: 1,
+            what: "value"
+        })
+    ));
+    assert!(matches!(
+        Track::new(vec![Key::new(1.0, 0.0f64), Key::new(0.5, 1.0)]),
+        Err(Error::UnsortedKeys { index: 1, .. })
+    ));
+    assert!(matches!(
+        Track::new(vec![
+            Key::new(1.0, 0.0f64),
+            Key::new(1.0, 1.0),
+            Key::new(1.0, 2.0)
+        ]),
+        Err(Error::TripleKey { index: 2, .. })
+    ));
+    assert!(matches!(
+        Track::new(vec![Key::new(0.0, 0.0f64).with_handles((0.1, 0.0), (0.1, 0.0))]),
+        Err(Error::HandleBackwards {
+            index: 0,
+            side: "left"
+        })
+    ));
+    assert!(matches!(
+        Track::new(vec![Key::new(0.0, 0.0f64).with_tangents(f64::NAN, 0.0)]),
+        Err(Error::NonFiniteValue {
+            index: 0,
+            what: "in tangent"
+        })
+    ));
+    let one = Track::new(vec![Key::new(3.0, 7.0f64)]).unwrap();
+    assert_eq!(one.sample(-1.0), 7.0);
+    assert_eq!(one.sample(9.0), 7.0);
+    assert_eq!(
+        Track::new(vec![Key::new(3.0, 7.0f64)])
+            .unwrap()
+            .with_extrapolation(Extrapolation::Cycle, Extrapolation::Linear)
+            .sample(5.0),
+        7.0
+    );
+}
+
+proptest! {
+    /// The cursor gives the same values as random access, playing forwards, backwards
+    /// and jumping about.
+    #[test]
+    fn cursor_agrees_with_random_access(
+        steps in prop::collection::vec(0.01f64..1.0, 2..30),
+        values in prop::collection::vec(-100.0f64..100.0, 30),
+        queries in prop::collection::vec(-2.0f64..40.0, 1..60),
+    ) {
+        let mut t = 0.0;
+        let keys: Vec<Key<f64>> = steps.iter().enumerate().map(|(i, dt)| {
+            t += dt;
+            Key::new(t, values[i]).with_interpolation(match i % 4 {
+                0 => Interpolation::Linear,
+                1 => Interpolation::CatmullRom { tension: 0.2 },
+                2 => Interpolation::Bezier,
+                _ => Interpolation::Eased(Easing::CubicBezier(CubicBezier::EASE)),
+            }).with_handles((-dt * 0.4, 1.0), (dt * 0.7, -2.0))
+        }).collect();
+        let track = Track::new(keys).unwrap().with_extrapolation(Extrapolation::PingPong, Extrapolation::Cycle);
+        let mut cursor = track.cursor();
+        let mut sorted = queries.clone();
+        sorted.sort_by(f64::total_cmp);
+        for q in sorted.iter().chain(sorted.iter().rev()).chain(queries.iter()) {
+            let (a, b) = (cursor.sample(*q), track.sample(*q));
+            prop_assert!(a == b || (a - b).abs() < 1e-12, "at {}: {} vs {}", q, a, b);
+            prop_assert!(a.is_finite());
+        }
+    }
+}
