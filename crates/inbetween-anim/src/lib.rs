@@ -32,4 +32,4 @@ mod error;
 mod track;
 
 pub use error::{Error, Result};
-pub use track::{Extrapolation, Interpolation, Key, Track, TrackCursor, bezier_segment_at};
+pub use track::{Extrapolation, HandleType, Interpolation, Key, Track, TrackCursor, bezier_segment_at};

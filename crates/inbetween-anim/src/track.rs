@@ -58,6 +58,31 @@ pub struct Key<T: Vector> {
     pub left_handle: (T::Scalar, T),
     /// The right Bezier handle, relative to the key: `(Δtime ≥ 0, Δvalue)`.
     pub right_handle: (T::Scalar, T),
+    /// How the handles are set: given ([`HandleType::Free`], [`HandleType::Aligned`])
+    /// or computed from the neighbours when the track is built.
+    pub handle_type: HandleType,
+}
+
+/// How a key's Bezier handles are set, after Blender's handle types.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum HandleType {
+    /// As given, independently.
+    #[default]
+    Free,
+    /// As given for the right handle; the left handle keeps its length in time but is
+    /// turned to lie on the line through the right one (a smooth key).
+    Aligned,
+    /// Each handle points at the neighbouring key, a third of the way there (a corner).
+    Vector,
+    /// Blender's automatic handles: the slope is the mean of the secants to the
+    /// neighbours, `(s₋ + s₊)/2`, and each handle reaches `2/5.1228 ≈ 0.39` of its
+    /// interval in time (the shorter interval at least a fifth of the longer); at the
+    /// ends a missing neighbour is mirrored.
+    Auto,
+    /// Automatic, clamped so the curve never overshoots between keys: flat at extremes
+    /// and plateaus (and, with constant extrapolation, at the first and last key), and
+    /// no handle beyond a neighbour's value, per component.
+    AutoClamped,
 }
 
 impl<T: Vector> Key<T> {
@@ -71,7 +96,14 @@ impl<T: Vector> Key<T> {
             out_tangent: T::ZERO,
             left_handle: (T::Scalar::ZERO, T::ZERO),
             right_handle: (T::Scalar::ZERO, T::ZERO),
+            handle_type: HandleType::Free,
         }
+    }
+
+    /// The same key with computed (or aligned) handles.
+    pub fn with_handle_type(mut self, handle_type: HandleType) -> Self {
+        self.handle_type = handle_type;
+        self
     }
 
     /// The same key with another interpolation mode.
@@ -231,22 +263,31 @@ impl<T: Vector> Track<T> {
                 }
             }
         }
-        let segments = (0..keys.len().saturating_sub(1))
-            .map(|i| prepare(&keys, i))
-            .collect();
-        Ok(Track {
+        let mut track = Track {
             keys,
-            segments,
+            segments: Vec::new(),
             before: Extrapolation::Constant,
             after: Extrapolation::Constant,
-        })
+        };
+        track.recompute();
+        Ok(track)
     }
 
-    /// The same track with extrapolation modes before the first and after the last key.
+    /// The same track with extrapolation modes before the first and after the last key
+    /// (automatic clamped handles at the ends depend on it).
     pub fn with_extrapolation(mut self, before: Extrapolation, after: Extrapolation) -> Self {
         self.before = before;
         self.after = after;
+        self.recompute();
         self
+    }
+
+    /// Recomputes automatic and aligned handles and the prepared segments.
+    fn recompute(&mut self) {
+        compute_handles(&mut self.keys, self.before, self.after);
+        self.segments = (0..self.keys.len().saturating_sub(1))
+            .map(|i| prepare(&self.keys, i))
+            .collect();
     }
 
     /// The keys.
@@ -374,6 +415,112 @@ impl<T: Vector> Track<T> {
     fn sample_inside(&self, t: T::Scalar) -> T {
         let i = self.keys.partition_point(|k| k.time <= t);
         self.at_segment(i, t)
+    }
+}
+
+/// Sets the handles of keys whose [`HandleType`] is computed (see there).
+fn compute_handles<T: Vector>(keys: &mut [Key<T>], before: Extrapolation, after: Extrapolation) {
+    let n = keys.len();
+    let zero = T::Scalar::ZERO;
+    for i in 0..n {
+        let kind = keys[i].handle_type;
+        if kind == HandleType::Free {
+            continue;
+        }
+        let (t2, v2) = (keys[i].time, keys[i].value);
+        // Neighbours, mirrored where missing.
+        let (t1, v1) = if i > 0 {
+            (keys[i - 1].time, keys[i - 1].value)
+        } else if n > 1 {
+            (t2 + t2 - keys[1].time, v2 + v2 - keys[1].value)
+        } else {
+            (t2 - T::Scalar::ONE, v2)
+        };
+        let (t3, v3) = if i + 1 < n {
+            (keys[i + 1].time, keys[i + 1].value)
+        } else if n > 1 {
+            (t2 + t2 - keys[n - 2].time, v2 + v2 - keys[n - 2].value)
+        } else {
+            (t2 + T::Scalar::ONE, v2)
+        };
+        let nonzero = |d: T::Scalar| if d > zero { d } else { T::Scalar::ONE };
+        let (mut len_a, mut len_b) = (nonzero(t2 - t1), nonzero(t3 - t2));
+        match kind {
+            HandleType::Free => {}
+            HandleType::Aligned => {
+                // Turn the left handle onto the right handle's line, keeping its reach
+                // in time.
+                let (rt, rv) = keys[i].right_handle;
+                let lt = keys[i].left_handle.0;
+                if rt > zero {
+                    keys[i].left_handle.1 = rv * (lt / rt);
+                }
+            }
+            HandleType::Vector => {
+                let third = T::Scalar::ONE / T::Scalar::from_f64(3.0);
+                keys[i].left_handle = ((t1 - t2) * third, (v1 - v2) * third);
+                keys[i].right_handle = ((t3 - t2) * third, (v3 - v2) * third);
+                if i == 0 {
+                    keys[i].left_handle = (zero, T::ZERO);
+                }
+                if i + 1 == n {
+                    keys[i].right_handle = (zero, T::ZERO);
+                }
+            }
+            HandleType::Auto | HandleType::AutoClamped => {
+                // tvec = secant_b + secant_a in (time, value): time part 2, value part
+                // the sum of the neighbouring slopes; reach len/5.1228 of tvec.
+                let slope_sum = (v3 - v2) / len_b + (v2 - v1) / len_a;
+                let five = T::Scalar::from_f64(5.0);
+                if len_a > five * len_b {
+                    len_a = five * len_b;
+                }
+                if len_b > five * len_a {
+                    len_b = five * len_a;
+                }
+                let len = T::Scalar::from_f64(2.0 * 2.5614);
+                let (ka, kb) = (len_a / len, len_b / len);
+                let two = T::Scalar::from_f64(2.0);
+                let mut left = (-(two * ka), -(slope_sum * ka));
+                let mut right = (two * kb, slope_sum * kb);
+                if kind == HandleType::AutoClamped {
+                    let end_flat = (i == 0 && before == Extrapolation::Constant)
+                        || (i + 1 == n && after == Extrapolation::Constant);
+                    let (mut lv, mut rv) = (left.1, right.1);
+                    for d in 0..T::DIM {
+                        let (a, b, c) = (v1.component(d), v2.component(d), v3.component(d));
+                        let (d1, d2) = (a - b, c - b);
+                        let (mut l, mut r) = (lv.component(d), rv.component(d));
+                        let extremum = (d1 <= zero && d2 <= zero) || (d1 >= zero && d2 >= zero);
+                        if end_flat || (i > 0 && i + 1 < n && extremum) {
+                            l = zero;
+                            r = zero;
+                        } else if i > 0 && i + 1 < n {
+                            // Neither handle beyond its neighbour's value; if one is cut,
+                            // the other is cut in proportion so they stay aligned.
+                            let (reach_l, reach_r) = (left.0.abs(), right.0.abs());
+                            let mut slope = r / reach_r;
+                            let limit_l = d1.abs() / reach_l;
+                            let limit_r = d2.abs() / reach_r;
+                            if slope.abs() > limit_l {
+                                slope = slope.signum() * limit_l;
+                            }
+                            if slope.abs() > limit_r {
+                                slope = slope.signum() * limit_r;
+                            }
+                            l = -slope * reach_l;
+                            r = slope * reach_r;
+                        }
+                        lv = lv.with_component(d, l);
+                        rv = rv.with_component(d, r);
+                    }
+                    left.1 = lv;
+                    right.1 = rv;
+                }
+                keys[i].left_handle = left;
+                keys[i].right_handle = right;
+            }
+        }
     }
 }
 

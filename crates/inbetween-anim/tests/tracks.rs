@@ -271,3 +271,77 @@ proptest! {
         }
     }
 }
+
+/// Blender's automatic handles on a worked example: keys (0, 0), (1, 1), (3, 0). At the
+/// middle key the secants are 1 and -1/2, so the handles have slope 1/4 and reach
+/// 2/5.1228 of their intervals: 0.3904 s to the left, 0.7808 s to the right.
+#[test]
+fn automatic_handles_follow_blender() {
+    use inbetween_anim::HandleType;
+    let keys = [(0.0, 0.0f64), (1.0, 1.0), (3.0, 0.0)].map(|(t, v): (f64, f64)| {
+        Key::new(t, v)
+            .with_interpolation(Interpolation::Bezier)
+            .with_handle_type(HandleType::Auto)
+    });
+    let track = Track::new(keys.to_vec()).unwrap();
+    let k = &track.keys()[1];
+    let reach = 2.0 / (2.0 * 2.5614);
+    assert!((k.left_handle.0 + reach).abs() < 1e-6 && (k.right_handle.0 - 2.0 * reach).abs() < 1e-6);
+    assert!((k.left_handle.1 / k.left_handle.0 - 0.25).abs() < 1e-12);
+    assert!((k.right_handle.1 / k.right_handle.0 - 0.25).abs() < 1e-12);
+    // Auto-clamped: the middle key is a maximum, so its handles are flat; so are the
+    // ends (constant extrapolation).
+    let clamped = Track::new(
+        keys.clone()
+            .map(|k| k.with_handle_type(HandleType::AutoClamped))
+            .to_vec(),
+    )
+    .unwrap();
+    for k in clamped.keys() {
+        assert_eq!((k.left_handle.1, k.right_handle.1), (0.0, 0.0));
+    }
+    // Vector handles point a third of the way to the neighbours.
+    let vector = Track::new(keys.map(|k| k.with_handle_type(HandleType::Vector)).to_vec()).unwrap();
+    let k = &vector.keys()[1];
+    assert!((k.left_handle.0 + 1.0 / 3.0).abs() < 1e-15 && (k.left_handle.1 + 1.0 / 3.0).abs() < 1e-15);
+    assert!((k.right_handle.0 - 2.0 / 3.0).abs() < 1e-15 && (k.right_handle.1 + 1.0 / 3.0).abs() < 1e-15);
+    // Aligned: the left handle turns onto the right handle's line.
+    let aligned = Track::new(vec![
+        Key::new(0.0, 0.0f64)
+            .with_interpolation(Interpolation::Bezier)
+            .with_handle_type(HandleType::Aligned)
+            .with_handles((-0.2, 5.0), (0.4, 0.2)),
+        Key::new(1.0, 1.0),
+    ])
+    .unwrap();
+    let k = &aligned.keys()[0];
+    assert!((k.left_handle.1 / k.left_handle.0 - k.right_handle.1 / k.right_handle.0).abs() < 1e-15);
+}
+
+proptest! {
+    /// Auto-clamped handles never overshoot: every segment stays between its keys'
+    /// values, per component, for any key times and values.
+    #[test]
+    fn auto_clamped_handles_never_overshoot(
+        steps in prop::collection::vec(0.05f64..3.0, 2..20),
+        values in prop::collection::vec((-50.0f64..50.0, -50.0f64..50.0), 20),
+    ) {
+        use inbetween_anim::HandleType;
+        let mut t = 0.0;
+        let keys: Vec<Key<DVec2>> = steps.iter().enumerate().map(|(i, dt)| {
+            t += dt;
+            Key::new(t, DVec2::new(values[i].0, values[i].1))
+                .with_interpolation(Interpolation::Bezier)
+                .with_handle_type(HandleType::AutoClamped)
+        }).collect();
+        let track = Track::new(keys.clone()).unwrap();
+        for w in keys.windows(2) {
+            let (lo, hi) = (w[0].value.min(w[1].value), w[0].value.max(w[1].value));
+            for j in 0..=50 {
+                let t = w[0].time + (w[1].time - w[0].time) * j as f64 / 50.0;
+                let v = track.sample(t);
+                prop_assert!(v.cmpge(lo - 1e-9).all() && v.cmple(hi + 1e-9).all(), "at {}: {} outside {}..{}", t, v, lo, hi);
+            }
+        }
+    }
+}
