@@ -165,29 +165,39 @@ pub enum Extrapolation {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Track<T: Vector> {
     keys: Vec<Key<T>>,
-    /// Per segment: the (limited) Bezier handles in absolute time and value, or the
-    /// Hermite tangents scaled to the segment, so sampling does no set-up.
+    /// The key times on their own (a dense array for the search).
+    times: Vec<T::Scalar>,
+    /// Per segment, prepared so sampling does no set-up (see [`Segment`]).
     segments: Vec<Segment<T>>,
     before: Extrapolation,
     after: Extrapolation,
 }
 
-/// A segment prepared for sampling.
+/// A segment prepared for sampling: its start, `1/h`, and the form of its value in the
+/// normalised time `s = (t - t0)/h`.
 #[derive(Clone, Debug, PartialEq)]
-enum Segment<T: Vector> {
-    Constant,
-    Linear,
-    /// The four time coefficients and four values of the Bezier.
+struct Segment<T: Vector> {
+    t0: T::Scalar,
+    inv_h: T::Scalar,
+    shape: Shape<T>,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+enum Shape<T: Vector> {
+    /// `((c3 s + c2) s + c1) s + c0`: constant, linear, Hermite and Catmull-Rom.
+    Poly([T; 4]),
+    /// The Bezier: time and value control coefficients (the time normalised to
+    /// `[0, 1]`), and a cubic in `s` that approximates the solution `u(s)`, the start
+    /// for Newton's method.
     Bezier {
+        /// `X(u) = ((x3 u + x2) u + x1) u` (power form, `X(0) = 0`, `X(1) = 1`).
         x: [f64; 4],
         y: [T; 4],
+        guess: [f64; 6],
+        tol: f64,
     },
-    /// Hermite with the tangents times the segment's length.
-    Hermite {
-        m0: T,
-        m1: T,
-    },
-    Eased(Easing),
+    /// `v0 + (v1 - v0) e(s)`.
+    Eased { v0: T, dv: T, easing: Box<Easing> },
 }
 
 impl<T: Vector> Track<T> {
@@ -263,8 +273,10 @@ impl<T: Vector> Track<T> {
                 }
             }
         }
+        let times = keys.iter().map(|k| k.time).collect();
         let mut track = Track {
             keys,
+            times,
             segments: Vec::new(),
             before: Extrapolation::Constant,
             after: Extrapolation::Constant,
@@ -297,13 +309,13 @@ impl<T: Vector> Track<T> {
 
     /// The time span `(first key, last key)`.
     pub fn span(&self) -> (T::Scalar, T::Scalar) {
-        (self.keys[0].time, self.keys[self.keys.len() - 1].time)
+        (self.times[0], self.times[self.times.len() - 1])
     }
 
     /// The value at time `t`, in `O(log n)` (binary search for the segment).
     pub fn sample(&self, t: T::Scalar) -> T {
         let (t, offset) = self.wrap(t);
-        let i = self.keys.partition_point(|k| k.time <= t);
+        let i = self.times.partition_point(|&k| k <= t);
         self.at_segment(i, t) + offset
     }
 
@@ -336,33 +348,37 @@ impl<T: Vector> Track<T> {
     /// The value for `t` inside the span, given `i`, the number of keys at or before `t`.
     #[inline]
     fn at_segment(&self, i: usize, t: T::Scalar) -> T {
-        let n = self.keys.len();
+        let n = self.times.len();
         if i == 0 {
             return self.keys[0].value;
         }
         if i >= n {
             return self.keys[n - 1].value;
         }
-        let (k0, k1) = (&self.keys[i - 1], &self.keys[i]);
-        if t == k0.time {
-            return k0.value;
-        }
-        let h = k1.time - k0.time;
-        let s = (t - k0.time) / h;
-        match &self.segments[i - 1] {
-            Segment::Constant => k0.value,
-            Segment::Linear => k0.value + (k1.value - k0.value) * s,
-            Segment::Hermite { m0, m1 } => hermite(k0.value, *m0, k1.value, *m1, s),
-            Segment::Bezier { x, y } => {
-                let u = solve_monotone_cubic(x[0], x[1], x[2], x[3], t.to_f64(), 1e-12);
-                let u = T::Scalar::from_f64(u);
+        let seg = &self.segments[i - 1];
+        let s = (t - seg.t0) * seg.inv_h;
+        match &seg.shape {
+            Shape::Poly(c) => {
+                if t == seg.t0 {
+                    return c[0];
+                }
+                ((c[3] * s + c[2]) * s + c[1]) * s + c[0]
+            }
+            Shape::Bezier { x, y, guess, tol } => {
+                if t == seg.t0 {
+                    return y[0];
+                }
+                let s = s.to_f64();
+                let u = T::Scalar::from_f64(solve_time(x, guess, s, *tol));
                 let v = T::Scalar::ONE - u;
                 let three = T::Scalar::from_f64(3.0);
                 y[0] * (v * v * v) + (y[1] * v + y[2] * u) * (three * u * v) + y[3] * (u * u * u)
             }
-            Segment::Eased(e) => {
-                let p = T::Scalar::from_f64(e.eval(s.to_f64()));
-                k0.value + (k1.value - k0.value) * p
+            Shape::Eased { v0, dv, easing } => {
+                if t == seg.t0 {
+                    return *v0;
+                }
+                *v0 + *dv * T::Scalar::from_f64(easing.eval(s.to_f64()))
             }
         }
     }
@@ -413,7 +429,7 @@ impl<T: Vector> Track<T> {
     }
 
     fn sample_inside(&self, t: T::Scalar) -> T {
-        let i = self.keys.partition_point(|k| k.time <= t);
+        let i = self.times.partition_point(|&k| k <= t);
         self.at_segment(i, t)
     }
 }
@@ -524,37 +540,37 @@ fn compute_handles<T: Vector>(keys: &mut [Key<T>], before: Extrapolation, after:
     }
 }
 
-/// Cubic Hermite `p0 h00 + m0 h10 + p1 h01 + m1 h11` at `s ∈ [0, 1]`.
-#[inline]
-fn hermite<T: Vector>(p0: T, m0: T, p1: T, m1: T, s: T::Scalar) -> T {
-    let one = T::Scalar::ONE;
-    let two = T::Scalar::from_f64(2.0);
-    let three = T::Scalar::from_f64(3.0);
-    let s2 = s * s;
-    let s3 = s2 * s;
-    let h00 = two * s3 - three * s2 + one;
-    let h10 = s3 - two * s2 + s;
-    let h01 = three * s2 - two * s3;
-    let h11 = s3 - s2;
-    p0 * h00 + m0 * h10 + p1 * h01 + m1 * h11
-}
-
 /// The prepared form of segment `i` (from key `i` to key `i + 1`).
 fn prepare<T: Vector>(keys: &[Key<T>], i: usize) -> Segment<T> {
     let (k0, k1) = (&keys[i], &keys[i + 1]);
     let h = k1.time - k0.time;
+    let (v0, v1) = (k0.value, k1.value);
+    let constant = |v: T| Shape::Poly([v, T::ZERO, T::ZERO, T::ZERO]);
     if !(h > T::Scalar::ZERO) {
         // A jump: the segment has no length and is never sampled inside.
-        return Segment::Constant;
+        return Segment {
+            t0: k0.time,
+            inv_h: T::Scalar::ZERO,
+            shape: constant(v0),
+        };
     }
-    match &k0.interpolation {
-        Interpolation::Constant => Segment::Constant,
-        Interpolation::Linear => Segment::Linear,
-        Interpolation::Eased(e) => Segment::Eased(e.clone()),
-        Interpolation::Hermite => Segment::Hermite {
-            m0: k0.out_tangent * h,
-            m1: k1.in_tangent * h,
+    // Hermite in power form: c0 = p0, c1 = m0, c2 = 3(p1 - p0) - 2m0 - m1,
+    // c3 = 2(p0 - p1) + m0 + m1.
+    let hermite = |m0: T, m1: T| {
+        let d = v1 - v0;
+        let two = T::Scalar::from_f64(2.0);
+        let three = T::Scalar::from_f64(3.0);
+        Shape::Poly([v0, m0, d * three - m0 * two - m1, m0 + m1 - d * two])
+    };
+    let shape = match &k0.interpolation {
+        Interpolation::Constant => constant(v0),
+        Interpolation::Linear => Shape::Poly([v0, v1 - v0, T::ZERO, T::ZERO]),
+        Interpolation::Eased(e) => Shape::Eased {
+            v0,
+            dv: v1 - v0,
+            easing: Box::new(e.clone()),
         },
+        Interpolation::Hermite => hermite(k0.out_tangent * h, k1.in_tangent * h),
         Interpolation::CatmullRom { tension } => {
             let scale = T::Scalar::from_f64(1.0 - tension);
             let slope = |j: usize| {
@@ -567,31 +583,107 @@ fn prepare<T: Vector>(keys: &[Key<T>], i: usize) -> Segment<T> {
                     T::ZERO
                 }
             };
-            Segment::Hermite {
-                m0: slope(i) * h,
-                m1: slope(i + 1) * h,
-            }
+            hermite(slope(i) * h, slope(i + 1) * h)
         }
         Interpolation::Bezier => {
             let (mut a, mut da) = (k0.right_handle.0, k0.right_handle.1);
             let (mut b, mut db) = (-k1.left_handle.0, k1.left_handle.1);
             // Limit the pair so that x(u) is monotone.
             let middle = h - a - b;
-            let root = (a * b).sqrt();
             if middle < T::Scalar::ZERO && middle * middle > a * b {
-                let k = h / (a + b - root);
+                let k = h / (a + b - (a * b).sqrt());
                 a *= k;
                 b *= k;
                 da = da * k;
                 db = db * k;
             }
-            let (t0, t1) = (k0.time.to_f64(), k1.time.to_f64());
-            Segment::Bezier {
-                x: [t0, t0 + a.to_f64(), t1 - b.to_f64(), t1],
-                y: [k0.value, k0.value + da, k1.value + db, k1.value],
+            let hf = h.to_f64();
+            let x = [0.0, a.to_f64() / hf, 1.0 - b.to_f64() / hf, 1.0];
+            // The start guess: the quintic through the exact u(s) at s = 0, 0.2, ..., 1.
+            let nodes = [0.0, 0.2, 0.4, 0.6, 0.8, 1.0];
+            let u = nodes.map(|s| solve_monotone_cubic(x[0], x[1], x[2], x[3], s, 1e-15));
+            let guess = interpolating_polynomial(&nodes, &u);
+            // Power form of X(u) from the Bernstein coefficients 0, x1, x2, 1.
+            let power = [0.0, 3.0 * x[1], 3.0 * (x[2] - 2.0 * x[1]), 1.0 + 3.0 * (x[1] - x[2])];
+            Shape::Bezier {
+                x: power,
+                y: [v0, v0 + da, v1 + db, v1],
+                guess,
+                tol: 1e-12 / hf,
             }
         }
+    };
+    Segment {
+        t0: k0.time,
+        inv_h: T::Scalar::ONE / h,
+        shape,
     }
+}
+
+/// The `u ∈ [0, 1]` where the monotone cubic `X(u)` (power coefficients `x`, from 0
+/// to 1) reaches `s`, to `tol`: Halley's method (cubic convergence) from the guess
+/// polynomial's value, inside a bracket that every evaluation narrows, bisecting when a
+/// step would leave it or the slope vanishes. Typically one step from the guess.
+#[inline]
+fn solve_time(x: &[f64; 4], guess: &[f64; 6], s: f64, tol: f64) -> f64 {
+    if !(s > 0.0) {
+        return 0.0;
+    }
+    if !(s < 1.0) {
+        return 1.0;
+    }
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    let mut u = guess.iter().rev().fold(0.0, |acc, &c| acc * s + c).clamp(0.0, 1.0);
+    for _ in 0..64 {
+        let f = ((x[3] * u + x[2]) * u + x[1]) * u - s;
+        if f.abs() <= tol {
+            return u;
+        }
+        if f > 0.0 {
+            hi = u;
+        } else {
+            lo = u;
+        }
+        let d1 = (3.0 * x[3] * u + 2.0 * x[2]) * u + x[1];
+        let d2 = 6.0 * x[3] * u + 2.0 * x[2];
+        let denom = 2.0 * d1 * d1 - f * d2;
+        let next = u - 2.0 * f * d1 / denom;
+        u = if d1 > 0.0 && denom > 0.0 && next > lo && next < hi {
+            next
+        } else {
+            0.5 * (lo + hi)
+        };
+        if hi - lo <= f64::EPSILON {
+            break;
+        }
+    }
+    u
+}
+
+/// The power coefficients of the polynomial through `(nodes[k], values[k])`: Newton's
+/// divided differences, expanded.
+fn interpolating_polynomial<const N: usize>(nodes: &[f64; N], values: &[f64; N]) -> [f64; N] {
+    let mut d = *values;
+    for level in 1..N {
+        for k in (level..N).rev() {
+            d[k] = (d[k] - d[k - 1]) / (nodes[k] - nodes[k - level]);
+        }
+    }
+    // Horner on the Newton form: p = d0 + (s - x0)(d1 + (s - x1)(d2 + ...)).
+    let mut c = [0.0; N];
+    for k in (0..N).rev() {
+        // c ← c·(s - x_k) + d_k
+        let mut next = [0.0; N];
+        for j in 0..N {
+            if j + 1 < N {
+                next[j + 1] += c[j];
+            }
+            next[j] -= c[j] * nodes[k];
+        }
+        next[0] += d[k];
+        c = next;
+    }
+    c
 }
 
 /// Ordered sampling of a [`Track`]: remembers the segment of the last sample.
@@ -608,13 +700,13 @@ impl<T: Vector> TrackCursor<'_, T> {
     #[inline]
     pub fn sample(&mut self, t: T::Scalar) -> T {
         let (t, offset) = self.track.wrap(t);
-        let keys = &self.track.keys;
-        let n = keys.len();
+        let times = &self.track.times;
+        let n = times.len();
         let mut i = self.index;
-        while i < n && keys[i].time <= t {
+        while i < n && times[i] <= t {
             i += 1;
         }
-        while i > 0 && keys[i - 1].time > t {
+        while i > 0 && times[i - 1] > t {
             i -= 1;
         }
         self.index = i;
