@@ -41,6 +41,103 @@ impl Easing {
         }
     }
 
+    /// Parses an easing as CSS writes it (`ease-in`, `cubic-bezier(0.3, 1.4, 0.6, 1)`,
+    /// `steps(4, jump-end)`, `linear(0, 0.25 75%, 1)`) or a Penner name
+    /// `<family>-<in|out|in-out>` (`cubic-in-out`, `bounce-out`, `elastic-in`).
+    ///
+    /// # Errors
+    /// `EasingParameter` naming what could not be read, or the parameter out of range.
+    ///
+    /// ```
+    /// use inbetween_anim::easing::Easing;
+    /// let e = Easing::parse("cubic-bezier(0.42, 0, 0.58, 1)").unwrap();
+    /// assert_eq!(e, Easing::parse("ease-in-out").unwrap());
+    /// assert_eq!(Easing::parse("steps(2, start)").unwrap().eval(0.1), 0.5);
+    /// assert!((Easing::parse("quad-in").unwrap().eval(0.5) - 0.25).abs() < 1e-15);
+    /// ```
+    pub fn parse(text: &str) -> Result<Easing> {
+        let text = text.trim();
+        let bad = |expected: &'static str| Error::EasingParameter {
+            name: "easing",
+            value: f64::NAN,
+            expected,
+        };
+        if let Some(e) = Easing::keyword(text) {
+            return Ok(e);
+        }
+        let args = |prefix: &str| -> Option<Vec<String>> {
+            let rest = text
+                .strip_prefix(prefix)?
+                .trim_start()
+                .strip_prefix('(')?
+                .strip_suffix(')')?;
+            Some(rest.split(',').map(|a| a.trim().to_string()).collect())
+        };
+        let number = |a: &str| a.parse::<f64>().map_err(|_| bad("numbers in the parentheses"));
+        if let Some(a) = args("cubic-bezier") {
+            if a.len() != 4 {
+                return Err(bad("cubic-bezier(x1, y1, x2, y2)"));
+            }
+            let v = a.iter().map(|x| number(x)).collect::<Result<Vec<f64>>>()?;
+            return Ok(Easing::CubicBezier(CubicBezier::new(v[0], v[1], v[2], v[3])?));
+        }
+        if let Some(a) = args("steps") {
+            let count: u32 = a[0]
+                .parse()
+                .map_err(|_| bad("steps(n[, position]) with a whole n"))?;
+            let position = match a.get(1) {
+                None => StepPosition::JumpEnd,
+                Some(p) => StepPosition::from_keyword(p)
+                    .ok_or(bad("jump-start, jump-end, jump-none, jump-both, start or end"))?,
+            };
+            return Ok(Easing::Steps(Steps::new(count, position)?));
+        }
+        if let Some(a) = args("linear") {
+            let mut stops = Vec::new();
+            for stop in &a {
+                let mut parts = stop.split_whitespace();
+                let output = number(parts.next().ok_or(bad("linear(output [input%], ...)"))?)?;
+                let inputs: Vec<&str> = parts.collect();
+                if inputs.is_empty() {
+                    stops.push((output, None));
+                }
+                for input in inputs {
+                    let pct = input.strip_suffix('%').ok_or(bad("stop positions in percent"))?;
+                    stops.push((output, Some(number(pct)? / 100.0)));
+                }
+            }
+            return Ok(Easing::LinearStops(LinearStops::new(&stops)?));
+        }
+        let (family, mode) = if let Some(f) = text.strip_suffix("-in-out") {
+            (f, PennerMode::InOut)
+        } else if let Some(f) = text.strip_suffix("-out") {
+            (f, PennerMode::Out)
+        } else if let Some(f) = text.strip_suffix("-in") {
+            (f, PennerMode::In)
+        } else {
+            return Err(bad("a CSS easing or <family>-<in|out|in-out>"));
+        };
+        use PennerFamily::*;
+        let family = match family {
+            "sine" => Sine,
+            "quad" => Quad,
+            "cubic" => Cubic,
+            "quart" => Quart,
+            "quint" => Quint,
+            "expo" => Expo,
+            "circ" => Circ,
+            "back" => Back,
+            "elastic" => Elastic,
+            "bounce" => Bounce,
+            _ => {
+                return Err(bad(
+                    "a Penner family: sine, quad, cubic, quart, quint, expo, circ, back, elastic, bounce",
+                ));
+            }
+        };
+        Ok(Easing::Penner(Penner { family, mode }))
+    }
+
     /// A CSS keyword: `linear`, `ease`, `ease-in`, `ease-out`, `ease-in-out`,
     /// `step-start`, `step-end`; `None` for anything else.
     pub fn keyword(name: &str) -> Option<Easing> {

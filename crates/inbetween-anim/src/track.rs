@@ -604,7 +604,12 @@ fn prepare<T: Vector>(keys: &[Key<T>], i: usize) -> Segment<T> {
             let u = nodes.map(|s| solve_monotone_cubic(x[0], x[1], x[2], x[3], s, 1e-15));
             let guess = interpolating_polynomial(&nodes, &u);
             // Power form of X(u) from the Bernstein coefficients 0, x1, x2, 1.
-            let power = [0.0, 3.0 * x[1], 3.0 * (x[2] - 2.0 * x[1]), 1.0 + 3.0 * (x[1] - x[2])];
+            let power = [
+                0.0,
+                3.0 * x[1],
+                3.0 * (x[2] - 2.0 * x[1]),
+                1.0 + 3.0 * (x[1] - x[2]),
+            ];
             Shape::Bezier {
                 x: power,
                 y: [v0, v0 + da, v1 + db, v1],
@@ -633,7 +638,11 @@ fn solve_time(x: &[f64; 4], guess: &[f64; 6], s: f64, tol: f64) -> f64 {
         return 1.0;
     }
     let (mut lo, mut hi) = (0.0f64, 1.0f64);
-    let mut u = guess.iter().rev().fold(0.0, |acc, &c| acc * s + c).clamp(0.0, 1.0);
+    let mut u = guess
+        .iter()
+        .rev()
+        .fold(0.0, |acc, &c| acc * s + c)
+        .clamp(0.0, 1.0);
     for _ in 0..64 {
         let f = ((x[3] * u + x[2]) * u + x[1]) * u - s;
         if f.abs() <= tol {

@@ -43,6 +43,8 @@ enum Command {
     Length(cmd::length::Args),
     /// Turn a curve into a polyline (adaptive, step, subdivide, flat) with its statistics.
     Flatten(cmd::flatten::Args),
+    /// Sample a keyframe track (JSON) at times or at a frame rate, as CSV or JSON.
+    Track(cmd::track::Args),
     /// Fit a G1 Bezier path to points (CSV in, curve description out).
     Fit(cmd::fit::Args),
 }
@@ -57,6 +59,7 @@ fn main() -> ExitCode {
         Command::Length(a) => cmd::length::run(a),
         Command::Flatten(a) => cmd::flatten::run(a),
         Command::Fit(a) => cmd::fit::run(a),
+        Command::Track(a) => cmd::track::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

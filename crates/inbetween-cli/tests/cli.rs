@@ -328,7 +328,12 @@ fn readme_examples_all_load() {
         let after = &rest[start + 8..];
         let end = after.find("```").unwrap();
         let block = &after[..end];
-        let o = run(&["sample", "--steps", "4"], Some(block));
+        // Track descriptions (with "keys") go through `track`, curves through `sample`.
+        let o = if block.contains("\"keys\"") {
+            run(&["track", "--rate", "4"], Some(block))
+        } else {
+            run(&["sample", "--steps", "4"], Some(block))
+        };
         assert!(
             o.status.success(),
             "README example failed:\n{block}\n{}",
@@ -477,4 +482,73 @@ fn fit_points_into_a_spline_that_samples_back() {
         "{}",
         stderr(&bad)
     );
+}
+
+#[test]
+fn track_samples_keys_and_fails_in_one_line() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = dir.path().join("track.json");
+    std::fs::write(
+        &file,
+        r#"{"keys": [
+            {"time": 0, "value": [0, 0], "interpolation": "bezier", "handles": "auto_clamped"},
+            {"time": 1, "value": [10, 4], "interpolation": "eased", "easing": "steps(2, jump-end)"},
+            {"time": 2, "value": [2, 8], "interpolation": "hermite", "in_tangent": [1, 1], "out_tangent": [0, 0]}
+        ], "after": "cycle"}"#,
+    )
+    .unwrap();
+    let f = file.to_str().unwrap();
+    let o = run(&["track", f, "--rate", "4"], None);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let lines: Vec<String> = stdout(&o).lines().map(String::from).collect();
+    assert_eq!(lines[0], "t,x,y");
+    assert_eq!(lines.len(), 1 + 9);
+    // Key values exactly; the steps easing holds the first value for half the segment.
+    assert_eq!(lines[1], "0,0,0");
+    assert_eq!(lines[5], "1,10,4");
+    assert_eq!(lines[6], "1.25,10,4");
+    assert_eq!(lines[7], "1.5,6,6");
+    assert_eq!(lines[9], "2,2,8");
+    // Cycling after the last key, as JSON.
+    let o = run(&["track", f, "--at", "2.5,3", "--format", "json"], None);
+    let v: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    let o = run(&["track", f, "--at", "0.5", "--format", "json"], None);
+    let w: serde_json::Value = serde_json::from_str(&stdout(&o)).unwrap();
+    assert_eq!(v["samples"][0]["value"], w["samples"][0]["value"]);
+    assert_eq!(v["samples"][1]["value"], serde_json::json!([10.0, 4.0]));
+    // An output file is written atomically and only on success.
+    let out = dir.path().join("out.csv");
+    let o = run(&["track", f, "-o", out.to_str().unwrap()], None);
+    assert!(o.status.success() && out.exists());
+    for (bad, says) in [
+        (
+            r#"{"keys": [{"time": 1, "value": 0}, {"time": 0.5, "value": 1}]}"#,
+            "key 1: time 0.5 comes before",
+        ),
+        (r#"{"keys": []}"#, "keys: a track needs at least one key"),
+        (
+            r#"{"keys": [{"time": 0, "value": 0, "interpolation": "eased"}]}"#,
+            "keys[0].easing: missing",
+        ),
+        (
+            r#"{"keys": [{"time": 0, "value": 0, "interpolation": "eased", "easing": "wobbly"}]}"#,
+            "keys[0].easing",
+        ),
+        (
+            r#"{"keys": [{"time": 0, "value": [0, 1]}, {"time": 1, "value": 3}]}"#,
+            "keys[1].value: expected 2 numbers",
+        ),
+        (
+            r#"{"keys": [{"time": 0, "value": 0, "left_handle": [0.5, 1]}]}"#,
+            "key 0: the left handle points backwards",
+        ),
+    ] {
+        let o = run(&["track"], Some(bad));
+        assert!(!o.status.success(), "{bad} should fail");
+        let err = stderr(&o);
+        assert_eq!(err.trim().lines().count(), 1, "one line: {err}");
+        assert!(err.contains(says), "{bad}: {err}");
+    }
+    let o = run(&["track", f, "--rate", "0"], None);
+    assert!(!o.status.success() && stderr(&o).contains("--rate"));
 }

@@ -26,6 +26,15 @@ pub enum Error {
         /// The curve kernel's error.
         source: inbetween::Error,
     },
+    /// The JSON is well formed but the keyframe track it describes is not valid (the
+    /// message names the key).
+    #[error("{file}: {source}")]
+    Track {
+        /// The file (or `<stdin>`).
+        file: String,
+        /// The animation crate's error.
+        source: inbetween_anim::Error,
+    },
     /// Reading or writing a file failed.
     #[error("{}: {source}", path.display())]
     Io {

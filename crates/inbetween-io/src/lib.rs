@@ -17,5 +17,6 @@ pub mod projection;
 pub mod samples;
 pub mod spec;
 pub mod svg;
+pub mod track;
 
 pub use error::{Error, Result};

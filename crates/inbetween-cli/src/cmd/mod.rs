@@ -7,3 +7,4 @@ pub mod length;
 pub mod plot;
 pub mod sample;
 pub mod schema;
+pub mod track;
