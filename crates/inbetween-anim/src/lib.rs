@@ -11,7 +11,12 @@
 //!   [`Extrapolation`] before and after the keys, `O(log n)` random access and an
 //!   amortised `O(1)` [`TrackCursor`] for playback;
 //! * [`easing`]: CSS `cubic-bezier` and its keywords, `steps`, `linear()` with stops,
-//!   and the Penner families.
+//!   and the Penner families;
+//! * [`values`]: angles (shortest path or unwrapped) and colours (sRGB, linear sRGB,
+//!   OKLab, OKLCh with a hue mode; premultiplied alpha) through [`values::Animatable`],
+//!   which users implement for their own types;
+//! * [`rotation`]: quaternion tracks by slerp, nlerp or SQUAD (C1 with uneven key
+//!   times), hemisphere-fixed and normalised.
 //!
 //! ```
 //! use inbetween_anim::{Extrapolation, Interpolation, Key, Track};
@@ -29,7 +34,9 @@
 
 pub mod easing;
 mod error;
+pub mod rotation;
 mod track;
+pub mod values;
 
 pub use error::{Error, Result};
 pub use track::{Extrapolation, HandleType, Interpolation, Key, Track, TrackCursor, bezier_segment_at};
