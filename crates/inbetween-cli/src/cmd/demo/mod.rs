@@ -16,6 +16,7 @@ use crate::figures::{add_arrow, add_bezier, add_box, add_control_polygon, add_hu
 
 mod drawing;
 mod splines;
+mod tracks;
 
 /// Options of `inbetween demo`.
 #[derive(clap::Args)]
@@ -91,6 +92,11 @@ fn entries() -> Vec<Entry> {
         drawing::arclength_figure(),
         drawing::fit_figure(),
         drawing::glyphs_figure(),
+        tracks::modes_figure(),
+        tracks::easing_figure(),
+        tracks::colour_figure(),
+        tracks::angle_figure(),
+        tracks::rotation_figure(),
     ]
 }
 
