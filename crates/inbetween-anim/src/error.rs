@@ -50,6 +50,13 @@ pub enum Error {
         /// "left" or "right".
         side: &'static str,
     },
+    /// An edit needs a time strictly inside a segment that can be split exactly (not an
+    /// eased one), or a key index that exists.
+    #[error("time {time}: not inside a segment that can be split exactly (or no such key)")]
+    NotInside {
+        /// The time asked for.
+        time: f64,
+    },
     /// An easing parameter is out of its range (CSS `cubic-bezier` needs `x1`, `x2` in
     /// `[0, 1]`; `steps` needs at least one step, two for `jump-none`).
     #[error("easing: {name} = {value} is out of range ({expected})")]

@@ -32,6 +32,11 @@ pub enum Interpolation {
     },
     /// `lerp(v₀, v₁, e(s))` for an easing `e` of the normalised segment time `s`.
     Eased(Easing),
+    /// Monotone cubic (PCHIP, as SciPy's `PchipInterpolator`): per component, the slope
+    /// at a key is the weighted harmonic mean of the neighbouring secants, zero where they
+    /// differ in sign, so the curve never overshoots; one-sided three-point slopes at the
+    /// ends.
+    Monotone,
 }
 
 /// A key: a time, a value, the mode of the segment that follows, and the tangent or
@@ -307,6 +312,167 @@ impl<T: Vector> Track<T> {
         &self.keys
     }
 
+    /// Inserts a key at time `t` strictly between two keys without changing the curve,
+    /// and returns its index.
+    ///
+    /// Derived data is made explicit first (it would otherwise be recomputed with the
+    /// new neighbour): Catmull-Rom and monotone keys become Hermite keys with their
+    /// current tangents, computed handles become free handles. Then the segment is
+    /// split exactly: a Bezier by de Casteljau at the `u` where its time is `t`, a
+    /// Hermite segment with the derivative at `t` as the new key's tangents, a linear or
+    /// constant one trivially.
+    ///
+    /// # Errors
+    /// `NotInside` when `t` is not strictly inside a segment, or the segment is eased
+    /// (an easing is not closed under splitting).
+    ///
+    /// ```
+    /// use inbetween_anim::{HandleType, Interpolation, Key, Track};
+    /// let keys = [(0.0, 0.0), (1.0, 2.0), (3.0, 1.0)]
+    ///     .map(|(t, v): (f64, f64)| Key::new(t, v).with_interpolation(Interpolation::Bezier).with_handle_type(HandleType::Auto));
+    /// let mut track = Track::new(keys.to_vec()).unwrap();
+    /// let before: Vec<f64> = (0..=30).map(|i| track.sample(i as f64 * 0.1)).collect();
+    /// assert_eq!(track.insert_key(1.7).unwrap(), 2);
+    /// let after: Vec<f64> = (0..=30).map(|i| track.sample(i as f64 * 0.1)).collect();
+    /// assert!(before.iter().zip(&after).all(|(a, b)| (a - b).abs() < 1e-9));
+    /// ```
+    pub fn insert_key(&mut self, t: T::Scalar) -> Result<usize> {
+        let i = self.times.partition_point(|&k| k <= t);
+        if i == 0 || i >= self.times.len() || !(t > self.times[i - 1]) {
+            return Err(Error::NotInside { time: t.to_f64() });
+        }
+        if matches!(self.keys[i - 1].interpolation, Interpolation::Eased(_)) {
+            return Err(Error::NotInside { time: t.to_f64() });
+        }
+        // Make derived tangents and handles explicit.
+        let n = self.keys.len();
+        for j in 0..n {
+            let mode = self.keys[j].interpolation.clone();
+            match mode {
+                Interpolation::CatmullRom { .. } | Interpolation::Monotone => {
+                    // This key's out tangent and the next key's in tangent, from the
+                    // prepared Hermite segment.
+                    if j + 1 < n {
+                        let (m0, m1) = self.segment_tangents(j);
+                        self.keys[j].out_tangent = m0;
+                        self.keys[j + 1].in_tangent = m1;
+                    }
+                    self.keys[j].interpolation = Interpolation::Hermite;
+                }
+                _ => {}
+            }
+            self.keys[j].handle_type = HandleType::Free;
+        }
+        let (k0, k1) = (&self.keys[i - 1], &self.keys[i]);
+        let value = self.sample(t);
+        let mut key = Key::new(t, value).with_interpolation(k0.interpolation.clone());
+        match k0.interpolation {
+            Interpolation::Hermite => {
+                let d = self.derivative_at(t);
+                key = key.with_tangents(d, d);
+            }
+            Interpolation::Bezier => {
+                let (a, da, b, db) = limited_handles(k0, k1);
+                let (t0, t1) = (k0.time, k1.time);
+                let p = [
+                    (t0, k0.value),
+                    (t0 + a, k0.value + da),
+                    (t1 - b, k1.value + db),
+                    (t1, k1.value),
+                ];
+                let Segment {
+                    shape: Shape::Bezier { x, guess, tol, .. },
+                    ..
+                } = &self.segments[i - 1]
+                else {
+                    unreachable!("a Bezier key has a Bezier segment")
+                };
+                let h = t1 - t0;
+                let u = T::Scalar::from_f64(solve_time(x, guess, ((t - t0) / h).to_f64(), *tol));
+                let lerp =
+                    |p: (T::Scalar, T), q: (T::Scalar, T)| (p.0 + (q.0 - p.0) * u, p.1 + (q.1 - p.1) * u);
+                let (p01, p12, p23) = (lerp(p[0], p[1]), lerp(p[1], p[2]), lerp(p[2], p[3]));
+                let (p012, p123) = (lerp(p01, p12), lerp(p12, p23));
+                let mid = lerp(p012, p123);
+                key = Key::new(mid.0, mid.1)
+                    .with_interpolation(Interpolation::Bezier)
+                    .with_handles((p012.0 - mid.0, p012.1 - mid.1), (p123.0 - mid.0, p123.1 - mid.1));
+                // The split is exact only for the limited handles, which it keeps.
+                self.keys[i - 1].right_handle = (p01.0 - t0, p01.1 - self.keys[i - 1].value);
+                self.keys[i].left_handle = (p23.0 - t1, p23.1 - self.keys[i].value);
+                key.time = t;
+            }
+            _ => {}
+        }
+        self.keys.insert(i, key);
+        self.times.insert(i, t);
+        self.recompute();
+        Ok(i)
+    }
+
+    /// Removes key `index` (the curve changes there; automatic handles are recomputed).
+    ///
+    /// # Errors
+    /// `NotInside` for an index out of range or the last remaining key.
+    pub fn remove_key(&mut self, index: usize) -> Result<Key<T>> {
+        if index >= self.keys.len() || self.keys.len() == 1 {
+            return Err(Error::NotInside { time: f64::NAN });
+        }
+        self.times.remove(index);
+        let key = self.keys.remove(index);
+        self.recompute();
+        Ok(key)
+    }
+
+    /// Moves key `index` to a new time and value, keeping the keys in order.
+    ///
+    /// # Errors
+    /// As [`Track::new`] for the moved key (out of order, non-finite); the track is
+    /// unchanged then.
+    pub fn move_key(&mut self, index: usize, time: T::Scalar, value: T) -> Result<()> {
+        let mut keys = self.keys.clone();
+        let Some(k) = keys.get_mut(index) else {
+            return Err(Error::NotInside { time: time.to_f64() });
+        };
+        k.time = time;
+        k.value = value;
+        let moved = Track::new(keys)?.with_extrapolation(self.before, self.after);
+        *self = moved;
+        Ok(())
+    }
+
+    /// The Hermite tangents (value per second) at the ends of segment `j`, as prepared.
+    fn segment_tangents(&self, j: usize) -> (T, T) {
+        let seg = &self.segments[j];
+        match &seg.shape {
+            Shape::Poly(c) => {
+                // Q'(s) = c1 + 2c2 s + 3c3 s², per unit s; per second times 1/h.
+                let two = T::Scalar::from_f64(2.0);
+                let three = T::Scalar::from_f64(3.0);
+                (c[1] * seg.inv_h, (c[1] + c[2] * two + c[3] * three) * seg.inv_h)
+            }
+            _ => (T::ZERO, T::ZERO),
+        }
+    }
+
+    /// The derivative (value per second) at `t` inside a polynomial segment.
+    fn derivative_at(&self, t: T::Scalar) -> T {
+        let i = self
+            .times
+            .partition_point(|&k| k <= t)
+            .clamp(1, self.times.len() - 1);
+        let seg = &self.segments[i - 1];
+        match &seg.shape {
+            Shape::Poly(c) => {
+                let s = (t - seg.t0) * seg.inv_h;
+                let two = T::Scalar::from_f64(2.0);
+                let three = T::Scalar::from_f64(3.0);
+                (c[1] + (c[2] * two + c[3] * (three * s)) * s) * seg.inv_h
+            }
+            _ => T::ZERO,
+        }
+    }
+
     /// The time span `(first key, last key)`.
     pub fn span(&self) -> (T::Scalar, T::Scalar) {
         (self.times[0], self.times[self.times.len() - 1])
@@ -571,6 +737,7 @@ fn prepare<T: Vector>(keys: &[Key<T>], i: usize) -> Segment<T> {
             easing: Box::new(e.clone()),
         },
         Interpolation::Hermite => hermite(k0.out_tangent * h, k1.in_tangent * h),
+        Interpolation::Monotone => hermite(monotone_slope(keys, i) * h, monotone_slope(keys, i + 1) * h),
         Interpolation::CatmullRom { tension } => {
             let scale = T::Scalar::from_f64(1.0 - tension);
             let slope = |j: usize| {
@@ -586,17 +753,7 @@ fn prepare<T: Vector>(keys: &[Key<T>], i: usize) -> Segment<T> {
             hermite(slope(i) * h, slope(i + 1) * h)
         }
         Interpolation::Bezier => {
-            let (mut a, mut da) = (k0.right_handle.0, k0.right_handle.1);
-            let (mut b, mut db) = (-k1.left_handle.0, k1.left_handle.1);
-            // Limit the pair so that x(u) is monotone.
-            let middle = h - a - b;
-            if middle < T::Scalar::ZERO && middle * middle > a * b {
-                let k = h / (a + b - (a * b).sqrt());
-                a *= k;
-                b *= k;
-                da = da * k;
-                db = db * k;
-            }
+            let (a, da, b, db) = limited_handles(k0, k1);
             let hf = h.to_f64();
             let x = [0.0, a.to_f64() / hf, 1.0 - b.to_f64() / hf, 1.0];
             // The start guess: the quintic through the exact u(s) at s = 0, 0.2, ..., 1.
@@ -623,6 +780,83 @@ fn prepare<T: Vector>(keys: &[Key<T>], i: usize) -> Segment<T> {
         inv_h: T::Scalar::ONE / h,
         shape,
     }
+}
+
+/// The Bezier handles of the segment from `k0` to `k1` as `(a, Δv₀, b, Δv₁)` (reaches in
+/// time `a`, `b` ≥ 0), the pair limited so that the segment's time is monotone (see
+/// [`Track::new`]).
+fn limited_handles<T: Vector>(k0: &Key<T>, k1: &Key<T>) -> (T::Scalar, T, T::Scalar, T) {
+    let h = k1.time - k0.time;
+    let (mut a, mut da) = (k0.right_handle.0, k0.right_handle.1);
+    let (mut b, mut db) = (-k1.left_handle.0, k1.left_handle.1);
+    let middle = h - a - b;
+    if middle < T::Scalar::ZERO && middle * middle > a * b {
+        let k = h / (a + b - (a * b).sqrt());
+        a *= k;
+        b *= k;
+        da = da * k;
+        db = db * k;
+    }
+    (a, da, b, db)
+}
+
+/// The PCHIP slope at key `j`, per component (SciPy's formulas, including its end rule:
+/// the three-point slope, zeroed when its sign differs from the first secant's and
+/// limited to three times that secant when the secants change sign).
+fn monotone_slope<T: Vector>(keys: &[Key<T>], j: usize) -> T {
+    let n = keys.len();
+    let zero = T::Scalar::ZERO;
+    let secant = |k: usize| {
+        let h = keys[k + 1].time - keys[k].time;
+        if h > zero {
+            (keys[k + 1].value - keys[k].value) / h
+        } else {
+            T::ZERO
+        }
+    };
+    let width = |k: usize| keys[k + 1].time - keys[k].time;
+    if n < 2 {
+        return T::ZERO;
+    }
+    if n == 2 {
+        return secant(0);
+    }
+    let mut out = T::ZERO;
+    let two = T::Scalar::from_f64(2.0);
+    let three = T::Scalar::from_f64(3.0);
+    let end = |h0: T::Scalar, h1: T::Scalar, d0: T::Scalar, d1: T::Scalar| {
+        let m = ((two * h0 + h1) * d0 - h0 * d1) / (h0 + h1);
+        if m.signum() != d0.signum() || d0 == zero {
+            zero
+        } else if d0.signum() != d1.signum() && m.abs() > three * d0.abs() {
+            three * d0
+        } else {
+            m
+        }
+    };
+    for d in 0..T::DIM {
+        let m = if j == 0 {
+            end(width(0), width(1), secant(0).component(d), secant(1).component(d))
+        } else if j == n - 1 {
+            end(
+                width(n - 2),
+                width(n - 3),
+                secant(n - 2).component(d),
+                secant(n - 3).component(d),
+            )
+        } else {
+            let (d0, d1) = (secant(j - 1).component(d), secant(j).component(d));
+            let (h0, h1) = (width(j - 1), width(j));
+            if d0 * d1 <= zero {
+                zero
+            } else {
+                let (w1, w2) = (two * h1 + h0, h1 + two * h0);
+                (w1 + w2) / (w1 / d0 + w2 / d1)
+            }
+        };
+        out = out.with_component(d, m);
+    }
+    out
 }
 
 /// The `u ∈ [0, 1]` where the monotone cubic `X(u)` (power coefficients `x`, from 0

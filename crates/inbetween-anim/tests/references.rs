@@ -10,7 +10,11 @@ use inbetween_anim::{Interpolation, Key, Track};
 use serde_json::Value;
 
 fn numbers(v: &Value) -> Vec<f64> {
-    v.as_array().unwrap().iter().map(|x| x.as_f64().unwrap()).collect()
+    v.as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect()
 }
 
 #[test]
@@ -18,11 +22,16 @@ fn gltf_linear_and_step_match_three_js() {
     let data: Value = serde_json::from_str(include_str!("data/three.json")).unwrap();
     let times = numbers(&data["times"]);
     let values = numbers(&data["values"]);
-    for (name, mode) in [("linear", Interpolation::Linear), ("step", Interpolation::Constant)] {
+    for (name, mode) in [
+        ("linear", Interpolation::Linear),
+        ("step", Interpolation::Constant),
+    ] {
         let keys = times
             .iter()
             .enumerate()
-            .map(|(i, &t)| Key::new(t, DVec2::new(values[2 * i], values[2 * i + 1])).with_interpolation(mode.clone()))
+            .map(|(i, &t)| {
+                Key::new(t, DVec2::new(values[2 * i], values[2 * i + 1])).with_interpolation(mode.clone())
+            })
             .collect();
         let track = Track::new(keys).unwrap();
         for s in data[name].as_array().unwrap() {
@@ -45,7 +54,12 @@ fn slerp_matches_three_js() {
     let keys = times
         .iter()
         .enumerate()
-        .map(|(i, &t)| (t, DQuat::from_xyzw(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3])))
+        .map(|(i, &t)| {
+            (
+                t,
+                DQuat::from_xyzw(q[4 * i], q[4 * i + 1], q[4 * i + 2], q[4 * i + 3]),
+            )
+        })
         .collect();
     let track = RotationTrack::new(keys, RotationMode::Slerp).unwrap();
     for s in data["slerp"].as_array().unwrap() {

@@ -345,3 +345,87 @@ proptest! {
         }
     }
 }
+
+/// The monotone mode is SciPy's PCHIP: against the core's `pchip` interpolant, which is
+/// tested against SciPy itself.
+#[test]
+fn monotone_mode_is_pchip() {
+    let times = [0.0, 0.5, 1.7, 2.0, 3.5, 4.0, 6.0];
+    let values = [0.0f64, 1.0, 1.0, 3.0, 2.0, 2.5, -1.0];
+    let keys = times
+        .iter()
+        .zip(values)
+        .map(|(&t, v)| Key::new(t, v).with_interpolation(Interpolation::Monotone))
+        .collect();
+    let track = Track::new(keys).unwrap();
+    let reference = inbetween::spline::pchip(&times, &values).unwrap();
+    use inbetween::Curve;
+    for i in 0..=600 {
+        let t = 6.0 * i as f64 / 600.0;
+        let (a, b): (f64, f64) = (track.sample(t), reference.eval(t));
+        assert!((a - b).abs() < 1e-12, "at {t}: {a} vs {b}");
+    }
+}
+
+/// Inserting a key leaves the curve as it was, in every mode that can be split, and
+/// removing it again or moving keys keeps the track valid.
+#[test]
+fn inserting_a_key_keeps_the_shape() {
+    use inbetween_anim::HandleType;
+    let modes = [
+        (Interpolation::Constant, HandleType::Free),
+        (Interpolation::Linear, HandleType::Free),
+        (Interpolation::Hermite, HandleType::Free),
+        (Interpolation::CatmullRom { tension: 0.3 }, HandleType::Free),
+        (Interpolation::Monotone, HandleType::Free),
+        (Interpolation::Bezier, HandleType::Auto),
+        (Interpolation::Bezier, HandleType::AutoClamped),
+    ];
+    for (mode, handles) in modes {
+        let keys: Vec<Key<DVec2>> = [
+            (0.0, (0.0, 1.0)),
+            (0.8, (2.0, -1.0)),
+            (2.0, (1.0, 3.0)),
+            (2.5, (4.0, 0.0)),
+        ]
+        .into_iter()
+        .map(|(t, (x, y))| {
+            Key::new(t, DVec2::new(x, y))
+                .with_interpolation(mode.clone())
+                .with_handle_type(handles)
+                .with_tangents(DVec2::new(1.0, 2.0), DVec2::new(-1.0, 0.5))
+        })
+        .collect();
+        let mut track = Track::new(keys).unwrap();
+        let grid: Vec<f64> = (0..=250).map(|i| 2.5 * i as f64 / 250.0).collect();
+        let before: Vec<DVec2> = grid.iter().map(|&t| track.sample(t)).collect();
+        for t in [1.3, 0.1, 2.45] {
+            track.insert_key(t).unwrap();
+        }
+        assert_eq!(track.keys().len(), 7);
+        for (&t, b) in grid.iter().zip(&before) {
+            let a = track.sample(t);
+            assert!(
+                (a - *b).length() < 1e-9,
+                "{mode:?} {handles:?} at {t}: {a} vs {b}"
+            );
+        }
+        // Keys cannot be inserted on an existing key or outside.
+        assert!(track.insert_key(0.8).is_err() && track.insert_key(-1.0).is_err());
+        track.remove_key(1).unwrap();
+        assert_eq!(track.keys().len(), 6);
+        assert!(
+            track.move_key(2, 10.0, DVec2::ZERO).is_err(),
+            "moving past a neighbour is rejected"
+        );
+        track
+            .move_key(2, track.keys()[2].time + 0.01, DVec2::ZERO)
+            .unwrap();
+    }
+    let eased = Track::new(vec![
+        Key::new(0.0, 0.0f64)
+            .with_interpolation(Interpolation::Eased(Easing::CubicBezier(CubicBezier::EASE))),
+        Key::new(1.0, 1.0),
+    ]);
+    assert!(eased.unwrap().insert_key(0.5).is_err());
+}

@@ -14,7 +14,7 @@
 //!
 //! A key has `time`, `value` (a number or a list of up to 4), and optionally
 //! `interpolation` (`constant`, `linear` (the default), `bezier`, `hermite`,
-//! `catmull_rom`, `eased`), `tension` (for `catmull_rom`), `easing` (for `eased`: a CSS
+//! `catmull_rom`, `monotone`, `eased`), `tension` (for `catmull_rom`), `easing` (for `eased`: a CSS
 //! easing such as `ease-out`, `cubic-bezier(0.3, 1.4, 0.6, 1)`, `steps(4, jump-end)`,
 //! `linear(0, 0.25 75%, 1)`, or a Penner name such as `bounce-out`), `handles` (`free`,
 //! `aligned`, `vector`, `auto`, `auto_clamped`), `left_handle` and `right_handle`
@@ -56,6 +56,7 @@ enum InterpolationName {
     Bezier,
     Hermite,
     CatmullRom,
+    Monotone,
     Eased,
 }
 
@@ -248,6 +249,7 @@ pub fn load(text: &str, file: &str) -> Result<LoadedTrack> {
                 InterpolationName::Bezier => Interpolation::Bezier,
                 InterpolationName::Hermite => Interpolation::Hermite,
                 InterpolationName::CatmullRom => Interpolation::CatmullRom { tension: k.tension },
+                InterpolationName::Monotone => Interpolation::Monotone,
                 InterpolationName::Eased => {
                     let text = k.easing.as_deref().unwrap_or("linear");
                     Interpolation::Eased(Easing::parse(text).map_err(|e| Error::Format {
