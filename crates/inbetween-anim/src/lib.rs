@@ -12,9 +12,11 @@
 //!   amortised `O(1)` [`TrackCursor`] for playback;
 //! * [`easing`]: CSS `cubic-bezier` and its keywords, `steps`, `linear()` with stops,
 //!   and the Penner families;
-//! * [`values`]: angles (shortest path or unwrapped) and colours (sRGB, linear sRGB,
+//! * [`values`]: angles (shortest path or unwrapped), Euler angles (unwrapped per axis)
+//!   and colours (sRGB, linear sRGB,
 //!   OKLab, OKLCh with a hue mode; premultiplied alpha) through [`values::Animatable`],
 //!   which users implement for their own types;
+//! * [`weights`]: `Weights<N>`, blendshape weights interpolated as one value;
 //! * [`rotation`]: quaternion tracks by slerp, nlerp or SQUAD (C1 with uneven key
 //!   times), hemisphere-fixed and normalised.
 //!
@@ -37,6 +39,7 @@ mod error;
 pub mod rotation;
 mod track;
 pub mod values;
+pub mod weights;
 
 pub use error::{Error, Result};
 pub use track::{Extrapolation, HandleType, Interpolation, Key, Track, TrackCursor, bezier_segment_at};

@@ -348,3 +348,51 @@ fn next_hue(prev: f64, h: f64, mode: HueMode) -> f64 {
     };
     prev + step
 }
+
+/// Euler angles (radians) in a rotation order, animated per axis with each angle
+/// unwrapped to within half a turn of the previous key's (so a track never spins the
+/// long way round an axis), and turned into a quaternion when asked.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Euler {
+    /// The three angles, in the order's axis sequence.
+    pub angles: glam::DVec3,
+    /// The rotation order.
+    pub order: glam::EulerRot,
+}
+
+impl Euler {
+    /// The rotation as a quaternion.
+    pub fn to_quat(self) -> glam::DQuat {
+        glam::DQuat::from_euler(self.order, self.angles.x, self.angles.y, self.angles.z)
+    }
+}
+
+impl Animatable for Euler {
+    type Rep = glam::DVec3;
+    type Settings = glam::EulerRot;
+    fn encode(values: &[Self], _: &glam::EulerRot) -> Vec<glam::DVec3> {
+        let mut out: Vec<glam::DVec3> = Vec::with_capacity(values.len());
+        for v in values {
+            let a = v.angles;
+            let rep = match out.last() {
+                Some(prev) => {
+                    let unwrap = |a: f64, p: f64| {
+                        let tau = std::f64::consts::TAU;
+                        let d = (a - p).rem_euclid(tau);
+                        p + if d > std::f64::consts::PI { d - tau } else { d }
+                    };
+                    glam::DVec3::new(unwrap(a.x, prev.x), unwrap(a.y, prev.y), unwrap(a.z, prev.z))
+                }
+                None => a,
+            };
+            out.push(rep);
+        }
+        out
+    }
+    fn decode(rep: glam::DVec3, order: &glam::EulerRot) -> Self {
+        Euler {
+            angles: rep,
+            order: *order,
+        }
+    }
+}

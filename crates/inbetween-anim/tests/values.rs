@@ -188,3 +188,50 @@ fn squad_is_c1_with_uneven_times() {
             < 1e-7
     );
 }
+
+#[test]
+fn euler_tracks_unwrap_each_axis_and_weights_move_together() {
+    use inbetween_anim::values::Euler;
+    use inbetween_anim::weights::Weights;
+    use inbetween_anim::{HandleType, Interpolation, Key, Track};
+    let e = |x: f64, y: f64, z: f64| Euler {
+        angles: DVec3::new(x.to_radians(), y.to_radians(), z.to_radians()),
+        order: glam::EulerRot::XYZ,
+    };
+    let track = ValueTrack::new(
+        vec![
+            ValueKey::new(0.0, e(10.0, 0.0, 350.0)),
+            ValueKey::new(1.0, e(-10.0, 90.0, 10.0)),
+        ],
+        glam::EulerRot::XYZ,
+    )
+    .unwrap();
+    let mid = track.sample(0.5);
+    // z goes 350° → 370° (through 360°), not back through 180°.
+    assert!((mid.angles.z.to_degrees() - 360.0).abs() < 1e-9, "{mid:?}");
+    assert!((mid.angles.y.to_degrees() - 45.0).abs() < 1e-9);
+    assert!(
+        mid.to_quat().angle_between(DQuat::from_euler(
+            glam::EulerRot::XYZ,
+            0.0,
+            45f64.to_radians(),
+            0.0
+        )) < 1e-7
+    );
+    // Eight blendshape weights as one value, auto-clamped: no weight leaves [0, 1].
+    let w = |x: f64| Weights([x, 1.0 - x, 0.5, x * x, 0.0, 1.0, x, 0.25]);
+    let keys = [0.0, 0.3, 1.0, 0.6, 0.0]
+        .iter()
+        .enumerate()
+        .map(|(i, &x)| {
+            Key::new(i as f64 * 0.5, w(x))
+                .with_interpolation(Interpolation::Bezier)
+                .with_handle_type(HandleType::AutoClamped)
+        })
+        .collect();
+    let weights = Track::new(keys).unwrap();
+    for i in 0..=100 {
+        let v = weights.sample(2.0 * i as f64 / 100.0);
+        assert!(v.0.iter().all(|&x| (-1e-12..=1.0 + 1e-12).contains(&x)), "{v:?}");
+    }
+}
