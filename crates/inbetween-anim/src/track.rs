@@ -478,7 +478,8 @@ impl<T: Vector> Track<T> {
         (self.times[0], self.times[self.times.len() - 1])
     }
 
-    /// The value at time `t`, in `O(log n)` (binary search for the segment).
+    /// The value at time `t`, in `O(log n)` (binary search for the segment). A NaN time
+    /// gives the first key's value.
     pub fn sample(&self, t: T::Scalar) -> T {
         let (t, offset) = self.wrap(t);
         let i = self.times.partition_point(|&k| k <= t);
@@ -579,6 +580,10 @@ impl<T: Vector> Track<T> {
             }
             Extrapolation::Cycle | Extrapolation::CycleWithOffset | Extrapolation::PingPong => {
                 let x = (t - a) / len;
+                if !x.is_finite() {
+                    // So many cycles away that the count overflows: hold the end.
+                    return (t, T::ZERO);
+                }
                 let cycles = x.floor();
                 let mut frac = x - cycles;
                 if mode == Extrapolation::PingPong && (cycles.to_f64().rem_euclid(2.0)) >= 1.0 {
@@ -943,6 +948,10 @@ impl<T: Vector> TrackCursor<'_, T> {
     #[inline]
     pub fn sample(&mut self, t: T::Scalar) -> T {
         let (t, offset) = self.track.wrap(t);
+        if t.is_nan() {
+            // As random access answers it: the first key's value.
+            return self.track.sample(t);
+        }
         let times = &self.track.times;
         let n = times.len();
         let mut i = self.index;

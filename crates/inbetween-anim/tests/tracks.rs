@@ -429,3 +429,23 @@ fn inserting_a_key_keeps_the_shape() {
     ]);
     assert!(eased.unwrap().insert_key(0.5).is_err());
 }
+
+/// Found by the fuzzer: keys at subnormal times (a span of 3e-309) cycled to t = 0.54,
+/// where the cycle count overflows; the cursor then disagreed with random access (NaN
+/// against the end value). Both now hold the end, and a NaN time gives the first key.
+#[test]
+fn cycling_a_subnormal_span_holds_the_end() {
+    let keys = vec![
+        Key::new(5.7e-312, DVec2::splat(-8.0)),
+        Key::new(2.78e-309, DVec2::new(-8.0, 0.0)),
+    ];
+    let track = Track::new(keys)
+        .unwrap()
+        .with_extrapolation(Extrapolation::Cycle, Extrapolation::Cycle);
+    let mut cursor = track.cursor();
+    for t in [0.54, 1.0, -3.0, f64::NAN] {
+        let (a, b) = (track.sample(t), cursor.sample(t));
+        assert!(a.is_finite() && a == b, "at {t}: {a} vs {b}");
+    }
+    assert_eq!(track.sample(f64::NAN), DVec2::splat(-8.0));
+}
