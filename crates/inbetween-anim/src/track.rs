@@ -32,6 +32,19 @@ pub enum Interpolation {
     },
     /// `lerp(v₀, v₁, e(s))` for an easing `e` of the normalised segment time `s`.
     Eased(Easing),
+    /// Kochanek-Bartels (TCB) through the neighbouring keys: the outgoing tangent
+    /// `((1-t)(1+b)(1-c)/2) Δ₋ + ((1-t)(1-b)(1+c)/2) Δ₊` and the incoming one with `c`
+    /// negated, `Δ₋`, `Δ₊` the differences to the previous and next keys, each scaled by
+    /// `2h/(h₋ + h₊)` for its own interval so uneven key times stay smooth; a missing
+    /// neighbour at the ends is mirrored. With `t = c = b = 0` this is Catmull-Rom.
+    KochanekBartels {
+        /// Tension `t`: 1 gives zero tangents, -1 doubles them.
+        tension: f64,
+        /// Continuity `c`: non-zero breaks the tangent (a corner).
+        continuity: f64,
+        /// Bias `b`: positive leans towards the previous key's direction.
+        bias: f64,
+    },
     /// Monotone cubic (PCHIP, as SciPy's `PchipInterpolator`): per component, the slope
     /// at a key is the weighted harmonic mean of the neighbouring secants, zero where they
     /// differ in sign, so the curve never overshoots; one-sided three-point slopes at the
@@ -349,7 +362,9 @@ impl<T: Vector> Track<T> {
         for j in 0..n {
             let mode = self.keys[j].interpolation.clone();
             match mode {
-                Interpolation::CatmullRom { .. } | Interpolation::Monotone => {
+                Interpolation::CatmullRom { .. }
+                | Interpolation::Monotone
+                | Interpolation::KochanekBartels { .. } => {
                     // This key's out tangent and the next key's in tangent, from the
                     // prepared Hermite segment.
                     if j + 1 < n {
@@ -743,6 +758,25 @@ fn prepare<T: Vector>(keys: &[Key<T>], i: usize) -> Segment<T> {
         },
         Interpolation::Hermite => hermite(k0.out_tangent * h, k1.in_tangent * h),
         Interpolation::Monotone => hermite(monotone_slope(keys, i) * h, monotone_slope(keys, i + 1) * h),
+        Interpolation::KochanekBartels {
+            tension,
+            continuity,
+            bias,
+        } => {
+            let (out0, _) = tcb_tangents(keys, i, *tension, *continuity, *bias);
+            // The next key's incoming tangent uses its own mode's parameters when it is a
+            // TCB key, else this segment's.
+            let (t1, c1, b1) = match keys[i + 1].interpolation {
+                Interpolation::KochanekBartels {
+                    tension,
+                    continuity,
+                    bias,
+                } => (tension, continuity, bias),
+                _ => (*tension, *continuity, *bias),
+            };
+            let (_, in1) = tcb_tangents(keys, i + 1, t1, c1, b1);
+            hermite(out0, in1)
+        }
         Interpolation::CatmullRom { tension } => {
             let scale = T::Scalar::from_f64(1.0 - tension);
             let slope = |j: usize| {
@@ -803,6 +837,39 @@ fn limited_handles<T: Vector>(k0: &Key<T>, k1: &Key<T>) -> (T::Scalar, T, T::Sca
         db = db * k;
     }
     (a, da, b, db)
+}
+
+/// Kochanek-Bartels `(outgoing, incoming)` tangents at key `j`, per unit of the
+/// segment after (outgoing) and before (incoming) it.
+fn tcb_tangents<T: Vector>(keys: &[Key<T>], j: usize, t: f64, c: f64, b: f64) -> (T, T) {
+    let n = keys.len();
+    let zero = T::Scalar::ZERO;
+    let (v, time) = (keys[j].value, keys[j].time);
+    let (d_prev, h_prev) = if j > 0 {
+        (v - keys[j - 1].value, time - keys[j - 1].time)
+    } else if n > 1 {
+        (keys[1].value - v, keys[1].time - time)
+    } else {
+        (T::ZERO, zero)
+    };
+    let (d_next, h_next) = if j + 1 < n {
+        (keys[j + 1].value - v, keys[j + 1].time - time)
+    } else if n > 1 {
+        (v - keys[n - 2].value, time - keys[n - 2].time)
+    } else {
+        (T::ZERO, zero)
+    };
+    let f = |x: f64| T::Scalar::from_f64(x);
+    let out = d_prev * f((1.0 - t) * (1.0 + b) * (1.0 - c) / 2.0)
+        + d_next * f((1.0 - t) * (1.0 - b) * (1.0 + c) / 2.0);
+    let inc = d_prev * f((1.0 - t) * (1.0 + b) * (1.0 + c) / 2.0)
+        + d_next * f((1.0 - t) * (1.0 - b) * (1.0 - c) / 2.0);
+    let total = h_prev + h_next;
+    if !(total > zero) {
+        return (T::ZERO, T::ZERO);
+    }
+    let two = f(2.0);
+    (out * (two * h_next / total), inc * (two * h_prev / total))
 }
 
 /// The PCHIP slope at key `j`, per component (SciPy's formulas, including its end rule:

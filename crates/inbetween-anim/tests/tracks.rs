@@ -449,3 +449,54 @@ fn cycling_a_subnormal_span_holds_the_end() {
     }
     assert_eq!(track.sample(f64::NAN), DVec2::splat(-8.0));
 }
+
+/// Kochanek-Bartels with t = c = b = 0 is Catmull-Rom, also with uneven key times;
+/// continuity breaks the tangent at the keys; tension 1 flattens them.
+#[test]
+fn kochanek_bartels_generalises_catmull_rom() {
+    let times = [0.0, 0.4, 1.5, 1.9, 3.0];
+    let values = [0.0f64, 2.0, -1.0, 3.0, 1.0];
+    let track = |mode: Interpolation| {
+        Track::new(
+            times
+                .iter()
+                .zip(values)
+                .map(|(&t, v)| Key::new(t, v).with_interpolation(mode.clone()))
+                .collect(),
+        )
+        .unwrap()
+    };
+    let kb = |t, c, b| {
+        track(Interpolation::KochanekBartels {
+            tension: t,
+            continuity: c,
+            bias: b,
+        })
+    };
+    let (plain, cr) = (
+        kb(0.0, 0.0, 0.0),
+        track(Interpolation::CatmullRom { tension: 0.0 }),
+    );
+    for i in 0..=300 {
+        let t = 3.0 * i as f64 / 300.0;
+        assert!((plain.sample(t) - cr.sample(t)).abs() < 1e-12, "at {t}");
+    }
+    let slope = |tr: &Track<f64>, a: f64, b: f64| (tr.sample(b) - tr.sample(a)) / (b - a);
+    let corner = kb(0.0, 0.8, 0.0);
+    let (left, right) = (slope(&corner, 1.5 - 1e-7, 1.5), slope(&corner, 1.5, 1.5 + 1e-7));
+    assert!(
+        (left - right).abs() > 0.5,
+        "continuity should break the tangent: {left} vs {right}"
+    );
+    let (l, r) = (slope(&plain, 1.5 - 1e-7, 1.5), slope(&plain, 1.5, 1.5 + 1e-7));
+    assert!((l - r).abs() < 1e-5, "no break without continuity: {l} vs {r}");
+    let flat = kb(1.0, 0.0, 0.0);
+    assert!(slope(&flat, 1.5, 1.5 + 1e-7).abs() < 1e-5);
+    // Inserting a key keeps the TCB shape.
+    let mut edit = kb(0.2, -0.3, 0.4);
+    let before: Vec<f64> = (0..=100).map(|i| edit.sample(0.03 * i as f64)).collect();
+    edit.insert_key(1.0).unwrap();
+    for (i, b) in before.iter().enumerate() {
+        assert!((edit.sample(0.03 * i as f64) - b).abs() < 1e-9);
+    }
+}

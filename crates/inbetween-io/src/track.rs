@@ -14,7 +14,8 @@
 //!
 //! A key has `time`, `value` (a number or a list of up to 4), and optionally
 //! `interpolation` (`constant`, `linear` (the default), `bezier`, `hermite`,
-//! `catmull_rom`, `monotone`, `eased`), `tension` (for `catmull_rom`), `easing` (for `eased`: a CSS
+//! `catmull_rom`, `kochanek_bartels`, `monotone`, `eased`), `tension` (for `catmull_rom`
+//! and `kochanek_bartels`, with `continuity` and `bias` for the latter), `easing` (for `eased`: a CSS
 //! easing such as `ease-out`, `cubic-bezier(0.3, 1.4, 0.6, 1)`, `steps(4, jump-end)`,
 //! `linear(0, 0.25 75%, 1)`, or a Penner name such as `bounce-out`), `handles` (`free`,
 //! `aligned`, `vector`, `auto`, `auto_clamped`), `left_handle` and `right_handle`
@@ -56,6 +57,7 @@ enum InterpolationName {
     Bezier,
     Hermite,
     CatmullRom,
+    KochanekBartels,
     Monotone,
     Eased,
 }
@@ -91,6 +93,10 @@ struct KeySpec {
     interpolation: InterpolationName,
     #[serde(default)]
     tension: f64,
+    #[serde(default)]
+    continuity: f64,
+    #[serde(default)]
+    bias: f64,
     easing: Option<String>,
     #[serde(default)]
     handles: HandleName,
@@ -250,6 +256,11 @@ pub fn load(text: &str, file: &str) -> Result<LoadedTrack> {
                 InterpolationName::Hermite => Interpolation::Hermite,
                 InterpolationName::CatmullRom => Interpolation::CatmullRom { tension: k.tension },
                 InterpolationName::Monotone => Interpolation::Monotone,
+                InterpolationName::KochanekBartels => Interpolation::KochanekBartels {
+                    tension: k.tension,
+                    continuity: k.continuity,
+                    bias: k.bias,
+                },
                 InterpolationName::Eased => {
                     let text = k.easing.as_deref().unwrap_or("linear");
                     Interpolation::Eased(Easing::parse(text).map_err(|e| Error::Format {
