@@ -932,9 +932,13 @@ fn monotone_slope<T: Vector>(keys: &[Key<T>], j: usize) -> T {
 }
 
 /// The `u ∈ [0, 1]` where the monotone cubic `X(u)` (power coefficients `x`, from 0
-/// to 1) reaches `s`, to `tol`: Halley's method (cubic convergence) from the guess
-/// polynomial's value, inside a bracket that every evaluation narrows, bisecting when a
-/// step would leave it or the slope vanishes. Typically one step from the guess.
+/// to 1) reaches `s`, to `tol`.
+///
+/// The fast path takes one Halley step (cubic convergence) from the guess polynomial's
+/// value with no branches, so consecutive samples overlap in the processor, and then
+/// checks the residual; only when that check fails (a poor guess next to a flat spot of
+/// `X`) does [`solve_time_safeguarded`] run: Halley inside a bracket that every
+/// evaluation narrows, bisecting when a step would leave it or the slope vanishes.
 #[inline]
 fn solve_time(x: &[f64; 4], guess: &[f64; 6], s: f64, tol: f64) -> f64 {
     if !(s > 0.0) {
@@ -943,13 +947,33 @@ fn solve_time(x: &[f64; 4], guess: &[f64; 6], s: f64, tol: f64) -> f64 {
     if !(s < 1.0) {
         return 1.0;
     }
-    let (mut lo, mut hi) = (0.0f64, 1.0f64);
-    let mut u = guess
+    let start = guess
         .iter()
         .rev()
         .fold(0.0, |acc, &c| acc * s + c)
         .clamp(0.0, 1.0);
-    for _ in 0..64 {
+    let u = {
+        let u = start;
+        let f = ((x[3] * u + x[2]) * u + x[1]) * u - s;
+        let d1 = (3.0 * x[3] * u + 2.0 * x[2]) * u + x[1];
+        let d2 = 6.0 * x[3] * u + 2.0 * x[2];
+        let denom = 2.0 * d1 * d1 - f * d2;
+        // A NaN or runaway step is caught by the check below.
+        (u - 2.0 * f * d1 / denom).clamp(0.0, 1.0)
+    };
+    let f = ((x[3] * u + x[2]) * u + x[1]) * u - s;
+    if f.abs() <= tol {
+        return u;
+    }
+    solve_time_safeguarded(x, s, tol, start)
+}
+
+/// The bracketed solve behind [`solve_time`].
+#[cold]
+fn solve_time_safeguarded(x: &[f64; 4], s: f64, tol: f64, start: f64) -> f64 {
+    let (mut lo, mut hi) = (0.0f64, 1.0f64);
+    let mut u = start;
+    for _ in 0..200 {
         let f = ((x[3] * u + x[2]) * u + x[1]) * u - s;
         if f.abs() <= tol {
             return u;
