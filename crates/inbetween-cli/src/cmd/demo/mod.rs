@@ -586,9 +586,11 @@ fn page(entries: &[Entry]) -> String {
     let mut cards = String::new();
     for e in entries {
         cards.push_str(&format!(
-            "<figure><h2>{}</h2><img src=\"{}\" width=\"{W}\" height=\"{H}\" alt=\"{}\"><figcaption>{}</figcaption>{}</figure>\n",
+            "<figure><h2>{}</h2><img src=\"{}\" width=\"{}\" height=\"{}\" alt=\"{}\"><figcaption>{}</figcaption>{}</figure>\n",
             escape(e.title),
             e.file,
+            e.figure.width,
+            e.figure.height,
             escape(e.title),
             escape(&e.caption),
             e.extra.as_deref().unwrap_or("")
@@ -602,6 +604,7 @@ body {{ font-family: "DejaVu Sans", Helvetica, Arial, sans-serif; margin: 24px; 
 h1 {{ font-size: 24px; margin: 0 0 4px; }} p.lead {{ margin: 0 0 20px; color: #4b5563; }}
 main {{ display: grid; grid-template-columns: repeat(auto-fill, minmax(540px, 1fr)); gap: 18px; }}
 figure {{ margin: 0; background: white; border: 1px solid #e5e7eb; border-radius: 8px; padding: 10px; }}
+figure img {{ max-width: 100%; height: auto; }}
 figure h2 {{ font-size: 16px; margin: 0 0 6px; }}
 figcaption {{ font-size: 13px; color: #374151; margin-top: 6px; line-height: 1.4; }}
 table {{ border-collapse: collapse; margin-top: 8px; font-size: 12px; }}
