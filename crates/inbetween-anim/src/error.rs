@@ -57,6 +57,14 @@ pub enum Error {
         /// The time asked for.
         time: f64,
     },
+    /// An error of the named track (see [`Track::named`](crate::Track::named)).
+    #[error("track `{name}`: {source}")]
+    InTrack {
+        /// The track's name.
+        name: String,
+        /// What is wrong with it.
+        source: Box<Error>,
+    },
     /// An easing parameter is out of its range (CSS `cubic-bezier` needs `x1`, `x2` in
     /// `[0, 1]`; `steps` needs at least one step, two for `jump-none`).
     #[error("easing: {name} = {value} is out of range ({expected})")]
@@ -68,6 +76,19 @@ pub enum Error {
         /// What is allowed.
         expected: &'static str,
     },
+}
+
+impl Error {
+    /// The same error naming the track it came from.
+    pub fn in_track(self, name: &str) -> Error {
+        match self {
+            Error::InTrack { .. } => self,
+            other => Error::InTrack {
+                name: name.to_string(),
+                source: Box::new(other),
+            },
+        }
+    }
 }
 
 /// `Result` with this crate's [`Error`].

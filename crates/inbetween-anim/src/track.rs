@@ -303,6 +303,21 @@ impl<T: Vector> Track<T> {
         Ok(track)
     }
 
+    /// [`Track::new`] for a track with a name (a channel such as `"arm.rotation"`), which
+    /// every error then carries.
+    ///
+    /// # Errors
+    /// As [`Track::new`], wrapped in `InTrack` with the name.
+    ///
+    /// ```
+    /// use inbetween_anim::{Key, Track};
+    /// let e = Track::named("jaw.open", vec![Key::new(1.0, 0.0f64), Key::new(0.0, 1.0)]).unwrap_err();
+    /// assert_eq!(e.to_string(), "track `jaw.open`: key 1: time 0 comes before the previous key's 1");
+    /// ```
+    pub fn named(name: &str, keys: Vec<Key<T>>) -> Result<Self> {
+        Track::new(keys).map_err(|e| e.in_track(name))
+    }
+
     /// The same track with extrapolation modes before the first and after the last key
     /// (automatic clamped handles at the ends depend on it).
     pub fn with_extrapolation(mut self, before: Extrapolation, after: Extrapolation) -> Self {

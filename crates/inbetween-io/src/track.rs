@@ -12,7 +12,7 @@
 //! }
 //! ```
 //!
-//! A key has `time`, `value` (a number or a list of up to 4), and optionally
+//! An optional `name` names the channel in every error. A key has `time`, `value` (a number or a list of up to 4), and optionally
 //! `interpolation` (`constant`, `linear` (the default), `bezier`, `hermite`,
 //! `catmull_rom`, `kochanek_bartels`, `monotone`, `eased`), `tension` (for `catmull_rom`
 //! and `kochanek_bartels`, with `continuity` and `bias` for the latter), `easing` (for `eased`: a CSS
@@ -109,6 +109,8 @@ struct KeySpec {
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct TrackSpec {
+    /// A name for the channel, carried by every error.
+    name: Option<String>,
     keys: Vec<KeySpec>,
     #[serde(default)]
     before: ExtrapolationName,
@@ -291,7 +293,11 @@ pub fn load(text: &str, file: &str) -> Result<LoadedTrack> {
             );
             keys.push(key);
         }
-        Track::new(keys)
+        let track = match &spec.name {
+            Some(name) => Track::named(name, keys),
+            None => Track::new(keys),
+        };
+        track
             .map(|t| t.with_extrapolation(before, after))
             .map_err(|source| Error::Track {
                 file: file.into(),
