@@ -1,7 +1,7 @@
 //! Against independent implementations (tests/data/node/make_references.mjs): three.js's
-//! LinearInterpolant (glTF LINEAR), DiscreteInterpolant (glTF STEP) and
-//! QuaternionLinearInterpolant (slerp) on uneven key times, and the bezier-easing
-//! package's CSS cubic-bezier.
+//! LinearInterpolant (glTF LINEAR), DiscreteInterpolant (glTF STEP),
+//! QuaternionLinearInterpolant (slerp) and GLTFLoader's CUBICSPLINE interpolant on uneven
+//! key times, and the bezier-easing package's CSS cubic-bezier.
 
 use glam::{DQuat, DVec2};
 use inbetween_anim::easing::CubicBezier;
@@ -89,4 +89,32 @@ fn cubic_bezier_matches_bezier_easing() {
         }
     }
     eprintln!("worst difference from bezier-easing: {worst:e}");
+}
+
+/// glTF CUBICSPLINE: three.js's GLTFCubicSplineInterpolant (its source from
+/// GLTFLoader.js, run as is) on uneven key times with distinct in and out tangents.
+#[test]
+fn gltf_cubicspline_matches_three_js() {
+    let data: Value = serde_json::from_str(include_str!("data/three.json")).unwrap();
+    let times = numbers(&data["times"]);
+    let values = numbers(&data["values"]);
+    let (tin, tout) = (numbers(&data["in_tangents"]), numbers(&data["out_tangents"]));
+    let v2 = |a: &[f64], k: usize| DVec2::new(a[2 * k], a[2 * k + 1]);
+    let keys = (0..times.len())
+        .map(|k| {
+            Key::new(times[k], v2(&values, k))
+                .with_interpolation(Interpolation::Hermite)
+                .with_tangents(v2(&tin, k), v2(&tout, k))
+        })
+        .collect();
+    let track = Track::new(keys).unwrap();
+    for s in data["cubicspline"].as_array().unwrap() {
+        let t = s[0].as_f64().unwrap();
+        let want = numbers(&s[1]);
+        let got = track.sample(t);
+        assert!(
+            (got.x - want[0]).abs() < 1e-12 && (got.y - want[1]).abs() < 1e-12,
+            "CUBICSPLINE at {t}: {got} vs {want:?}"
+        );
+    }
 }

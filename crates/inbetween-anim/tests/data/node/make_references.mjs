@@ -1,10 +1,13 @@
 // Reference values from independent implementations, for the tests of inbetween-anim:
-//   three.js 0.187: LinearInterpolant (glTF LINEAR), DiscreteInterpolant (glTF STEP) and
-//   QuaternionLinearInterpolant (slerp), on uneven key times;
+//   three.js 0.187: LinearInterpolant (glTF LINEAR), DiscreteInterpolant (glTF STEP),
+//   QuaternionLinearInterpolant (slerp) and GLTFLoader's GLTFCubicSplineInterpolant (glTF
+//   CUBICSPLINE; the class is not exported, so its source is taken from GLTFLoader.js
+//   and evaluated as is), on uneven key times;
 //   bezier-easing 2.1 (the CSS cubic-bezier solver many web libraries use).
 //
 //   cd crates/inbetween-anim/tests/data/node && npm install && node make_references.mjs
-import { writeFileSync } from "node:fs";
+import { readFileSync, writeFileSync } from "node:fs";
+import { createRequire } from "node:module";
 import * as THREE from "three";
 import BezierEasing from "bezier-easing";
 
@@ -32,6 +35,25 @@ for (const [ax, ay, az, angle, sign] of [
   quats.push(sign * q.x, sign * q.y, sign * q.z, sign * q.w);
 }
 
+// GLTFCubicSplineInterpolant, from the loader's source (brace-matched class body).
+const require = createRequire(import.meta.url);
+const loaderPath = require.resolve("three/examples/jsm/loaders/GLTFLoader.js");
+const loader = readFileSync(loaderPath, "utf8");
+const start = loader.indexOf("class GLTFCubicSplineInterpolant");
+let depth = 0, end = loader.indexOf("{", start);
+for (let i = end; i < loader.length; i++) {
+  if (loader[i] === "{") depth++;
+  if (loader[i] === "}" && --depth === 0) { end = i + 1; break; }
+}
+const CubicSpline = new Function("Interpolant", loader.slice(start, end) + "; return GLTFCubicSplineInterpolant;")(THREE.Interpolant);
+// glTF CUBICSPLINE layout per key: in tangent, value, out tangent (2 components each).
+const tangentsIn = [1.0, -2.0, 0.5, 0.5, -3.0, 1.0, 0.0, 2.0, 4.0, -1.0];
+const tangentsOut = [0.0, 1.0, -1.5, 2.0, 1.0, -1.0, 2.5, 0.0, -2.0, 3.0];
+const cubicValues = [];
+for (let k = 0; k < times.length; k++) {
+  cubicValues.push(tangentsIn[2 * k], tangentsIn[2 * k + 1], values[2 * k], values[2 * k + 1], tangentsOut[2 * k], tangentsOut[2 * k + 1]);
+}
+
 const three = {
   generator: `three.js ${THREE.REVISION}`,
   times,
@@ -40,6 +62,9 @@ const three = {
   linear: run(THREE.LinearInterpolant, 2, values),
   step: run(THREE.DiscreteInterpolant, 2, values),
   slerp: run(THREE.QuaternionLinearInterpolant, 4, quats),
+  in_tangents: tangentsIn,
+  out_tangents: tangentsOut,
+  cubicspline: run(CubicSpline, 2, cubicValues),
 };
 writeFileSync("../three.json", JSON.stringify(three, null, 1));
 
