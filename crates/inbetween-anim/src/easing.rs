@@ -299,6 +299,19 @@ fn bezier1_derivative(p0: f64, p1: f64, p2: f64, p3: f64, u: f64) -> f64 {
 /// from the linear guess, kept inside a shrinking bracket, bisecting whenever a step
 /// would leave it or the slope vanishes. Always returns; never more than 100 steps.
 pub(crate) fn solve_monotone_cubic(x0: f64, x1: f64, x2: f64, x3: f64, x: f64, tol: f64) -> f64 {
+    solve_monotone_cubic_from(x0, x1, x2, x3, x, tol, (x - x0) / (x3 - x0))
+}
+
+/// [`solve_monotone_cubic`] from the start `u0` (clamped to `[0, 1]`).
+pub(crate) fn solve_monotone_cubic_from(
+    x0: f64,
+    x1: f64,
+    x2: f64,
+    x3: f64,
+    x: f64,
+    tol: f64,
+    u0: f64,
+) -> f64 {
     if !(x > x0) {
         return 0.0;
     }
@@ -306,7 +319,11 @@ pub(crate) fn solve_monotone_cubic(x0: f64, x1: f64, x2: f64, x3: f64, x: f64, t
         return 1.0;
     }
     let (mut lo, mut hi) = (0.0f64, 1.0f64);
-    let mut u = (x - x0) / (x3 - x0);
+    let mut u = if (0.0..=1.0).contains(&u0) {
+        u0
+    } else {
+        (x - x0) / (x3 - x0)
+    };
     for _ in 0..100 {
         let f = bezier1(x0, x1, x2, x3, u) - x;
         if f.abs() <= tol {

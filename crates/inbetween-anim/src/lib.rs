@@ -42,4 +42,4 @@ pub mod values;
 pub mod weights;
 
 pub use error::{Error, Result};
-pub use track::{Extrapolation, HandleType, Interpolation, Key, Track, TrackCursor, bezier_segment_at};
+pub use track::{Extrapolation, HandleType, Interpolation, Key, Track, TrackCursor};

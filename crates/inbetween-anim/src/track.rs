@@ -5,7 +5,7 @@
 use inbetween::vector::Float;
 use inbetween::vector::{Scalar, Vector};
 
-use crate::easing::{Easing, bezier1, solve_monotone_cubic};
+use crate::easing::{Easing, solve_monotone_cubic, solve_monotone_cubic_from};
 use crate::error::{Error, Result};
 
 /// How the segment after a key is interpolated (the left key's mode governs, so modes
@@ -952,8 +952,7 @@ fn monotone_slope<T: Vector>(keys: &[Key<T>], j: usize) -> T {
 /// The fast path takes one Halley step (cubic convergence) from the guess polynomial's
 /// value with no branches, so consecutive samples overlap in the processor, and then
 /// checks the residual; only when that check fails (a poor guess next to a flat spot of
-/// `X`) does [`solve_time_safeguarded`] run: Halley inside a bracket that every
-/// evaluation narrows, bisecting when a step would leave it or the slope vanishes.
+/// `X`) does the easing module's bracketed Newton solve run from the same start.
 #[inline]
 fn solve_time(x: &[f64; 4], guess: &[f64; 6], s: f64, tol: f64) -> f64 {
     if !(s > 0.0) {
@@ -980,38 +979,9 @@ fn solve_time(x: &[f64; 4], guess: &[f64; 6], s: f64, tol: f64) -> f64 {
     if f.abs() <= tol {
         return u;
     }
-    solve_time_safeguarded(x, s, tol, start)
-}
-
-/// The bracketed solve behind [`solve_time`].
-#[cold]
-fn solve_time_safeguarded(x: &[f64; 4], s: f64, tol: f64, start: f64) -> f64 {
-    let (mut lo, mut hi) = (0.0f64, 1.0f64);
-    let mut u = start;
-    for _ in 0..200 {
-        let f = ((x[3] * u + x[2]) * u + x[1]) * u - s;
-        if f.abs() <= tol {
-            return u;
-        }
-        if f > 0.0 {
-            hi = u;
-        } else {
-            lo = u;
-        }
-        let d1 = (3.0 * x[3] * u + 2.0 * x[2]) * u + x[1];
-        let d2 = 6.0 * x[3] * u + 2.0 * x[2];
-        let denom = 2.0 * d1 * d1 - f * d2;
-        let next = u - 2.0 * f * d1 / denom;
-        u = if d1 > 0.0 && denom > 0.0 && next > lo && next < hi {
-            next
-        } else {
-            0.5 * (lo + hi)
-        };
-        if hi - lo <= f64::EPSILON {
-            break;
-        }
-    }
-    u
+    // Bernstein coefficients of X from its power form: 0, x1/3, x2/3 + 2 x1/3, 1.
+    let b1 = x[1] / 3.0;
+    solve_monotone_cubic_from(0.0, b1, x[2] / 3.0 + 2.0 * b1, 1.0, s, tol, start)
 }
 
 /// The power coefficients of the polynomial through `(nodes[k], values[k])`: Newton's
@@ -1070,11 +1040,4 @@ impl<T: Vector> TrackCursor<'_, T> {
         self.index = i;
         self.track.at_segment(i, t) + offset
     }
-}
-
-/// The time-solve primitive on its own: the progress of a Bezier segment with time
-/// coefficients `x` and value coefficients `y` at time `t` (used by tests and tools).
-pub fn bezier_segment_at(x: [f64; 4], y: [f64; 4], t: f64) -> f64 {
-    let u = solve_monotone_cubic(x[0], x[1], x[2], x[3], t, 1e-12);
-    bezier1(y[0], y[1], y[2], y[3], u)
 }

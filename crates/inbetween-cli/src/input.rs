@@ -5,22 +5,46 @@ use std::path::{Path, PathBuf};
 
 use inbetween_io::spec::{self, LoadedCurve};
 
-/// Reads FILE (or stdin for `None` / `-`) and validates the curve in it.
-pub fn load_curve(file: Option<&Path>) -> Result<LoadedCurve, String> {
-    let (name, text) = match file {
+/// Reads FILE (or stdin for `None` / `-`): its name for messages and its text.
+pub fn read_input(file: Option<&Path>) -> Result<(String, String), String> {
+    match file {
         Some(p) if p != Path::new("-") => {
             let text = std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?;
-            (p.display().to_string(), text)
+            Ok((p.display().to_string(), text))
         }
         _ => {
             let mut text = String::new();
             std::io::stdin()
                 .read_to_string(&mut text)
                 .map_err(|e| format!("<stdin>: {e}"))?;
-            ("<stdin>".to_string(), text)
+            Ok(("<stdin>".to_string(), text))
         }
-    };
+    }
+}
+
+/// Reads FILE (or stdin for `None` / `-`) and validates the curve in it.
+pub fn load_curve(file: Option<&Path>) -> Result<LoadedCurve, String> {
+    let (name, text) = read_input(file)?;
     spec::load(&text, &name).map_err(|e| e.to_string())
+}
+
+/// Parses the values of `--at` (numbers, each finite), naming the first bad one.
+pub fn parse_times(values: &[String]) -> Result<Vec<f64>, String> {
+    values
+        .iter()
+        .enumerate()
+        .map(|(i, text)| {
+            let t: f64 = text
+                .trim()
+                .parse()
+                .map_err(|_| format!("--at: value {} `{text}` is not a number", i + 1))?;
+            if t.is_finite() {
+                Ok(t)
+            } else {
+                Err(format!("--at: value {} `{text}` is not finite", i + 1))
+            }
+        })
+        .collect()
 }
 
 /// Writes `text` to FILE atomically, or to stdout for `None` / `-`.

@@ -56,17 +56,7 @@ pub fn run(args: Args) -> Result<(), String> {
             args.derivatives
         ));
     }
-    let mut at = Vec::with_capacity(args.at.len());
-    for (i, text) in args.at.iter().enumerate() {
-        let t: f64 = text
-            .trim()
-            .parse()
-            .map_err(|_| format!("--at: value {} `{text}` is not a number", i + 1))?;
-        if !t.is_finite() {
-            return Err(format!("--at: value {} `{text}` is not finite", i + 1));
-        }
-        at.push(t);
-    }
+    let at = crate::input::parse_times(&args.at)?;
     let curve = crate::input::load_curve(args.file.as_deref())?;
     let text = match &curve {
         LoadedCurve::D1(c) => render(c, &args, &at),

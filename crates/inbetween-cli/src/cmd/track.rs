@@ -1,7 +1,6 @@
 //! `inbetween track`: sample a keyframe track at times or at a frame rate.
 
-use std::io::Read;
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// Options of `inbetween track`.
 #[derive(clap::Args)]
@@ -34,36 +33,14 @@ enum Format {
 /// Runs the subcommand.
 pub fn run(args: Args) -> Result<(), String> {
     const MAX_SAMPLES: f64 = 10_000_000.0;
-    let mut at = Vec::with_capacity(args.at.len());
-    for (i, text) in args.at.iter().enumerate() {
-        let t: f64 = text
-            .trim()
-            .parse()
-            .map_err(|_| format!("--at: value {} `{text}` is not a number", i + 1))?;
-        if !t.is_finite() {
-            return Err(format!("--at: value {} `{text}` is not finite", i + 1));
-        }
-        at.push(t);
-    }
+    let at = crate::input::parse_times(&args.at)?;
     let rate = args.rate.unwrap_or(24.0);
     if !(rate > 0.0) || !rate.is_finite() {
         return Err(format!(
             "--rate: must be a positive number of frames per second, got {rate}"
         ));
     }
-    let (name, text) = match args.file.as_deref() {
-        Some(p) if p != Path::new("-") => (
-            p.display().to_string(),
-            std::fs::read_to_string(p).map_err(|e| format!("{}: {e}", p.display()))?,
-        ),
-        _ => {
-            let mut text = String::new();
-            std::io::stdin()
-                .read_to_string(&mut text)
-                .map_err(|e| format!("<stdin>: {e}"))?;
-            ("<stdin>".to_string(), text)
-        }
-    };
+    let (name, text) = crate::input::read_input(args.file.as_deref())?;
     let track = inbetween_io::track::load(&text, &name).map_err(|e| e.to_string())?;
     let times = if at.is_empty() {
         let (a, b) = track.span();
