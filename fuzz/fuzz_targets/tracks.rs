@@ -31,12 +31,13 @@ fuzz_target!(|data: &[u8]| {
             5 => Interpolation::Monotone,
             _ => Interpolation::Eased(Easing::CubicBezier(CubicBezier::EASE)),
         };
-        let handles = match chunk.get(chunk.len().saturating_sub(2)).copied().unwrap_or(0) % 5 {
+        let handles = match chunk.get(chunk.len().saturating_sub(2)).copied().unwrap_or(0) % 6 {
             0 => HandleType::Free,
             1 => HandleType::Aligned,
             2 => HandleType::Vector,
             3 => HandleType::Auto,
-            _ => HandleType::AutoClamped,
+            4 => HandleType::AutoClamped,
+            _ => HandleType::AutoClampedMagnitude,
         };
         keys.push(
             Key::new(f(0), DVec2::new(f(1), f(2)))

@@ -34,6 +34,7 @@
 //! assert_eq!(track.sample(4.0), DVec2::ZERO); // back again
 //! ```
 
+mod bezier_time;
 pub mod easing;
 mod error;
 pub mod rotation;

@@ -5,7 +5,8 @@
 use inbetween::vector::Float;
 use inbetween::vector::{Scalar, Vector};
 
-use crate::easing::{Easing, solve_monotone_cubic, solve_monotone_cubic_from};
+use crate::bezier_time::TimeMap;
+use crate::easing::Easing;
 use crate::error::{Error, Result};
 
 /// How the segment after a key is interpolated (the left key's mode governs, so modes
@@ -101,6 +102,18 @@ pub enum HandleType {
     /// and plateaus (and, with constant extrapolation, at the first and last key), and
     /// no handle beyond a neighbour's value, per component.
     AutoClamped,
+    /// Automatic, clamped in magnitude, for vector channels (positions, colours): the
+    /// automatic slope `w` keeps its direction and is scaled by the largest `k ∈ [0, 1]`
+    /// that keeps each handle point inside the ball whose diameter is the chord to that
+    /// side's neighbour, `|k w r|² ≤ k w r · d` (`r` the handle's reach in time, `d` the
+    /// neighbour minus the key); `k = 0` (a flat key) when the motion turns back at the
+    /// key (`w · d₊ ≤ 0` or `w · d₋ ≥ 0`) and, with constant extrapolation, at the first
+    /// and last key. Both handles of every segment then lie in its chord's ball, so by
+    /// the convex hull property the whole segment does: the value never passes either
+    /// key, in any direction. Unlike per-component clamping the rule does not depend on
+    /// the axes (rotating the keys rotates the curve). For one component this is
+    /// [`HandleType::AutoClamped`].
+    AutoClampedMagnitude,
 }
 
 impl<T: Vector> Key<T> {
@@ -204,16 +217,9 @@ struct Segment<T: Vector> {
 enum Shape<T: Vector> {
     /// `((c3 s + c2) s + c1) s + c0`: constant, linear, Hermite and Catmull-Rom.
     Poly([T; 4]),
-    /// The Bezier: time and value control coefficients (the time normalised to
-    /// `[0, 1]`), and a cubic in `s` that approximates the solution `u(s)`, the start
-    /// for Newton's method.
-    Bezier {
-        /// `X(u) = ((x3 u + x2) u + x1) u` (power form, `X(0) = 0`, `X(1) = 1`).
-        x: [f64; 4],
-        y: [T; 4],
-        guess: [f64; 6],
-        tol: f64,
-    },
+    /// The Bezier: the inverse of its time cubic (the time normalised to `[0, 1]`) and
+    /// its value `((y3 u + y2) u + y1) u + y0` in power form.
+    Bezier { time: TimeMap, y: [T; 4] },
     /// `v0 + (v1 - v0) e(s)`.
     Eased { v0: T, dv: T, easing: Box<Easing> },
 }
@@ -411,14 +417,14 @@ impl<T: Vector> Track<T> {
                     (t1, k1.value),
                 ];
                 let Segment {
-                    shape: Shape::Bezier { x, guess, tol, .. },
+                    shape: Shape::Bezier { time, .. },
                     ..
                 } = &self.segments[i - 1]
                 else {
                     unreachable!("a Bezier key has a Bezier segment")
                 };
                 let h = t1 - t0;
-                let u = T::Scalar::from_f64(solve_time(x, guess, ((t - t0) / h).to_f64(), *tol));
+                let u = T::Scalar::from_f64(time.solve(((t - t0) / h).to_f64()));
                 let lerp =
                     |p: (T::Scalar, T), q: (T::Scalar, T)| (p.0 + (q.0 - p.0) * u, p.1 + (q.1 - p.1) * u);
                 let (p01, p12, p23) = (lerp(p[0], p[1]), lerp(p[1], p[2]), lerp(p[2], p[3]));
@@ -561,15 +567,13 @@ impl<T: Vector> Track<T> {
                 }
                 ((c[3] * s + c[2]) * s + c[1]) * s + c[0]
             }
-            Shape::Bezier { x, y, guess, tol } => {
+            Shape::Bezier { time, y } => {
                 if t == seg.t0 {
                     return y[0];
                 }
-                let s = s.to_f64();
-                let u = T::Scalar::from_f64(solve_time(x, guess, s, *tol));
-                let v = T::Scalar::ONE - u;
-                let three = T::Scalar::from_f64(3.0);
-                y[0] * (v * v * v) + (y[1] * v + y[2] * u) * (three * u * v) + y[3] * (u * u * u)
+                let u = T::Scalar::from_f64(time.solve(s.to_f64()));
+                // Estrin's scheme, as in the time solve.
+                (y[0] + y[1] * u) + (y[2] + y[3] * u) * (u * u)
             }
             Shape::Eased { v0, dv, easing } => {
                 if t == seg.t0 {
@@ -684,7 +688,7 @@ fn compute_handles<T: Vector>(keys: &mut [Key<T>], before: Extrapolation, after:
                     keys[i].right_handle = (zero, T::ZERO);
                 }
             }
-            HandleType::Auto | HandleType::AutoClamped => {
+            HandleType::Auto | HandleType::AutoClamped | HandleType::AutoClampedMagnitude => {
                 // tvec = secant_b + secant_a in (time, value): time part 2, value part
                 // the sum of the neighbouring slopes; reach len/5.1228 of tvec.
                 let slope_sum = (v3 - v2) / len_b + (v2 - v1) / len_a;
@@ -733,6 +737,24 @@ fn compute_handles<T: Vector>(keys: &mut [Key<T>], before: Extrapolation, after:
                     }
                     left.1 = lv;
                     right.1 = rv;
+                }
+                if kind == HandleType::AutoClampedMagnitude {
+                    let end_flat = (i == 0 && before == Extrapolation::Constant)
+                        || (i + 1 == n && after == Extrapolation::Constant);
+                    let w = right.1 / right.0;
+                    let ww = w.dot(w);
+                    let mut k = if end_flat { zero } else { T::Scalar::ONE };
+                    if ww > zero {
+                        // Each real neighbour: k r |w|² ≤ w · d (right), −w · d (left).
+                        if i + 1 < n {
+                            k = k.min(((v3 - v2).dot(w) / (right.0 * ww)).max(zero));
+                        }
+                        if i > 0 {
+                            k = k.min((-(v1 - v2).dot(w) / (-left.0 * ww)).max(zero));
+                        }
+                    }
+                    left.1 = left.1 * k;
+                    right.1 = right.1 * k;
                 }
                 keys[i].left_handle = left;
                 keys[i].right_handle = right;
@@ -809,24 +831,17 @@ fn prepare<T: Vector>(keys: &[Key<T>], i: usize) -> Segment<T> {
         Interpolation::Bezier => {
             let (a, da, b, db) = limited_handles(k0, k1);
             let hf = h.to_f64();
-            let x = [0.0, a.to_f64() / hf, 1.0 - b.to_f64() / hf, 1.0];
-            // The start guess: the quintic through the exact u(s) at s = 0, 0.2, ..., 1.
-            let nodes = [0.0, 0.2, 0.4, 0.6, 0.8, 1.0];
-            let u = nodes.map(|s| solve_monotone_cubic(x[0], x[1], x[2], x[3], s, 1e-15));
-            let guess = interpolating_polynomial(&nodes, &u);
-            // Power form of X(u) from the Bernstein coefficients 0, x1, x2, 1.
-            let power = [
-                0.0,
-                3.0 * x[1],
-                3.0 * (x[2] - 2.0 * x[1]),
-                1.0 + 3.0 * (x[1] - x[2]),
+            let time = TimeMap::new(a.to_f64() / hf, 1.0 - b.to_f64() / hf, 1e-12 / hf);
+            // Power form of the value from its Bernstein coefficients p0..p3.
+            let (p0, p1, p2, p3) = (v0, v0 + da, v1 + db, v1);
+            let three = T::Scalar::from_f64(3.0);
+            let y = [
+                p0,
+                (p1 - p0) * three,
+                (p0 - p1 * T::Scalar::from_f64(2.0) + p2) * three,
+                p3 - p0 + (p1 - p2) * three,
             ];
-            Shape::Bezier {
-                x: power,
-                y: [v0, v0 + da, v1 + db, v1],
-                guess,
-                tol: 1e-12 / hf,
-            }
+            Shape::Bezier { time, y }
         }
     };
     Segment {
@@ -944,70 +959,6 @@ fn monotone_slope<T: Vector>(keys: &[Key<T>], j: usize) -> T {
         out = out.with_component(d, m);
     }
     out
-}
-
-/// The `u ∈ [0, 1]` where the monotone cubic `X(u)` (power coefficients `x`, from 0
-/// to 1) reaches `s`, to `tol`.
-///
-/// The fast path takes one Halley step (cubic convergence) from the guess polynomial's
-/// value with no branches, so consecutive samples overlap in the processor, and then
-/// checks the residual; only when that check fails (a poor guess next to a flat spot of
-/// `X`) does the easing module's bracketed Newton solve run from the same start.
-#[inline]
-fn solve_time(x: &[f64; 4], guess: &[f64; 6], s: f64, tol: f64) -> f64 {
-    if !(s > 0.0) {
-        return 0.0;
-    }
-    if !(s < 1.0) {
-        return 1.0;
-    }
-    let start = guess
-        .iter()
-        .rev()
-        .fold(0.0, |acc, &c| acc * s + c)
-        .clamp(0.0, 1.0);
-    let u = {
-        let u = start;
-        let f = ((x[3] * u + x[2]) * u + x[1]) * u - s;
-        let d1 = (3.0 * x[3] * u + 2.0 * x[2]) * u + x[1];
-        let d2 = 6.0 * x[3] * u + 2.0 * x[2];
-        let denom = 2.0 * d1 * d1 - f * d2;
-        // A NaN or runaway step is caught by the check below.
-        (u - 2.0 * f * d1 / denom).clamp(0.0, 1.0)
-    };
-    let f = ((x[3] * u + x[2]) * u + x[1]) * u - s;
-    if f.abs() <= tol {
-        return u;
-    }
-    // Bernstein coefficients of X from its power form: 0, x1/3, x2/3 + 2 x1/3, 1.
-    let b1 = x[1] / 3.0;
-    solve_monotone_cubic_from(0.0, b1, x[2] / 3.0 + 2.0 * b1, 1.0, s, tol, start)
-}
-
-/// The power coefficients of the polynomial through `(nodes[k], values[k])`: Newton's
-/// divided differences, expanded.
-fn interpolating_polynomial<const N: usize>(nodes: &[f64; N], values: &[f64; N]) -> [f64; N] {
-    let mut d = *values;
-    for level in 1..N {
-        for k in (level..N).rev() {
-            d[k] = (d[k] - d[k - 1]) / (nodes[k] - nodes[k - level]);
-        }
-    }
-    // Horner on the Newton form: p = d0 + (s - x0)(d1 + (s - x1)(d2 + ...)).
-    let mut c = [0.0; N];
-    for k in (0..N).rev() {
-        // c ← c·(s - x_k) + d_k
-        let mut next = [0.0; N];
-        for j in 0..N {
-            if j + 1 < N {
-                next[j + 1] += c[j];
-            }
-            next[j] -= c[j] * nodes[k];
-        }
-        next[0] += d[k];
-        c = next;
-    }
-    c
 }
 
 /// Ordered sampling of a [`Track`]: remembers the segment of the last sample.

@@ -346,6 +346,114 @@ proptest! {
     }
 }
 
+proptest! {
+    /// Auto-clamped in magnitude: every segment stays inside the ball whose diameter is
+    /// its chord, in 3-D, with any extrapolation (the end keys are clamped against
+    /// their one real neighbour).
+    #[test]
+    fn magnitude_clamped_handles_stay_in_the_chord_ball(
+        steps in prop::collection::vec(0.05f64..3.0, 2..16),
+        values in prop::collection::vec((-50.0f64..50.0, -50.0f64..50.0, -50.0f64..50.0), 16),
+        linear_ends in any::<bool>(),
+    ) {
+        use glam::DVec3;
+        use inbetween_anim::{Extrapolation, HandleType};
+        let mut t = 0.0;
+        let keys: Vec<Key<DVec3>> = steps.iter().enumerate().map(|(i, dt)| {
+            t += dt;
+            Key::new(t, DVec3::new(values[i].0, values[i].1, values[i].2))
+                .with_interpolation(Interpolation::Bezier)
+                .with_handle_type(HandleType::AutoClampedMagnitude)
+        }).collect();
+        let ends = if linear_ends { Extrapolation::Linear } else { Extrapolation::Constant };
+        let track = Track::new(keys.clone()).unwrap().with_extrapolation(ends, ends);
+        for w in keys.windows(2) {
+            let centre = (w[0].value + w[1].value) / 2.0;
+            let radius = w[0].value.distance(w[1].value) / 2.0;
+            for j in 0..=50 {
+                let t = w[0].time + (w[1].time - w[0].time) * j as f64 / 50.0;
+                let d = track.sample(t).distance(centre);
+                prop_assert!(d <= radius * (1.0 + 1e-12) + 1e-9, "at {}: {} from the centre, radius {}", t, d, radius);
+            }
+        }
+    }
+
+    /// For a scalar channel the magnitude rule is Blender's auto-clamped rule.
+    #[test]
+    fn magnitude_clamping_of_one_component_is_auto_clamped(
+        steps in prop::collection::vec(0.05f64..3.0, 2..16),
+        values in prop::collection::vec(-50.0f64..50.0, 16),
+    ) {
+        use inbetween_anim::HandleType;
+        let make = |handles: HandleType| {
+            let mut t = 0.0;
+            let keys: Vec<Key<f64>> = steps.iter().enumerate().map(|(i, dt)| {
+                t += dt;
+                Key::new(t, values[i]).with_interpolation(Interpolation::Bezier).with_handle_type(handles)
+            }).collect();
+            Track::new(keys).unwrap()
+        };
+        let (a, b) = (make(HandleType::AutoClamped), make(HandleType::AutoClampedMagnitude));
+        for (ka, kb) in a.keys().iter().zip(b.keys()) {
+            prop_assert!((ka.left_handle.1 - kb.left_handle.1).abs() <= 1e-12 * (1.0 + ka.left_handle.1.abs()));
+            prop_assert!((ka.right_handle.1 - kb.right_handle.1).abs() <= 1e-12 * (1.0 + ka.right_handle.1.abs()));
+            prop_assert_eq!(ka.left_handle.0, kb.left_handle.0);
+        }
+    }
+}
+
+/// Magnitude clamping does not depend on the axes: rotating the keys rotates the curve.
+/// Per-component clamping does depend on them (a component that peaks in one frame does
+/// not peak in another), and on these keys it gives a different path.
+#[test]
+fn magnitude_clamping_is_rotation_invariant() {
+    use inbetween_anim::HandleType;
+    let points = [
+        DVec2::new(0.0, 0.0),
+        DVec2::new(2.0, 1.0),
+        DVec2::new(1.0, 3.0),
+        DVec2::new(4.0, 4.0),
+    ];
+    let make = |handles: HandleType, rotation: DVec2| {
+        Track::new(
+            points
+                .iter()
+                .enumerate()
+                .map(|(i, &p)| {
+                    Key::new(i as f64, rotation.rotate(p))
+                        .with_interpolation(Interpolation::Bezier)
+                        .with_handle_type(handles)
+                })
+                .collect(),
+        )
+        .unwrap()
+    };
+    let turn = DVec2::from_angle(0.7);
+    let mut per_component_gap = 0.0f64;
+    for handles in [HandleType::AutoClampedMagnitude, HandleType::AutoClamped] {
+        let (plain, turned) = (make(handles, DVec2::X), make(handles, turn));
+        let gap = (0..=300)
+            .map(|j| {
+                let t = 3.0 * j as f64 / 300.0;
+                (turn.rotate(plain.sample(t)) - turned.sample(t)).length()
+            })
+            .fold(0.0, f64::max);
+        if handles == HandleType::AutoClampedMagnitude {
+            assert!(gap < 1e-12, "magnitude clamping moved by {gap} under a rotation");
+        } else {
+            per_component_gap = gap;
+        }
+    }
+    assert!(per_component_gap > 0.01, "{per_component_gap}");
+    // At the middle key the magnitude rule keeps the automatic direction.
+    let (auto, mag) = (
+        make(HandleType::Auto, DVec2::X),
+        make(HandleType::AutoClampedMagnitude, DVec2::X),
+    );
+    let (a, m) = (auto.keys()[1].right_handle.1, mag.keys()[1].right_handle.1);
+    assert!(m.perp_dot(a).abs() < 1e-12 && m.dot(a) > 0.0, "{m} not along {a}");
+}
+
 /// The monotone mode is SciPy's PCHIP: against the core's `pchip` interpolant, which is
 /// tested against SciPy itself.
 #[test]

@@ -9,22 +9,15 @@ use std::hint::black_box;
 
 use bevy_curve::cubic_splines::{CubicCardinalSpline, CubicGenerator};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use inbetween_anim::{HandleType, Interpolation, Key, Track};
-use inbetween_bench::SplitMix64;
+use inbetween_anim::{HandleType, Interpolation};
+use inbetween_bench::{SplitMix64, keyed_track, sample_times, track_keys};
 
 const KEYS: usize = 1_000;
 const SAMPLES: usize = 1_000_000;
 
 fn bench_tracks(c: &mut Criterion) {
     let mut rng = SplitMix64(23);
-    let mut t = 0.0f32;
-    let times: Vec<f32> = (0..KEYS)
-        .map(|_| {
-            t += 0.1 + (rng.unit() as f32 + 1.0);
-            t
-        })
-        .collect();
-    let values: Vec<f32> = (0..KEYS).map(|_| rng.unit() as f32 * 10.0).collect();
+    let (times, values) = track_keys(KEYS, &mut rng);
     let theirs = splines::Spline::from_vec(
         times
             .iter()
@@ -32,20 +25,7 @@ fn bench_tracks(c: &mut Criterion) {
             .map(|(&t, &v)| splines::Key::new(t, v, splines::Interpolation::CatmullRom))
             .collect(),
     );
-    let track = |mode: Interpolation, handles: HandleType| {
-        Track::new(
-            times
-                .iter()
-                .zip(&values)
-                .map(|(&t, &v)| {
-                    Key::new(t, v)
-                        .with_interpolation(mode.clone())
-                        .with_handle_type(handles)
-                })
-                .collect(),
-        )
-        .unwrap()
-    };
+    let track = |mode, handles| keyed_track(&times, &values, mode, handles);
     let catmull = track(Interpolation::CatmullRom { tension: 0.0 }, HandleType::Free);
     let bezier = track(Interpolation::Bezier, HandleType::Auto);
     let bevy = CubicCardinalSpline::new_catmull_rom(values.clone())
@@ -54,13 +34,7 @@ fn bench_tracks(c: &mut Criterion) {
     let bevy_step = bevy.segments().len() as f32 / SAMPLES as f32;
     // The splines crate samples Catmull-Rom only between the second and second-to-last keys.
     let (lo, hi) = (times[1], times[KEYS - 2]);
-    let step = (hi - lo) / SAMPLES as f32;
-    let sorted: Vec<f32> = (0..SAMPLES).map(|i| lo + step * i as f32).collect();
-    let mut shuffled = sorted.clone();
-    for i in (1..shuffled.len()).rev() {
-        let j = (rng.next_u64() % (i as u64 + 1)) as usize;
-        shuffled.swap(i, j);
-    }
+    let (sorted, shuffled) = sample_times(lo, hi, SAMPLES, &mut rng);
 
     let mut g = c.benchmark_group("track_1000_keys_f32");
     g.throughput(Throughput::Elements(SAMPLES as u64));

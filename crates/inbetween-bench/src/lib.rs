@@ -4,6 +4,7 @@
 //! same curves.
 
 use glam::DVec2;
+use inbetween_anim::{HandleType, Interpolation, Key, Track};
 
 /// SplitMix64: a tiny, well-mixed deterministic generator.
 #[derive(Clone, Debug)]
@@ -66,6 +67,47 @@ pub fn glyph_cubics() -> Vec<[DVec2; 4]> {
         }
     }
     out
+}
+
+/// The tracks benchmark's keys: `n` key times with gaps in `[0.1, 2.1)` and values in
+/// `[-10, 10)`, drawn from `rng` (which then goes on to shuffle the sample times).
+pub fn track_keys(n: usize, rng: &mut SplitMix64) -> (Vec<f32>, Vec<f32>) {
+    let mut t = 0.0f32;
+    let times = (0..n)
+        .map(|_| {
+            t += 0.1 + (rng.unit() as f32 + 1.0);
+            t
+        })
+        .collect();
+    let values = (0..n).map(|_| rng.unit() as f32 * 10.0).collect();
+    (times, values)
+}
+
+/// A track through `times` and `values`, every key with `mode` and `handles`.
+pub fn keyed_track(times: &[f32], values: &[f32], mode: Interpolation, handles: HandleType) -> Track<f32> {
+    let keys = times
+        .iter()
+        .zip(values)
+        .map(|(&t, &v)| {
+            Key::new(t, v)
+                .with_interpolation(mode.clone())
+                .with_handle_type(handles)
+        })
+        .collect();
+    Track::new(keys).expect("the benchmark keys are valid")
+}
+
+/// `n` evenly spaced sample times from `lo` towards `hi`, in order and shuffled
+/// (Fisher-Yates, drawing from `rng`).
+pub fn sample_times(lo: f32, hi: f32, n: usize, rng: &mut SplitMix64) -> (Vec<f32>, Vec<f32>) {
+    let step = (hi - lo) / n as f32;
+    let sorted: Vec<f32> = (0..n).map(|i| lo + step * i as f32).collect();
+    let mut shuffled = sorted.clone();
+    for i in (1..shuffled.len()).rev() {
+        let j = (rng.next_u64() % (i as u64 + 1)) as usize;
+        shuffled.swap(i, j);
+    }
+    (sorted, shuffled)
 }
 
 #[cfg(test)]

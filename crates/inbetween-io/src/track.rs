@@ -18,7 +18,7 @@
 //! and `kochanek_bartels`, with `continuity` and `bias` for the latter), `easing` (for `eased`: a CSS
 //! easing such as `ease-out`, `cubic-bezier(0.3, 1.4, 0.6, 1)`, `steps(4, jump-end)`,
 //! `linear(0, 0.25 75%, 1)`, or a Penner name such as `bounce-out`), `handles` (`free`,
-//! `aligned`, `vector`, `auto`, `auto_clamped`), `left_handle` and `right_handle`
+//! `aligned`, `vector`, `auto`, `auto_clamped`, `auto_clamped_magnitude`), `left_handle` and `right_handle`
 //! (`[Δtime, Δvalue]` relative to the key, for free or aligned handles) and
 //! `in_tangent`, `out_tangent` (value per second, for `hermite`). `before` and `after`
 //! are `constant` (the default), `linear`, `cycle`, `cycle_with_offset` or `ping_pong`.
@@ -71,6 +71,7 @@ enum HandleName {
     Vector,
     Auto,
     AutoClamped,
+    AutoClampedMagnitude,
 }
 
 #[derive(Clone, Copy, Debug, Default, Deserialize)]
@@ -278,6 +279,7 @@ pub fn load(text: &str, file: &str) -> Result<LoadedTrack> {
                 HandleName::Vector => HandleType::Vector,
                 HandleName::Auto => HandleType::Auto,
                 HandleName::AutoClamped => HandleType::AutoClamped,
+                HandleName::AutoClampedMagnitude => HandleType::AutoClampedMagnitude,
             };
             let zero = (0.0, P::ZERO);
             let mut key = Key::new(k.time, point(&k.value))

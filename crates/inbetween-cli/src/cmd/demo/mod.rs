@@ -93,6 +93,7 @@ fn entries() -> Vec<Entry> {
         drawing::fit_figure(),
         drawing::glyphs_figure(),
         tracks::modes_figure(),
+        tracks::vector_clamping_figure(),
         tracks::easing_figure(),
         tracks::colour_figure(),
         tracks::angle_figure(),

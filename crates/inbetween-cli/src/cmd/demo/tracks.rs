@@ -133,6 +133,84 @@ pub fn modes_figure() -> Entry {
     )
 }
 
+/// A 2-D position track through the same keys with automatic handles, auto-clamped per
+/// component, and auto-clamped in magnitude (with each segment's chord ball).
+pub fn vector_clamping_figure() -> Entry {
+    let keys = [
+        DVec2::new(0.0, 0.0),
+        DVec2::new(5.0, 0.5),
+        DVec2::new(5.5, 2.0),
+        DVec2::new(1.0, 2.5),
+        DVec2::new(1.5, 4.5),
+        DVec2::new(6.0, 5.0),
+    ];
+    let path = |handles: HandleType| {
+        let track = Track::new(
+            keys.iter()
+                .enumerate()
+                .map(|(i, &p)| {
+                    Key::new(i as f64, p)
+                        .with_interpolation(Interpolation::Bezier)
+                        .with_handle_type(handles)
+                })
+                .collect(),
+        )
+        .expect("valid keys");
+        let last = (keys.len() - 1) as f64;
+        (0..=600)
+            .map(|i| track.sample(last * i as f64 / 600.0))
+            .collect::<Vec<_>>()
+    };
+    let mut fig = Figure::new(W, H + 40.0);
+    fig.grid = true;
+    for w in keys.windows(2) {
+        let (centre, radius) = ((w[0] + w[1]) / 2.0, w[0].distance(w[1]) / 2.0);
+        fig.push(Item::Polyline {
+            points: (0..=96)
+                .map(|i| centre + DVec2::from_angle(i as f64 / 96.0 * std::f64::consts::TAU) * radius)
+                .collect(),
+            stroke: Stroke::dashed(palette::CONTROL, 1.0, 3.0),
+            closed: true,
+        });
+    }
+    let rows = [
+        ("auto", HandleType::Auto, Stroke::solid(palette::CURVE2, 1.6)),
+        (
+            "auto-clamped, per component",
+            HandleType::AutoClamped,
+            Stroke::dashed(palette::CURVE3, 1.8, 5.0),
+        ),
+        (
+            "auto-clamped in magnitude",
+            HandleType::AutoClampedMagnitude,
+            Stroke::solid(palette::CURVE, 2.5),
+        ),
+    ];
+    for (i, (name, handles, stroke)) in rows.into_iter().enumerate() {
+        let color = stroke.color;
+        fig.push(Item::Polyline {
+            points: path(handles),
+            stroke,
+            closed: false,
+        });
+        fig.push(Item::Text {
+            at: DVec2::new(-1.0, 6.6),
+            offset: DVec2::new(4.0, 16.0 * i as f64),
+            text: name.to_string(),
+            size: 12.0,
+            color,
+            anchor: Anchor::Start,
+        });
+    }
+    dots(&mut fig, &keys, palette::TEXT, 4.0);
+    Entry::new(
+        "vector-clamping.svg",
+        "Clamping a vector channel: per component or in magnitude",
+        "A 2-D position keyed at six points (black), one second apart, with Bezier handles. Automatic handles (orange) swing wide of the keys. Clamped per component (green, dashed), each coordinate is flattened where it peaks, so the path turns to the axes at those keys and the result depends on how the axes lie. Clamped in magnitude (blue), the automatic direction is kept and only shortened so that each handle stays inside the circle on its segment's chord (dashed): by the convex hull property every segment stays in its circle, whatever the axes.",
+        fig,
+    )
+}
+
 /// Every easing as a small plot.
 pub fn easing_figure() -> Entry {
     use PennerFamily::*;
