@@ -1,0 +1,293 @@
+//! glTF 2.0 meshes with morph targets (`.gltf` with external buffers, or `.glb`), read
+//! through the `gltf` crate: the base mesh (all primitives of one mesh, merged), every
+//! morph target's position deltas (sparse accessors expanded), the target names
+//! (`mesh.extras.targetNames`, else the accessors' names, else `target N`), the default
+//! weights, and the morph-weight animations as one track per target.
+
+use std::path::Path;
+
+use glam::Vec3;
+use gltf::animation::{Interpolation as GltfInterpolation, Property, util::ReadOutputs};
+use inbetween_anim::{Interpolation, Key, Track};
+
+use crate::error::{Error, Result, io_error};
+use crate::mesh::Mesh;
+
+/// A mesh with morph targets, as a glTF file holds it.
+#[derive(Clone, Debug)]
+pub struct MorphModel {
+    /// The base mesh (every primitive of the glTF mesh, merged in order).
+    pub mesh: Mesh,
+    /// Per target, its name and the displacement of every vertex.
+    pub targets: Vec<(String, Vec<Vec3>)>,
+    /// `mesh.weights` (zeros when absent).
+    pub default_weights: Vec<f32>,
+    /// The animations of the mesh's weights.
+    pub animations: Vec<WeightAnimation>,
+}
+
+/// A glTF animation channel of morph-target weights.
+#[derive(Clone, Debug)]
+pub struct WeightAnimation {
+    /// The animation's name (`animation N` when unnamed).
+    pub name: String,
+    /// One track per target, in target order, with the sampler's interpolation:
+    /// `STEP` → constant, `LINEAR` → linear, `CUBICSPLINE` → Hermite (tangents per
+    /// second, as glTF defines them).
+    pub tracks: Vec<Track<f32>>,
+}
+
+impl WeightAnimation {
+    /// The weights at time `t`.
+    pub fn sample(&self, t: f32) -> Vec<f32> {
+        self.tracks.iter().map(|track| track.sample(t)).collect()
+    }
+
+    /// The first and last key times.
+    pub fn span(&self) -> (f32, f32) {
+        self.tracks
+            .iter()
+            .map(|t| t.span())
+            .fold((f32::INFINITY, f32::NEG_INFINITY), |(a, b), (lo, hi)| {
+                (a.min(lo), b.max(hi))
+            })
+    }
+}
+
+/// Reads the first mesh of a glTF or GLB file that has morph targets (or the first mesh
+/// when none has).
+pub fn read_gltf(path: &Path) -> Result<MorphModel> {
+    let file = path.display().to_string();
+    let fail = |message: String| Error::Gltf {
+        file: file.clone(),
+        message,
+    };
+    let bytes = std::fs::read(path).map_err(io_error(path))?;
+    let gltf = gltf::Gltf::from_slice(&bytes).map_err(|e| fail(e.to_string()))?;
+    let base = path.parent().unwrap_or(Path::new("."));
+    let mut buffers = Vec::new();
+    for buffer in gltf.buffers() {
+        let data = match buffer.source() {
+            gltf::buffer::Source::Bin => gltf
+                .blob
+                .clone()
+                .ok_or_else(|| fail("the binary chunk is missing".into()))?,
+            gltf::buffer::Source::Uri(uri) if uri.starts_with("data:") => {
+                return Err(fail(format!(
+                    "buffer {}: data URIs are not supported",
+                    buffer.index()
+                )));
+            }
+            gltf::buffer::Source::Uri(uri) => {
+                let p = base.join(uri);
+                std::fs::read(&p).map_err(io_error(&p))?
+            }
+        };
+        if data.len() < buffer.length() {
+            return Err(fail(format!(
+                "buffer {} holds {} bytes, not the {} declared (truncated?)",
+                buffer.index(),
+                data.len(),
+                buffer.length()
+            )));
+        }
+        buffers.push(data);
+    }
+    let gltf_mesh = gltf
+        .meshes()
+        .find(|m| m.primitives().any(|p| p.morph_targets().len() > 0))
+        .or_else(|| gltf.meshes().next())
+        .ok_or_else(|| fail("no mesh".into()))?;
+    let name = gltf_mesh.name().map(str::to_string).unwrap_or_else(|| {
+        path.file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    });
+    let get = |b: gltf::Buffer| buffers.get(b.index()).map(|d| d.as_slice());
+    let mut positions: Vec<Vec3> = Vec::new();
+    let mut triangles: Vec<[u32; 3]> = Vec::new();
+    let mut targets: Vec<Vec<Vec3>> = Vec::new();
+    let mut accessor_names: Vec<Option<String>> = Vec::new();
+    for (p, primitive) in gltf_mesh.primitives().enumerate() {
+        if primitive.mode() != gltf::mesh::Mode::Triangles {
+            return Err(fail(format!("primitive {p}: only triangles are supported")));
+        }
+        let reader = primitive.reader(get);
+        let offset = positions.len() as u32;
+        let own: Vec<Vec3> = reader
+            .read_positions()
+            .ok_or_else(|| fail(format!("primitive {p}: no POSITION")))?
+            .map(Vec3::from_array)
+            .collect();
+        let count = own.len();
+        match reader.read_indices() {
+            Some(indices) => {
+                let flat: Vec<u32> = indices.into_u32().collect();
+                if flat.len() % 3 != 0 {
+                    return Err(fail(format!(
+                        "primitive {p}: {} indices, not a multiple of 3",
+                        flat.len()
+                    )));
+                }
+                triangles.extend(
+                    flat.chunks(3)
+                        .map(|c| [c[0] + offset, c[1] + offset, c[2] + offset]),
+                );
+            }
+            None => triangles.extend(
+                (0..count as u32 / 3).map(|t| [3 * t + offset, 3 * t + 1 + offset, 3 * t + 2 + offset]),
+            ),
+        }
+        positions.extend(own);
+        let morphs: Vec<Vec<Vec3>> = reader
+            .read_morph_targets()
+            .map(|(pos, _, _)| match pos {
+                Some(iter) => iter.map(Vec3::from_array).collect(),
+                None => vec![Vec3::ZERO; count],
+            })
+            .collect();
+        if p == 0 {
+            targets = vec![Vec::new(); morphs.len()];
+            accessor_names = primitive
+                .morph_targets()
+                .map(|t| t.positions().and_then(|a| a.name().map(str::to_string)))
+                .collect();
+        } else if morphs.len() != targets.len() {
+            return Err(fail(format!(
+                "primitive {p} has {} morph targets, primitive 0 has {}",
+                morphs.len(),
+                targets.len()
+            )));
+        }
+        for (k, delta) in morphs.into_iter().enumerate() {
+            if delta.len() != count {
+                return Err(fail(format!(
+                    "primitive {p}, target {k}: {} deltas for {count} vertices",
+                    delta.len()
+                )));
+            }
+            targets[k].extend(delta);
+        }
+    }
+    let mesh = Mesh::new(&name, positions, triangles)?;
+    let names = target_names(&gltf_mesh, &accessor_names, targets.len());
+    for (k, delta) in targets.iter().enumerate() {
+        crate::mesh::check_finite(&names[k], delta)?;
+    }
+    let default_weights = match gltf_mesh.weights() {
+        Some(w) if w.len() == targets.len() => w.to_vec(),
+        Some(w) => {
+            return Err(fail(format!(
+                "mesh.weights has {} entries for {} targets",
+                w.len(),
+                targets.len()
+            )));
+        }
+        None => vec![0.0; targets.len()],
+    };
+    let animations = read_animations(&gltf, &buffers, gltf_mesh.index(), targets.len(), &file)?;
+    Ok(MorphModel {
+        mesh,
+        targets: names.into_iter().zip(targets).collect(),
+        default_weights,
+        animations,
+    })
+}
+
+/// The target names: `mesh.extras.targetNames` when it names every target, else the
+/// position accessors' names, else `target N`.
+fn target_names(mesh: &gltf::Mesh, accessors: &[Option<String>], count: usize) -> Vec<String> {
+    let from_extras: Option<Vec<String>> = mesh.extras().as_ref().and_then(|raw| {
+        let value: serde_json::Value = serde_json::from_str(raw.get()).ok()?;
+        let names = value.get("targetNames")?.as_array()?;
+        let names: Vec<String> = names
+            .iter()
+            .filter_map(|n| n.as_str().map(str::to_string))
+            .collect();
+        (names.len() == count).then_some(names)
+    });
+    from_extras.unwrap_or_else(|| {
+        (0..count)
+            .map(|k| {
+                accessors
+                    .get(k)
+                    .cloned()
+                    .flatten()
+                    .unwrap_or_else(|| format!("target {k}"))
+            })
+            .collect()
+    })
+}
+
+fn read_animations(
+    gltf: &gltf::Gltf,
+    buffers: &[Vec<u8>],
+    mesh_index: usize,
+    targets: usize,
+    file: &str,
+) -> Result<Vec<WeightAnimation>> {
+    let fail = |message: String| Error::Gltf {
+        file: file.to_string(),
+        message,
+    };
+    let mut out = Vec::new();
+    for (a, animation) in gltf.animations().enumerate() {
+        for channel in animation.channels() {
+            let target = channel.target();
+            if target.property() != Property::MorphTargetWeights
+                || target.node().mesh().map(|m| m.index()) != Some(mesh_index)
+            {
+                continue;
+            }
+            let name = animation
+                .name()
+                .map(str::to_string)
+                .unwrap_or_else(|| format!("animation {a}"));
+            let reader = channel.reader(|b| buffers.get(b.index()).map(|d| d.as_slice()));
+            let times: Vec<f32> = reader
+                .read_inputs()
+                .ok_or_else(|| fail(format!("{name}: no key times")))?
+                .collect();
+            let values: Vec<f32> = match reader.read_outputs() {
+                Some(ReadOutputs::MorphTargetWeights(w)) => w.into_f32().collect(),
+                _ => return Err(fail(format!("{name}: no weight values"))),
+            };
+            let interpolation = channel.sampler().interpolation();
+            let per_key = if interpolation == GltfInterpolation::CubicSpline {
+                3 * targets
+            } else {
+                targets
+            };
+            if targets == 0 || values.len() != times.len() * per_key {
+                return Err(fail(format!(
+                    "{name}: {} weight values for {} keys of {targets} targets",
+                    values.len(),
+                    times.len()
+                )));
+            }
+            let tracks = (0..targets)
+                .map(|k| {
+                    let keys = times
+                        .iter()
+                        .enumerate()
+                        .map(|(i, &t)| match interpolation {
+                            GltfInterpolation::Step => Key::new(t, values[i * targets + k])
+                                .with_interpolation(Interpolation::Constant),
+                            GltfInterpolation::Linear => Key::new(t, values[i * targets + k]),
+                            GltfInterpolation::CubicSpline => {
+                                let at = |part: usize| values[i * 3 * targets + part * targets + k];
+                                Key::new(t, at(1))
+                                    .with_interpolation(Interpolation::Hermite)
+                                    .with_tangents(at(0), at(2))
+                            }
+                        })
+                        .collect();
+                    Track::named(&format!("{name}, target {k}"), keys)
+                        .map_err(|e| fail(format!("{name}: {e}")))
+                })
+                .collect::<Result<Vec<_>>>()?;
+            out.push(WeightAnimation { name, tracks });
+        }
+    }
+    Ok(out)
+}
