@@ -54,7 +54,10 @@ impl TimeMap {
         let x = [0.0, 3.0 * x1, 3.0 * (x2 - 2.0 * x1), 1.0 + 3.0 * (x1 - x2)];
         let mut best: Option<(f64, Box<[[f64; 4]]>)> = None;
         for m in CELL_COUNTS {
-            let cells = build_cells(&x, x1, x2, m, tol);
+            // Below the largest count, the first cell without a proof rules the count out.
+            let Some(cells) = build_cells(&x, x1, x2, m, tol, m < CELL_COUNTS[CELL_COUNTS.len() - 1]) else {
+                continue;
+            };
             // The share of the time range left to the bracketed solve.
             let unproven = cells.iter().filter(|c| c[0].is_nan()).count() as f64 / m as f64;
             if best.as_ref().is_none_or(|(u, _)| unproven < *u) {
@@ -64,7 +67,7 @@ impl TimeMap {
                 break;
             }
         }
-        let (_, cells) = best.expect("at least one cell count is tried");
+        let (_, cells) = best.expect("the largest cell count always gives cells");
         TimeMap {
             x,
             twice_x2: 2.0 * x[2],
@@ -120,9 +123,18 @@ impl TimeMap {
     }
 }
 
-/// The `m` cells of the map for `X` (power form `x`, Bernstein inner points `x1`, `x2`).
-fn build_cells(x: &[f64; 4], x1: f64, x2: f64, m: usize, tol: f64) -> Box<[[f64; 4]]> {
-    let solve = |s: f64| solve_monotone_cubic(0.0, x1, x2, 1.0, s, 1e-16);
+/// The `m` cells of the map for `X` (power form `x`, Bernstein inner points `x1`, `x2`);
+/// `None` when `all_or_nothing` and a cell has no proof, else such cells marked `NaN`.
+fn build_cells(
+    x: &[f64; 4],
+    x1: f64,
+    x2: f64,
+    m: usize,
+    tol: f64,
+    all_or_nothing: bool,
+) -> Option<Box<[[f64; 4]]>> {
+    // Accurate to about 1e-14: the proof is about the cubic through whatever these are.
+    let solve = |s: f64| solve_monotone_cubic(0.0, x1, x2, 1.0, s, 1e-14);
     (0..m)
         .map(|j| {
             let at = |r: f64| (j as f64 + r) / m as f64;
@@ -130,9 +142,11 @@ fn build_cells(x: &[f64; 4], x1: f64, x2: f64, m: usize, tol: f64) -> Box<[[f64;
             let c = cubic_through(&CHEBYSHEV, &u);
             let ends = (solve(at(0.0)), solve(at(1.0)));
             if proves_one_step(x, &c, ends, j, m, tol) {
-                c
+                Some(c)
+            } else if all_or_nothing {
+                None
             } else {
-                [f64::NAN; 4]
+                Some([f64::NAN; 4])
             }
         })
         .collect()
@@ -201,22 +215,21 @@ fn proves_one_step(x: &[f64; 4], c: &[f64; 4], ends: (f64, f64), j: usize, m: us
         return false;
     }
     // The least and greatest slope on U (a quadratic: its ends and its vertex).
-    let mut slopes = vec![slope(lo), slope(hi)];
+    let (mut least, mut greatest) = (slope(lo).min(slope(hi)), slope(lo).max(slope(hi)));
     if x[3] != 0.0 {
         let vertex = -x[2] / (3.0 * x[3]);
         if vertex > lo && vertex < hi {
-            slopes.push(slope(vertex));
+            least = least.min(slope(vertex));
+            greatest = greatest.max(slope(vertex));
         }
     }
-    let least = slopes.iter().copied().fold(f64::INFINITY, f64::min);
-    let greatest = slopes.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     if !(least > 0.0) {
         return false;
     }
     let curvature = bend(lo).abs().max(bend(hi).abs());
     // ρ: the residual of the start, X(g(r)) − s(r), a degree-9 polynomial in r.
-    let g2 = multiply(c, c);
-    let g3 = multiply(&g2, c);
+    let g2: [f64; 7] = multiply(c, c);
+    let g3: [f64; 10] = multiply(&g2, c);
     let mut residual = [0.0; 10];
     for (k, r) in residual.iter_mut().enumerate() {
         let at = |p: &[f64]| p.get(k).copied().unwrap_or(0.0);
@@ -248,11 +261,11 @@ fn proves_one_step(x: &[f64; 4], c: &[f64; 4], ends: (f64, f64), j: usize, m: us
 const PIECES: usize = 8;
 
 /// The power coefficients in `t` of `p(a + w t)`.
-fn shifted(p: &[f64], a: f64, w: f64) -> Vec<f64> {
+fn shifted<const N: usize>(p: &[f64; N], a: f64, w: f64) -> [f64; N] {
     // Horner in polynomials: q ← q·(a + w t) + p_k.
-    let mut q = vec![0.0; p.len()];
+    let mut q = [0.0; N];
     for &c in p.iter().rev() {
-        for i in (0..p.len()).rev() {
+        for i in (0..N).rev() {
             let lower = if i > 0 { q[i - 1] } else { 0.0 };
             q[i] = q[i] * a + lower * w;
         }
@@ -261,9 +274,9 @@ fn shifted(p: &[f64], a: f64, w: f64) -> Vec<f64> {
     q
 }
 
-/// The product of two polynomials in power form.
-fn multiply(a: &[f64], b: &[f64]) -> Vec<f64> {
-    let mut out = vec![0.0; a.len() + b.len() - 1];
+/// The product of two polynomials in power form (`R = N + M − 1` coefficients).
+fn multiply<const N: usize, const M: usize, const R: usize>(a: &[f64; N], b: &[f64; M]) -> [f64; R] {
+    let mut out = [0.0; R];
     for (i, &p) in a.iter().enumerate() {
         for (k, &q) in b.iter().enumerate() {
             out[i + k] += p * q;
@@ -272,14 +285,37 @@ fn multiply(a: &[f64], b: &[f64]) -> Vec<f64> {
     out
 }
 
-/// The Bernstein coefficients on `[0, 1]` of a polynomial in power form:
-/// `b_k = Σ_{i ≤ k} C(k, i) / C(n, i) · a_i`.
-fn bernstein(a: &[f64]) -> Vec<f64> {
-    let n = a.len() - 1;
-    let binomial = |n: usize, k: usize| (0..k).fold(1.0, |acc, i| acc * (n - i) as f64 / (i + 1) as f64);
-    (0..=n)
-        .map(|k| (0..=k).map(|i| binomial(k, i) / binomial(n, i) * a[i]).sum())
-        .collect()
+/// Pascal's triangle to row 9 (the highest degree converted).
+const PASCAL: [[f64; 10]; 10] = {
+    let mut t = [[0.0; 10]; 10];
+    let mut k = 0;
+    while k < 10 {
+        t[k][0] = 1.0;
+        let mut i = 1;
+        while i <= k {
+            t[k][i] = t[k - 1][i - 1] + t[k - 1][i];
+            i += 1;
+        }
+        k += 1;
+    }
+    t
+};
+
+/// The Bernstein coefficients on `[0, 1]` of a polynomial in power form (degree
+/// `N − 1 ≤ 9`): `b_k = Σ_{i ≤ k} C(k, i) / C(n, i) · a_i`.
+fn bernstein<const N: usize>(a: &[f64; N]) -> [f64; N] {
+    let n = N - 1;
+    let mut scaled = [0.0; N];
+    for i in 0..N {
+        scaled[i] = a[i] / PASCAL[n][i];
+    }
+    let mut b = [0.0; N];
+    for k in 0..N {
+        for i in 0..=k {
+            b[k] += PASCAL[k][i] * scaled[i];
+        }
+    }
+    b
 }
 
 #[cfg(test)]

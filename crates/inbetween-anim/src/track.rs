@@ -200,6 +200,9 @@ pub struct Track<T: Vector> {
     times: Vec<T::Scalar>,
     /// Per segment, prepared so sampling does no set-up (see [`Segment`]).
     segments: Vec<Segment<T>>,
+    /// The keys (with their computed handles) the segments were prepared from: an edit
+    /// re-prepares only the Bezier segments whose two keys changed.
+    prepared: Vec<Key<T>>,
     before: Extrapolation,
     after: Extrapolation,
 }
@@ -239,69 +242,13 @@ impl<T: Vector> Track<T> {
     /// `UnsortedKeys`; `TripleKey` for three keys at one time; `HandleBackwards` for a
     /// left handle after its key or a right handle before it.
     pub fn new(keys: Vec<Key<T>>) -> Result<Self> {
-        if keys.is_empty() {
-            return Err(Error::EmptyTrack);
-        }
-        for (i, k) in keys.iter().enumerate() {
-            if !k.time.is_finite() {
-                return Err(Error::NonFiniteTime {
-                    index: i,
-                    time: k.time.to_f64(),
-                });
-            }
-            for (what, v) in [
-                ("value", k.value),
-                ("in tangent", k.in_tangent),
-                ("out tangent", k.out_tangent),
-                ("left handle", k.left_handle.1),
-                ("right handle", k.right_handle.1),
-            ] {
-                if !v.is_finite() {
-                    return Err(Error::NonFiniteValue { index: i, what });
-                }
-            }
-            for (what, dt) in [
-                ("left handle", k.left_handle.0),
-                ("right handle", k.right_handle.0),
-            ] {
-                if !dt.is_finite() {
-                    return Err(Error::NonFiniteValue { index: i, what });
-                }
-            }
-            if k.left_handle.0 > T::Scalar::ZERO {
-                return Err(Error::HandleBackwards {
-                    index: i,
-                    side: "left",
-                });
-            }
-            if k.right_handle.0 < T::Scalar::ZERO {
-                return Err(Error::HandleBackwards {
-                    index: i,
-                    side: "right",
-                });
-            }
-            if i > 0 {
-                let prev = keys[i - 1].time;
-                if k.time < prev {
-                    return Err(Error::UnsortedKeys {
-                        index: i,
-                        time: k.time.to_f64(),
-                        previous: prev.to_f64(),
-                    });
-                }
-                if i > 1 && k.time == prev && keys[i - 2].time == prev {
-                    return Err(Error::TripleKey {
-                        index: i,
-                        time: k.time.to_f64(),
-                    });
-                }
-            }
-        }
+        validate(&keys)?;
         let times = keys.iter().map(|k| k.time).collect();
         let mut track = Track {
             keys,
             times,
             segments: Vec::new(),
+            prepared: Vec::new(),
             before: Extrapolation::Constant,
             after: Extrapolation::Constant,
         };
@@ -336,9 +283,26 @@ impl<T: Vector> Track<T> {
     /// Recomputes automatic and aligned handles and the prepared segments.
     fn recompute(&mut self) {
         compute_handles(&mut self.keys, self.before, self.after);
+        let old_segments = std::mem::take(&mut self.segments);
+        let old_keys = std::mem::take(&mut self.prepared);
+        let mut j = 0;
         self.segments = (0..self.keys.len().saturating_sub(1))
-            .map(|i| prepare(&self.keys, i))
+            .map(|i| {
+                // A Bezier segment depends on its two keys alone (the slow one to
+                // prepare, for its time map): reuse it when both are unchanged.
+                let (k0, k1) = (&self.keys[i], &self.keys[i + 1]);
+                if matches!(k0.interpolation, Interpolation::Bezier) {
+                    while j + 1 < old_keys.len() && old_keys[j].time < k0.time {
+                        j += 1;
+                    }
+                    if j + 1 < old_keys.len() && old_keys[j] == *k0 && old_keys[j + 1] == *k1 {
+                        return old_segments[j].clone();
+                    }
+                }
+                prepare(&self.keys, i)
+            })
             .collect();
+        self.prepared = self.keys.clone();
     }
 
     /// The keys.
@@ -472,8 +436,10 @@ impl<T: Vector> Track<T> {
         };
         k.time = time;
         k.value = value;
-        let moved = Track::new(keys)?.with_extrapolation(self.before, self.after);
-        *self = moved;
+        validate(&keys)?;
+        self.times = keys.iter().map(|k| k.time).collect();
+        self.keys = keys;
+        self.recompute();
         Ok(())
     }
 
@@ -637,6 +603,69 @@ impl<T: Vector> Track<T> {
         let i = self.times.partition_point(|&k| k <= t);
         self.at_segment(i, t)
     }
+}
+
+/// The checks of [`Track::new`] (see there for the errors).
+fn validate<T: Vector>(keys: &[Key<T>]) -> Result<()> {
+    if keys.is_empty() {
+        return Err(Error::EmptyTrack);
+    }
+    for (i, k) in keys.iter().enumerate() {
+        if !k.time.is_finite() {
+            return Err(Error::NonFiniteTime {
+                index: i,
+                time: k.time.to_f64(),
+            });
+        }
+        for (what, v) in [
+            ("value", k.value),
+            ("in tangent", k.in_tangent),
+            ("out tangent", k.out_tangent),
+            ("left handle", k.left_handle.1),
+            ("right handle", k.right_handle.1),
+        ] {
+            if !v.is_finite() {
+                return Err(Error::NonFiniteValue { index: i, what });
+            }
+        }
+        for (what, dt) in [
+            ("left handle", k.left_handle.0),
+            ("right handle", k.right_handle.0),
+        ] {
+            if !dt.is_finite() {
+                return Err(Error::NonFiniteValue { index: i, what });
+            }
+        }
+        if k.left_handle.0 > T::Scalar::ZERO {
+            return Err(Error::HandleBackwards {
+                index: i,
+                side: "left",
+            });
+        }
+        if k.right_handle.0 < T::Scalar::ZERO {
+            return Err(Error::HandleBackwards {
+                index: i,
+                side: "right",
+            });
+        }
+        if i > 0 {
+            let prev = keys[i - 1].time;
+            if k.time < prev {
+                return Err(Error::UnsortedKeys {
+                    index: i,
+                    time: k.time.to_f64(),
+                    previous: prev.to_f64(),
+                });
+            }
+            if i > 1 && k.time == prev && keys[i - 2].time == prev {
+                return Err(Error::TripleKey {
+                    index: i,
+                    time: k.time.to_f64(),
+                });
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Sets the handles of keys whose [`HandleType`] is computed (see there).

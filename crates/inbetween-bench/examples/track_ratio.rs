@@ -16,7 +16,9 @@ fn main() {
     let (times, values) = track_keys(1_000, &mut rng);
     let track = |mode, handles| keyed_track(&times, &values, mode, handles);
     let hermite = track(Interpolation::CatmullRom { tension: 0.0 }, HandleType::Free);
+    let start = Instant::now();
     let bezier = track(Interpolation::Bezier, HandleType::Auto);
+    let build = start.elapsed().as_secs_f64() * 1e3;
     let (lo, hi) = (times[1], times[times.len() - 2]);
     let n = 1_000_000;
     let (sorted, shuffled) = sample_times(lo, hi, n, &mut rng);
@@ -43,6 +45,7 @@ fn main() {
             *b = b.min(time(run));
         }
     }
+    println!("building the 1,000-key Bezier track: {build:.2} ms");
     println!("fastest of {rounds} rounds, ns per sample:");
     println!(
         "in order:     Hermite {:.2}, Bezier {:.2}: {:.2}x",

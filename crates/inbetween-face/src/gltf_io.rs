@@ -123,7 +123,7 @@ pub fn read_gltf(path: &Path) -> Result<MorphModel> {
         match reader.read_indices() {
             Some(indices) => {
                 let flat: Vec<u32> = indices.into_u32().collect();
-                if flat.len() % 3 != 0 {
+                if !flat.len().is_multiple_of(3) {
                     return Err(fail(format!(
                         "primitive {p}: {} indices, not a multiple of 3",
                         flat.len()
