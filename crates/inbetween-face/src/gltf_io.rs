@@ -57,14 +57,23 @@ impl WeightAnimation {
 /// Reads the first mesh of a glTF or GLB file that has morph targets (or the first mesh
 /// when none has).
 pub fn read_gltf(path: &Path) -> Result<MorphModel> {
-    let file = path.display().to_string();
+    let bytes = std::fs::read(path).map_err(io_error(path))?;
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    parse_gltf(&path.display().to_string(), &stem, &bytes, path.parent())
+}
+
+/// Parses glTF or GLB bytes (errors name `file`; an unnamed mesh is called `stem`);
+/// external buffers are read relative to `base`, and are an error without one.
+pub fn parse_gltf(file: &str, stem: &str, bytes: &[u8], base: Option<&Path>) -> Result<MorphModel> {
+    let file = file.to_string();
     let fail = |message: String| Error::Gltf {
         file: file.clone(),
         message,
     };
-    let bytes = std::fs::read(path).map_err(io_error(path))?;
-    let gltf = gltf::Gltf::from_slice(&bytes).map_err(|e| fail(e.to_string()))?;
-    let base = path.parent().unwrap_or(Path::new("."));
+    let gltf = gltf::Gltf::from_slice(bytes).map_err(|e| fail(e.to_string()))?;
     let mut buffers = Vec::new();
     for buffer in gltf.buffers() {
         let data = match buffer.source() {
@@ -79,6 +88,8 @@ pub fn read_gltf(path: &Path) -> Result<MorphModel> {
                 )));
             }
             gltf::buffer::Source::Uri(uri) => {
+                let base =
+                    base.ok_or_else(|| fail(format!("buffer {} is a separate file, {uri}", buffer.index())))?;
                 let p = base.join(uri);
                 std::fs::read(&p).map_err(io_error(&p))?
             }
@@ -98,11 +109,10 @@ pub fn read_gltf(path: &Path) -> Result<MorphModel> {
         .find(|m| m.primitives().any(|p| p.morph_targets().len() > 0))
         .or_else(|| gltf.meshes().next())
         .ok_or_else(|| fail("no mesh".into()))?;
-    let name = gltf_mesh.name().map(str::to_string).unwrap_or_else(|| {
-        path.file_stem()
-            .map(|s| s.to_string_lossy().into_owned())
-            .unwrap_or_default()
-    });
+    let name = gltf_mesh
+        .name()
+        .map(str::to_string)
+        .unwrap_or_else(|| stem.to_string());
     let get = |b: gltf::Buffer| buffers.get(b.index()).map(|d| d.as_slice());
     let mut positions: Vec<Vec3> = Vec::new();
     let mut triangles: Vec<[u32; 3]> = Vec::new();

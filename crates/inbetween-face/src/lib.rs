@@ -14,6 +14,7 @@ pub mod mesh;
 pub mod obj;
 pub mod pca;
 pub mod region;
+pub mod render;
 pub mod rig;
 
 pub use blendshape::{Blendshapes, WeightPolicy};

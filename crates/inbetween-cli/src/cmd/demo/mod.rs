@@ -15,6 +15,7 @@ use inbetween_io::svg::{escape, to_svg};
 use crate::figures::{add_arrow, add_bezier, add_box, add_control_polygon, add_hull, label};
 
 mod drawing;
+mod faces;
 mod splines;
 mod tracks;
 
@@ -34,6 +35,9 @@ struct Entry {
     figure: Figure,
     /// Extra HTML shown under the figure (the cubic's table).
     extra: Option<String>,
+    /// A raster picture (PNG bytes) shown instead of the figure, which then only gives
+    /// the size.
+    png: Option<Vec<u8>>,
 }
 
 impl Entry {
@@ -44,6 +48,22 @@ impl Entry {
             caption: caption.to_string(),
             figure,
             extra: None,
+            png: None,
+        }
+    }
+
+    /// An entry showing a PNG picture of `width × height` pixels.
+    fn png(
+        file: &'static str,
+        title: &'static str,
+        caption: &str,
+        png: Vec<u8>,
+        width: u32,
+        height: u32,
+    ) -> Self {
+        Entry {
+            png: Some(png),
+            ..Entry::new(file, title, caption, Figure::new(width as f64, height as f64))
         }
     }
 }
@@ -52,7 +72,10 @@ impl Entry {
 pub fn run(args: Args) -> Result<(), String> {
     let entries = entries();
     for e in &entries {
-        write(&args.out.join(e.file), to_svg(&e.figure).as_bytes())?;
+        match &e.png {
+            Some(bytes) => write(&args.out.join(e.file), bytes)?,
+            None => write(&args.out.join(e.file), to_svg(&e.figure).as_bytes())?,
+        }
     }
     let index = args.out.join("index.html");
     write(&index, page(&entries).as_bytes())?;
@@ -98,6 +121,13 @@ fn entries() -> Vec<Entry> {
         tracks::colour_figure(),
         tracks::angle_figure(),
         tracks::rotation_figure(),
+        faces::poses_figure(),
+        faces::regional_figure(),
+        faces::mask_figure(),
+        faces::sequence_figure(),
+        faces::controls_figure(),
+        faces::pca_variance_figure(),
+        faces::pca_reconstruction_figure(),
     ]
 }
 
@@ -158,6 +188,7 @@ fn line_figure() -> Entry {
         ),
         figure: fig,
         extra: None,
+        png: None,
     }
 }
 
@@ -202,6 +233,7 @@ fn cubic_table_figure() -> Entry {
         caption: "The power-basis cubic x(u) = a u³ + b u² + c u + d with a = −5, b = 8, c = −3, d = 3, evaluated by Horner's rule at u = 0, 0.1, …, 1 (orange dots, the table below).".into(),
         figure: fig,
         extra: Some(html),
+        png: None,
     }
 }
 
@@ -254,6 +286,7 @@ fn sine_figure() -> Entry {
         caption: "0 ≤ t ≤ 1 is mapped onto 0 ≤ θ ≤ 2π; a joint angle swinging between −30° and 60° is 15° + 45° · sin 2πt (blue); dashed orange is the unit sine scaled by 45°.".into(),
         figure: fig,
         extra: None,
+        png: None,
     }
 }
 
@@ -313,6 +346,7 @@ fn circle_figure() -> Entry {
         caption: "x = a + r sin t, y = b + r cos t for 0 ≤ t ≤ 2π: it starts at the top and runs clockwise at constant speed r.".into(),
         figure: fig,
         extra: None,
+        png: None,
     }
 }
 
@@ -360,6 +394,7 @@ fn bezier_figure() -> Entry {
         caption: "Q(u) = Σ Pᵢ Bᵢ(u): the curve (blue) interpolates P0 and P3, its end tangents are 3(P1 − P0) and 3(P3 − P2) (red, drawn at 0.15×), and it stays inside the convex hull of the control points (yellow); green dashes are its exact tight bounding box from the roots of Q′.".into(),
         figure: fig,
         extra: None,
+        png: None,
     }
 }
 
@@ -420,6 +455,7 @@ fn bernstein_figure() -> Entry {
         caption: "The cubic Bernstein polynomials Bᵢ(u) = C(3, i) uⁱ (1 − u)³⁻ⁱ are non-negative on [0, 1] and sum to one (dashed): every curve point is a weighted average of the control points.".into(),
         figure: fig,
         extra: None,
+        png: None,
     }
 }
 
@@ -462,6 +498,7 @@ fn de_casteljau_figure() -> Entry {
         caption: "Repeated linear interpolation at u = 0.5: the control polygon (grey), its midpoints (green), their midpoints (orange) and the point Q(0.5) (red). The left and right edges of the triangle are the control polygons of the two halves.".into(),
         figure: fig,
         extra: None,
+        png: None,
     }
 }
 
@@ -486,6 +523,7 @@ fn hermite_figure() -> Entry {
         caption: "Q(u) = U · M_H · [P0 P1 R0 R1]ᵀ: two points and two tangents. The same curve as the cubic Bezier with handles P0 + R0/3 and P1 − R1/3 (grey dots).".into(),
         figure: fig,
         extra: None,
+        png: None,
     }
 }
 
@@ -545,6 +583,7 @@ fn bezier_3d_figure() -> Entry {
         caption: "A space curve lies inside the convex hull of its control points, and so inside their axis-aligned box (the parallelepiped, purple); orthographic camera at azimuth −60°, elevation 25°, with the curve's shadow on the box floor dashed.".into(),
         figure: fig,
         extra: None,
+        png: None,
     }
 }
 
@@ -580,6 +619,7 @@ fn affine_figure() -> Entry {
         caption: "Affine invariance: the curve of the transformed control points (orange) passes through the transformed points of the original curve (red dots) — here a rotation by 0.6 rad, a shear and a translation.".into(),
         figure: fig,
         extra: None,
+        png: None,
     }
 }
 
