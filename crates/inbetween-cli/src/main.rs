@@ -8,6 +8,10 @@
 //! inbetween length [FILE] [--accuracy A] [--from T --to T | --at-length S]
 //! inbetween flatten [FILE] [--method adaptive|step|subdivide|flat] [--tolerance τ] [-o FILE]
 //! inbetween fit [POINTS.csv] [--tolerance τ] [-o curve.json]
+//! inbetween track [FILE] [--rate R | --at T,..] [--format csv|json] [-o FILE]
+//! inbetween face blend [--model M.glb] --weights a=1,.. | --controls "jaw open=0.5" [--plane ..|--mask M.json --inside ..] -o OUT.obj|png
+//! inbetween face pca [--model M.glb | --poses A.obj,B.obj,..]
+//! inbetween face bake [--model M.glb] [--animation NAME | --controls C.json] [--rate R] -o DIR
 //! ```
 //!
 //! A missing FILE or `-` reads standard input. Errors print one line
@@ -15,6 +19,7 @@
 
 mod cmd;
 mod figures;
+mod ict;
 mod input;
 
 use std::process::ExitCode;
@@ -47,6 +52,8 @@ enum Command {
     Track(cmd::track::Args),
     /// Fit a G1 Bezier path to points (CSV in, curve description out).
     Fit(cmd::fit::Args),
+    /// Facial animation: blend poses (regional blends, rig controls), PCA, bake.
+    Face(cmd::face::Args),
 }
 
 fn main() -> ExitCode {
@@ -60,6 +67,7 @@ fn main() -> ExitCode {
         Command::Flatten(a) => cmd::flatten::run(a),
         Command::Fit(a) => cmd::fit::run(a),
         Command::Track(a) => cmd::track::run(a),
+        Command::Face(a) => cmd::face::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -308,11 +308,29 @@ impl Rig {
     /// per keyed control (by name); unkeyed controls rest. Values are clamped into each
     /// control's range (a Bezier key may overshoot).
     pub fn animate(&self, tracks: &[(&str, Track<f32>)], t: f32) -> Result<Vec<f32>> {
+        let keyed: Vec<(&str, f32)> = tracks
+            .iter()
+            .map(|(name, track)| (*name, track.sample(t)))
+            .collect();
+        self.weights_clamped(&keyed)
+    }
+
+    /// [`Rig::weights`] with each value clamped into its control's range first (for
+    /// values from curves, which may overshoot a little).
+    pub fn weights_clamped(&self, values: &[(&str, f32)]) -> Result<Vec<f32>> {
         let mut all: Vec<f32> = self.controls.iter().map(|c| c.rest).collect();
-        for (name, track) in tracks {
+        for &(name, v) in values {
             let i = self.index(name)?;
             let (lo, hi) = self.controls[i].range;
-            all[i] = track.sample(t).clamp(lo, hi);
+            if v.is_nan() {
+                return Err(Error::OutOfRange {
+                    what: format!("control {name:?}"),
+                    value: f64::NAN,
+                    lo: lo as f64,
+                    hi: hi as f64,
+                });
+            }
+            all[i] = v.clamp(lo, hi);
         }
         self.weights_of(&all)
     }

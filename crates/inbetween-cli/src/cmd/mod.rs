@@ -1,6 +1,7 @@
 //! One module per subcommand.
 
 pub mod demo;
+pub mod face;
 pub mod fit;
 pub mod flatten;
 pub mod length;

@@ -7,7 +7,6 @@ use std::sync::OnceLock;
 
 use glam::{DVec2, Vec2, Vec3};
 use inbetween_anim::{HandleType, Interpolation, Key, Track};
-use inbetween_face::gltf_io::parse_gltf;
 use inbetween_face::render::{
     Pixmap, Shading, View, color_map, ict_overlays, png_bytes, render, side_by_side,
 };
@@ -16,19 +15,12 @@ use inbetween_io::figure::{Anchor, Figure, Item, Stroke, palette};
 
 use super::{Entry, H, W, dots};
 
-/// The ICT head with its 53 ARKit-style expression shapes.
-pub static ICT_GLB: &[u8] =
-    include_bytes!("../../../../inbetween-face/data/ict-facekit/ict_face_arkit53.glb");
-
-/// The credit every figure of the head carries.
-const CREDIT: &str =
-    "Face model: ICT-FaceKit (ICT Face Model Light), USC Institute for Creative Technologies, MIT License.";
+use crate::ict::CREDIT;
 
 fn head() -> &'static Blendshapes {
     static HEAD: OnceLock<Blendshapes> = OnceLock::new();
     HEAD.get_or_init(|| {
-        let model =
-            parse_gltf("ict_face_arkit53.glb", "ict", ICT_GLB, None).expect("the embedded head loads");
+        let model = crate::ict::model();
         Blendshapes::from_morph_model(&model).expect("its targets fit its mesh")
     })
 }
