@@ -110,6 +110,40 @@ pub fn sample_times(lo: f32, hi: f32, n: usize, rng: &mut SplitMix64) -> (Vec<f3
     (sorted, shuffled)
 }
 
+/// The ICT head (26,719 vertices, 53 expression shapes) from the face crate's data.
+pub fn ict_head() -> inbetween_face::Blendshapes {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../inbetween-face/data/ict-facekit/ict_face_arkit53.glb");
+    let model = inbetween_face::gltf_io::read_gltf(&path).expect("the ICT head is in the face crate's data");
+    inbetween_face::Blendshapes::from_morph_model(&model).expect("its targets fit")
+}
+
+/// A production-scale rig synthesised from the real head: `vertices` vertices (the
+/// head's, then copies of its first vertices shifted sideways by 30 cm) and `shapes`
+/// delta shapes, each `a·Δᵢ + b·Δⱼ` of two real expressions with random `a, b ∈ [0.5,
+/// 1)` (so each moves the union of the two supports, like real shapes, sparse).
+pub fn production_face(vertices: usize, shapes: usize, seed: u64) -> (Vec<glam::Vec3>, Vec<Vec<glam::Vec3>>) {
+    let head = ict_head();
+    let n0 = head.neutral().positions().len();
+    let at = |v: usize| v % n0;
+    let shift = |v: usize| glam::Vec3::new(30.0 * (v / n0) as f32, 0.0, 0.0);
+    let neutral = (0..vertices)
+        .map(|v| head.neutral().positions()[at(v)] + shift(v))
+        .collect();
+    let real = head.deltas();
+    let mut rng = SplitMix64(seed);
+    let deltas = (0..shapes)
+        .map(|k| {
+            let (i, j) = (k % real.len(), (rng.next_u64() % real.len() as u64) as usize);
+            let (a, b) = (0.75 + 0.25 * rng.unit() as f32, 0.75 + 0.25 * rng.unit() as f32);
+            (0..vertices)
+                .map(|v| real[i][at(v)] * a + real[j][at(v)] * b)
+                .collect()
+        })
+        .collect();
+    (neutral, deltas)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -20,7 +20,6 @@
 
 use glam::Vec3;
 use half::f16;
-use half::slice::HalfFloatSliceExt;
 use rayon::prelude::*;
 
 use crate::blendshape::Blendshapes;
@@ -39,14 +38,15 @@ pub enum Layout {
 }
 
 /// The floats each parallel task owns: 16 KB, with four shapes' 16 KB streaming past.
-const CHUNK: usize = 4096;
+const CHUNK: usize = 2048;
 
 enum Store {
     Dense(Vec<Vec<f32>>),
-    Half(Vec<Vec<f16>>),
+    /// IEEE half bits.
+    Half(Vec<Vec<u16>>),
     Quantized(Vec<(Vec<i16>, [f32; 3])>),
-    /// Per delta: vertex indices, then x, y, z deltas of those vertices.
-    Sparse(Vec<(Vec<u32>, [Vec<f32>; 3])>),
+    /// Per delta: the moved vertices' indices (sorted) and their deltas.
+    Sparse(Vec<(Vec<u32>, Vec<[f32; 3]>)>),
 }
 
 /// A blendshape model prepared for fast evaluation in one [`Layout`].
@@ -96,7 +96,11 @@ impl Evaluator {
             Layout::Dense => Store::Dense(soa),
             Layout::Half => Store::Half(
                 soa.iter()
-                    .map(|d| d.iter().map(|&v| f16::from_f32(v)).collect())
+                    .map(|d| {
+                        d.iter()
+                            .map(|&v| f16::from_f32(v.clamp(-65504.0, 65504.0)).to_bits())
+                            .collect()
+                    })
                     .collect(),
             ),
             Layout::Quantized => Store::Quantized(
@@ -120,9 +124,8 @@ impl Evaluator {
                     .map(|d| {
                         let moved: Vec<u32> =
                             (0..n as u32).filter(|&i| d[i as usize] != Vec3::ZERO).collect();
-                        let axis = |f: fn(&Vec3) -> f32| moved.iter().map(|&i| f(&d[i as usize])).collect();
-                        let xyz = [axis(|p| p.x), axis(|p| p.y), axis(|p| p.z)];
-                        (moved, xyz)
+                        let values = moved.iter().map(|&i| d[i as usize].to_array()).collect();
+                        (moved, values)
                     })
                     .collect(),
             ),
@@ -181,6 +184,36 @@ impl Evaluator {
             .enumerate()
             .filter(|&(_, c)| c != 0.0)
             .collect();
+        if let Store::Sparse(sparse) = &self.store {
+            // By vertex range, the x, y and z parts together: each shape's moved
+            // vertices in the range are found once and scattered into all three.
+            let n = self.n;
+            let (x, rest) = out.split_at_mut(n);
+            let (y, z) = rest.split_at_mut(n);
+            x.par_chunks_mut(CHUNK)
+                .zip(y.par_chunks_mut(CHUNK))
+                .zip(z.par_chunks_mut(CHUNK))
+                .enumerate()
+                .for_each(|(chunk, ((x, y), z))| {
+                    let v0 = chunk * CHUNK;
+                    let v1 = v0 + x.len();
+                    x.copy_from_slice(&self.neutral[v0..v1]);
+                    y.copy_from_slice(&self.neutral[n + v0..n + v1]);
+                    z.copy_from_slice(&self.neutral[2 * n + v0..2 * n + v1]);
+                    for &(k, c) in &active {
+                        let (indices, values) = &sparse[k];
+                        let from = indices.partition_point(|&i| (i as usize) < v0);
+                        let to = indices.partition_point(|&i| (i as usize) < v1);
+                        for (&i, d) in indices[from..to].iter().zip(&values[from..to]) {
+                            let i = i as usize - v0;
+                            x[i] += c * d[0];
+                            y[i] += c * d[1];
+                            z[i] += c * d[2];
+                        }
+                    }
+                });
+            return;
+        }
         out.par_chunks_mut(CHUNK).enumerate().for_each(|(chunk, slice)| {
             let start = chunk * CHUNK;
             slice.copy_from_slice(&self.neutral[start..start + slice.len()]);
@@ -195,101 +228,95 @@ impl Evaluator {
         from_soa(&out)
     }
 
-    /// Adds the active deltas to `slice`, the floats `start..` of the output.
+    /// Adds the active deltas to `slice`, the floats `start..` of the output, axis
+    /// segment by axis segment (a chunk may straddle the end of the x or y part).
     fn accumulate(&self, active: &[(usize, f32)], start: usize, slice: &mut [f32]) {
-        let len = slice.len();
-        let range = start..start + len;
-        match &self.store {
-            Store::Dense(d) => {
-                for block in active.chunks(4) {
-                    match block {
-                        [a, b, c, e] => axpy4(
-                            slice,
-                            [a.1, b.1, c.1, e.1],
-                            [
-                                &d[a.0][range.clone()],
-                                &d[b.0][range.clone()],
-                                &d[c.0][range.clone()],
-                                &d[e.0][range.clone()],
-                            ],
-                        ),
-                        rest => {
-                            for &(k, c) in rest {
-                                axpy(slice, c, &d[k][range.clone()]);
-                            }
-                        }
-                    }
+        let mut j = start;
+        while j < start + slice.len() {
+            let axis = j / self.n;
+            let end = ((axis + 1) * self.n).min(start + slice.len());
+            let out = &mut slice[j - start..end - start];
+            match &self.store {
+                Store::Dense(d) => blocked(out, active, |k| &d[k][j..end], |v: f32| v),
+                Store::Half(h) => blocked(out, active, |k| &h[k][j..end], half_to_f32),
+                Store::Quantized(q) => {
+                    let scaled: Vec<(usize, f32)> =
+                        active.iter().map(|&(k, c)| (k, c * q[k].1[axis])).collect();
+                    blocked(out, &scaled, |k| &q[k].0[j..end], |v: i16| v as f32)
                 }
+                Store::Sparse(_) => unreachable!("sparse frames are evaluated by vertex range"),
             }
-            Store::Half(h) => {
-                let mut buf = vec![[0.0f32; CHUNK]; 4];
-                for block in active.chunks(4) {
-                    for (b, &(k, _)) in buf.iter_mut().zip(block) {
-                        h[k][range.clone()].convert_to_f32_slice(&mut b[..len]);
-                    }
-                    if let [a, b, c, e] = block {
-                        axpy4(
-                            slice,
-                            [a.1, b.1, c.1, e.1],
-                            [&buf[0][..len], &buf[1][..len], &buf[2][..len], &buf[3][..len]],
-                        );
-                    } else {
-                        for (b, &(_, c)) in buf.iter().zip(block) {
-                            axpy(slice, c, &b[..len]);
-                        }
-                    }
-                }
-            }
-            Store::Quantized(q) => {
-                for &(k, c) in active {
-                    let (values, scale) = &q[k];
-                    // The chunk may straddle an axis boundary: split at it.
-                    let mut j = start;
-                    while j < start + len {
-                        let axis = j / self.n;
-                        let end = ((axis + 1) * self.n).min(start + len);
-                        let f = c * scale[axis];
-                        for (o, &v) in slice[j - start..end - start].iter_mut().zip(&values[j..end]) {
-                            *o += f * v as f32;
-                        }
-                        j = end;
-                    }
-                }
-            }
-            Store::Sparse(s) => {
-                for &(k, c) in active {
-                    let (indices, xyz) = &s[k];
-                    let mut j = start;
-                    while j < start + len {
-                        let axis = j / self.n;
-                        let end = ((axis + 1) * self.n).min(start + len);
-                        let (v0, v1) = ((j - axis * self.n) as u32, (end - axis * self.n) as u32);
-                        let from = indices.partition_point(|&i| i < v0);
-                        let to = indices.partition_point(|&i| i < v1);
-                        let base = axis * self.n;
-                        for (&i, &d) in indices[from..to].iter().zip(&xyz[axis][from..to]) {
-                            slice[base + i as usize - start] += c * d;
-                        }
-                        j = end;
-                    }
-                }
-            }
+            j = end;
         }
     }
 }
 
+/// `out += Σ cₖ·conv(rowₖ)` over the active rows, eight rows per pass (then four, then
+/// one), so each pass reads and writes `out` once for many rows.
 #[inline]
-fn axpy(out: &mut [f32], c: f32, d: &[f32]) {
-    for (o, &v) in out.iter_mut().zip(d) {
-        *o += c * v;
+fn blocked<'a, T: Copy + 'a>(
+    out: &mut [f32],
+    active: &[(usize, f32)],
+    row: impl Fn(usize) -> &'a [T],
+    conv: impl Fn(T) -> f32 + Copy,
+) {
+    let n = out.len();
+    let mut eights = active.chunks_exact(8);
+    for block in &mut eights {
+        let c: [f32; 8] = std::array::from_fn(|i| block[i].1);
+        let d: [&[T]; 8] = std::array::from_fn(|i| &row(block[i].0)[..n]);
+        for i in 0..n {
+            out[i] += (c[0] * conv(d[0][i]) + c[1] * conv(d[1][i]))
+                + (c[2] * conv(d[2][i]) + c[3] * conv(d[3][i]))
+                + ((c[4] * conv(d[4][i]) + c[5] * conv(d[5][i]))
+                    + (c[6] * conv(d[6][i]) + c[7] * conv(d[7][i])));
+        }
+    }
+    let mut fours = eights.remainder().chunks_exact(4);
+    for block in &mut fours {
+        let c: [f32; 4] = std::array::from_fn(|i| block[i].1);
+        let d: [&[T]; 4] = std::array::from_fn(|i| &row(block[i].0)[..n]);
+        for i in 0..n {
+            out[i] +=
+                (c[0] * conv(d[0][i]) + c[1] * conv(d[1][i])) + (c[2] * conv(d[2][i]) + c[3] * conv(d[3][i]));
+        }
+    }
+    for &(k, c) in fours.remainder() {
+        let d = &row(k)[..n];
+        for i in 0..n {
+            out[i] += c * conv(d[i]);
+        }
     }
 }
 
-#[inline]
-fn axpy4(out: &mut [f32], c: [f32; 4], d: [&[f32]; 4]) {
-    let n = out.len();
-    let (d0, d1, d2, d3) = (&d[0][..n], &d[1][..n], &d[2][..n], &d[3][..n]);
-    for i in 0..n {
-        out[i] += c[0] * d0[i] + c[1] * d1[i] + c[2] * d2[i] + c[3] * d3[i];
+/// IEEE half bits to `f32`, branch-free so that it vectorises: normal halves by moving
+/// the fields into place (exponent rebiased by 112), subnormal halves (and zero) as
+/// `mantissa · 2⁻²⁴`, selected by a mask. (The shortcut of rescaling by 2¹¹² would
+/// multiply denormal `f32`s for the many tiny deltas, which is slow.) The stored deltas
+/// are finite, so infinities and NaN do not occur.
+#[inline(always)]
+fn half_to_f32(h: u16) -> f32 {
+    let h = h as u32;
+    let sign = (h & 0x8000) << 16;
+    let exponent = (h >> 10) & 0x1f;
+    let mantissa = h & 0x3ff;
+    let normal = ((exponent + 112) << 23) | (mantissa << 13);
+    let subnormal = (mantissa as f32 * f32::from_bits(0x3380_0000)).to_bits();
+    let is_normal = 0u32.wrapping_sub((exponent != 0) as u32);
+    f32::from_bits(sign | (normal & is_normal) | (subnormal & !is_normal))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn half_conversion_is_exact_for_every_finite_half() {
+        for bits in 0..=u16::MAX {
+            let h = f16::from_bits(bits);
+            if h.is_finite() {
+                assert_eq!(half_to_f32(bits).to_bits(), h.to_f32().to_bits(), "{bits:#06x}");
+            }
+        }
     }
 }

@@ -38,6 +38,7 @@ pub struct ReconstructionError {
     pub worst_vertex: usize,
 }
 
+/// `X̄ᵀ` (one centred pose per column) and the mean.
 fn data_matrix(poses: &[Vec<Vec3>]) -> Result<(Mat<f64>, Vec<f64>)> {
     let m = poses.len();
     if m < 2 {
@@ -69,17 +70,40 @@ fn data_matrix(poses: &[Vec<Vec3>]) -> Result<(Mat<f64>, Vec<f64>)> {
     for v in &mut mean {
         *v /= m as f64;
     }
-    let x = Mat::from_fn(m, d, |r, c| poses[r][c / 3][c % 3] as f64 - mean[c]);
-    Ok((x, mean))
+    // Built as X̄ᵀ (3n × m, column-major: each pose one contiguous column, filled in
+    // order) and used through its transpose.
+    let mut xt = Mat::<f64>::zeros(d, m);
+    for (r, p) in poses.iter().enumerate() {
+        let column = xt.col_as_slice_mut(r);
+        for (i, v) in p.iter().enumerate() {
+            column[3 * i] = v.x as f64 - mean[3 * i];
+            column[3 * i + 1] = v.y as f64 - mean[3 * i + 1];
+            column[3 * i + 2] = v.z as f64 - mean[3 * i + 2];
+        }
+    }
+    Ok((xt, mean))
 }
 
 impl Pca {
     /// PCA by the Gram matrix, keeping at most `max_components` components (all with
     /// non-negligible variance when `None`).
     pub fn fit(poses: &[Vec<Vec3>], max_components: Option<usize>) -> Result<Pca> {
-        let (x, mean) = data_matrix(poses)?;
+        let (xt, mean) = data_matrix(poses)?;
+        let x = xt.transpose();
         let m = x.nrows();
-        let gram = &x * x.transpose();
+        // Only the lower half of the symmetric Gram matrix is computed (and read).
+        let mut gram = Mat::<f64>::zeros(m, m);
+        faer::linalg::matmul::triangular::matmul(
+            gram.as_mut(),
+            faer::linalg::matmul::triangular::BlockStructure::TriangularLower,
+            faer::Accum::Replace,
+            x,
+            faer::linalg::matmul::triangular::BlockStructure::Rectangular,
+            xt.as_ref(),
+            faer::linalg::matmul::triangular::BlockStructure::Rectangular,
+            1.0,
+            faer::get_global_parallelism(),
+        );
         let eigen = gram
             .self_adjoint_eigen(Side::Lower)
             .map_err(|e| Error::Invalid(format!("the eigendecomposition failed: {e:?}")))?;
@@ -95,7 +119,7 @@ impl Pca {
         // V_kᵀ = Σ_k⁻¹ U_kᵀ X̄, then one Cholesky QR pass (V ← L⁻¹V with LLᵀ = VVᵀ)
         // to make the rows orthonormal to rounding.
         let ut = Mat::from_fn(keep, m, |r, c| u[(c, order[r])] / singular[r]);
-        let mut components = &ut * &x;
+        let mut components = &ut * x;
         if keep > 0 {
             let c = &components * components.transpose();
             if let Ok(llt) = c.llt(Side::Lower) {

@@ -1,0 +1,107 @@
+//! Blendshape evaluation against the machine's memory bandwidth: a STREAM-style triad
+//! with the same thread count in the same run, then the real ICT head (53 shapes, all
+//! and 5 active) and a production-scale rig (30,000 vertices, 946 shapes synthesised
+//! from the real ones; all and 10 % active) in the dense, half, quantised and sparse
+//! layouts, on one thread and on all of them.
+//!
+//! `cargo bench -p inbetween-bench --bench face`
+//!
+//! Criterion reports time per frame; `face_report` turns the same cases into GB/s and
+//! the ratio to the triad.
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use inbetween_bench::{SplitMix64, ict_head, production_face};
+use inbetween_face::{Evaluator, Layout};
+
+/// Floats per triad array: 3 × 256 MB, beyond the caches.
+const TRIAD: usize = 64 << 20;
+
+fn triad(a: &mut [f32], b: &[f32], c: &[f32], s: f32) {
+    use rayon::prelude::*;
+    a.par_chunks_mut(1 << 16)
+        .zip(b.par_chunks(1 << 16))
+        .zip(c.par_chunks(1 << 16))
+        .for_each(|((a, b), c)| {
+            for i in 0..a.len() {
+                a[i] = b[i] + s * c[i];
+            }
+        });
+}
+
+fn active(count: usize, every: usize) -> Vec<f32> {
+    let mut rng = SplitMix64(5);
+    (0..count)
+        .map(|k| {
+            if k % every == 0 {
+                0.1 + 0.9 * (rng.unit() as f32 * 0.5 + 0.5)
+            } else {
+                0.0
+            }
+        })
+        .collect()
+}
+
+fn bench_face(c: &mut Criterion) {
+    let threads = [1, rayon::current_num_threads()];
+    let pools: Vec<rayon::ThreadPool> = threads
+        .iter()
+        .map(|&t| {
+            rayon::ThreadPoolBuilder::new()
+                .num_threads(t)
+                .build()
+                .expect("a pool")
+        })
+        .collect();
+    let mut g = c.benchmark_group("face");
+    g.sample_size(10);
+    let (mut a, b, cc) = (vec![0.0f32; TRIAD], vec![1.0f32; TRIAD], vec![2.0f32; TRIAD]);
+    for (pool, t) in pools.iter().zip(threads) {
+        g.bench_function(format!("triad {t} thread(s), 768 MB"), |bench| {
+            bench.iter(|| pool.install(|| triad(&mut a, &b, &cc, 0.5)))
+        });
+    }
+    drop((a, b, cc));
+    let head = ict_head();
+    let n = head.neutral().positions().len();
+    for (label, every) in [("53 active", 1), ("5 active", 11)] {
+        let w = active(head.len(), every);
+        let coefficients = head.coefficients(&w).expect("valid");
+        for layout in [Layout::Dense, Layout::Sparse] {
+            let eval = Evaluator::new(&head, layout);
+            let mut out = vec![0.0f32; 3 * n];
+            for (pool, t) in pools.iter().zip(threads) {
+                g.bench_function(format!("ICT head, {label}, {layout:?}, {t} thread(s)"), |bench| {
+                    bench.iter(|| pool.install(|| eval.evaluate_into(black_box(&coefficients), &mut out)))
+                });
+            }
+        }
+    }
+    let (neutral, deltas) = production_face(30_000, 946, 9);
+    for layout in [Layout::Dense, Layout::Half, Layout::Quantized, Layout::Sparse] {
+        let eval = Evaluator::from_deltas(&neutral, &deltas, layout);
+        let mut out = vec![0.0f32; 3 * neutral.len()];
+        for (label, every) in [("all 946 active", 1), ("10% active", 10)] {
+            let coefficients = active(deltas.len(), every);
+            for (pool, t) in pools.iter().zip(threads) {
+                g.bench_function(
+                    format!("946 shapes, {label}, {layout:?}, {t} thread(s)"),
+                    |bench| {
+                        bench.iter(|| pool.install(|| eval.evaluate_into(black_box(&coefficients), &mut out)))
+                    },
+                );
+            }
+        }
+    }
+    g.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default()
+        .warm_up_time(std::time::Duration::from_millis(500))
+        .measurement_time(std::time::Duration::from_secs(2));
+    targets = bench_face
+}
+criterion_main!(benches);
