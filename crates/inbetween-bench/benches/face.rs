@@ -12,36 +12,11 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use inbetween_bench::{SplitMix64, ict_head, production_face};
+use inbetween_bench::{active_weights, ict_head, production_face, triad};
 use inbetween_face::{Evaluator, Layout};
 
 /// Floats per triad array: 3 × 256 MB, beyond the caches.
 const TRIAD: usize = 64 << 20;
-
-fn triad(a: &mut [f32], b: &[f32], c: &[f32], s: f32) {
-    use rayon::prelude::*;
-    a.par_chunks_mut(1 << 16)
-        .zip(b.par_chunks(1 << 16))
-        .zip(c.par_chunks(1 << 16))
-        .for_each(|((a, b), c)| {
-            for i in 0..a.len() {
-                a[i] = b[i] + s * c[i];
-            }
-        });
-}
-
-fn active(count: usize, every: usize) -> Vec<f32> {
-    let mut rng = SplitMix64(5);
-    (0..count)
-        .map(|k| {
-            if k % every == 0 {
-                0.1 + 0.9 * (rng.unit() as f32 * 0.5 + 0.5)
-            } else {
-                0.0
-            }
-        })
-        .collect()
-}
 
 fn bench_face(c: &mut Criterion) {
     let threads = [1, rayon::current_num_threads()];
@@ -66,7 +41,7 @@ fn bench_face(c: &mut Criterion) {
     let head = ict_head();
     let n = head.neutral().positions().len();
     for (label, every) in [("53 active", 1), ("5 active", 11)] {
-        let w = active(head.len(), every);
+        let w = active_weights(head.len(), every);
         let coefficients = head.coefficients(&w).expect("valid");
         for layout in [Layout::Dense, Layout::Sparse] {
             let eval = Evaluator::new(&head, layout);
@@ -83,7 +58,7 @@ fn bench_face(c: &mut Criterion) {
         let eval = Evaluator::from_deltas(&neutral, &deltas, layout);
         let mut out = vec![0.0f32; 3 * neutral.len()];
         for (label, every) in [("all 946 active", 1), ("10% active", 10)] {
-            let coefficients = active(deltas.len(), every);
+            let coefficients = active_weights(deltas.len(), every);
             for (pool, t) in pools.iter().zip(threads) {
                 g.bench_function(
                     format!("946 shapes, {label}, {layout:?}, {t} thread(s)"),

@@ -6,9 +6,8 @@
 
 use std::time::Instant;
 
-use inbetween_bench::{SplitMix64, ict_head, production_face};
+use inbetween_bench::{SplitMix64, active_weights, ict_head, production_face, triad};
 use inbetween_face::{Evaluator, Layout, Pca};
-use rayon::prelude::*;
 
 fn best(reps: usize, mut f: impl FnMut()) -> f64 {
     (0..reps)
@@ -23,32 +22,8 @@ fn best(reps: usize, mut f: impl FnMut()) -> f64 {
 fn triad_gbs(pool: &rayon::ThreadPool) -> f64 {
     let n = 64 << 20;
     let (mut a, b, c) = (vec![0.0f32; n], vec![1.0f32; n], vec![2.0f32; n]);
-    let t = best(5, || {
-        pool.install(|| {
-            a.par_chunks_mut(1 << 16)
-                .zip(b.par_chunks(1 << 16))
-                .zip(c.par_chunks(1 << 16))
-                .for_each(|((a, b), c)| {
-                    for i in 0..a.len() {
-                        a[i] = b[i] + 0.5 * c[i];
-                    }
-                })
-        })
-    });
+    let t = best(5, || pool.install(|| triad(&mut a, &b, &c, 0.5)));
     (12 * n) as f64 / t / 1e9
-}
-
-fn active(count: usize, every: usize) -> Vec<f32> {
-    let mut rng = SplitMix64(5);
-    (0..count)
-        .map(|k| {
-            if k % every == 0 {
-                0.1 + 0.9 * (rng.unit() as f32 * 0.5 + 0.5)
-            } else {
-                0.0
-            }
-        })
-        .collect()
 }
 
 fn main() {
@@ -90,7 +65,9 @@ fn main() {
         &[][..]
     } {
         let every = *every;
-        let c = head.coefficients(&active(head.len(), every)).expect("valid");
+        let c = head
+            .coefficients(&active_weights(head.len(), every))
+            .expect("valid");
         for layout in [Layout::Dense, Layout::Sparse] {
             report(label, &Evaluator::new(&head, layout), &c, layout);
         }
@@ -104,7 +81,7 @@ fn main() {
         let layout = *layout;
         let eval = Evaluator::from_deltas(&neutral, &deltas, layout);
         for (label, every) in [("946 shapes, all active", 1), ("946 shapes, 10% active", 10)] {
-            report(label, &eval, &active(deltas.len(), every), layout);
+            report(label, &eval, &active_weights(deltas.len(), every), layout);
         }
     }
     if pca {

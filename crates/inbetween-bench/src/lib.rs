@@ -144,6 +144,35 @@ pub fn production_face(vertices: usize, shapes: usize, seed: u64) -> (Vec<glam::
     (neutral, deltas)
 }
 
+/// Blendshape weights for the face benchmarks: every `every`-th of `count` shapes
+/// active at a weight in `[0.1, 1)`, the others 0.
+pub fn active_weights(count: usize, every: usize) -> Vec<f32> {
+    let mut rng = SplitMix64(5);
+    (0..count)
+        .map(|k| {
+            if k % every == 0 {
+                0.1 + 0.9 * (rng.unit() as f32 * 0.5 + 0.5)
+            } else {
+                0.0
+            }
+        })
+        .collect()
+}
+
+/// The STREAM triad `a = b + s·c` over rayon's current pool (12 bytes per element
+/// moved).
+pub fn triad(a: &mut [f32], b: &[f32], c: &[f32], s: f32) {
+    use rayon::prelude::*;
+    a.par_chunks_mut(1 << 16)
+        .zip(b.par_chunks(1 << 16))
+        .zip(c.par_chunks(1 << 16))
+        .for_each(|((a, b), c)| {
+            for i in 0..a.len() {
+                a[i] = b[i] + s * c[i];
+            }
+        });
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
