@@ -73,6 +73,16 @@ pub fn parse_gltf(file: &str, stem: &str, bytes: &[u8], base: Option<&Path>) -> 
         file: file.clone(),
         message,
     };
+    // The gltf crate's GLB reader subtracts the header size from the declared length
+    // unchecked (an overflow for a declared length under 12): reject that here.
+    if bytes.len() >= 12 && &bytes[..4] == b"glTF" {
+        let declared = u32::from_le_bytes([bytes[8], bytes[9], bytes[10], bytes[11]]);
+        if declared < 12 {
+            return Err(fail(format!(
+                "the GLB header declares {declared} bytes, less than the header itself"
+            )));
+        }
+    }
     let gltf = gltf::Gltf::from_slice(bytes).map_err(|e| fail(e.to_string()))?;
     let mut buffers = Vec::new();
     for buffer in gltf.buffers() {

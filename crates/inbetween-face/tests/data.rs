@@ -137,6 +137,12 @@ fn bad_files_give_errors_naming_file_and_element() {
     let err = read_gltf(&path).unwrap_err();
     assert!(matches!(err, Error::Gltf { .. }), "{err}");
     assert!(err.to_string().contains("cut.glb"), "{err}");
+    // A GLB header declaring fewer bytes than itself (found by the fuzzer: the gltf
+    // crate's reader would overflow).
+    let mut bad = glb[..64].to_vec();
+    bad[8..12].copy_from_slice(&3u32.to_le_bytes());
+    let err = inbetween_face::gltf_io::parse_gltf("bad.glb", "bad", &bad, None).unwrap_err();
+    assert!(err.to_string().contains("less than the header"), "{err}");
     // Meshes that do not correspond: MediaPipe's face against the ICT head.
     let mp = read_obj(&data("mediapipe/canonical_face_model.obj")).unwrap();
     assert_eq!(mp.positions().len(), 468);
