@@ -669,7 +669,19 @@ mod tests {
         let entries = entries();
         assert!(entries.len() >= 20);
         for e in &entries {
-            assert!(!e.figure.items.is_empty(), "{}", e.file);
+            match &e.png {
+                // A rendered picture: PNG bytes of the size the page states.
+                Some(png) => {
+                    assert!(
+                        e.file.ends_with(".png") && png.starts_with(b"\x89PNG"),
+                        "{}",
+                        e.file
+                    );
+                    let width = u32::from_be_bytes([png[16], png[17], png[18], png[19]]);
+                    assert_eq!(width as f64, e.figure.width, "{}", e.file);
+                }
+                None => assert!(!e.figure.items.is_empty(), "{}", e.file),
+            }
             assert!(e.caption.len() > 40, "{}", e.file);
         }
         let html = page(&entries);
