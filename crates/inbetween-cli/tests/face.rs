@@ -97,6 +97,37 @@ fn bake_writes_one_obj_per_frame() {
 }
 
 #[test]
+fn bake_to_glb_round_trips() {
+    let glb = temp("baked.glb");
+    let o = run(&["face", "bake", "--rate", "3", "-o", glb.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let back = inbetween_face::gltf_io::read_gltf(&glb).unwrap();
+    assert_eq!(back.targets.len(), 53);
+    assert_eq!(back.targets[26].0, "jawOpen");
+    assert_eq!(back.mesh.positions().len(), 26_719);
+    let anim = &back.animations[0];
+    assert_eq!(anim.span(), (0.0, 7.0));
+    // The demo animation has the smile at t = 1 s and jawOpen at 3 s, both sampled
+    // frames at 3 frames per second.
+    let w = anim.sample(1.0);
+    assert!((w[45] - 1.0).abs() < 1e-6, "mouthSmile_L {}", w[45]);
+    assert!((anim.sample(3.0)[26] - 1.0).abs() < 1e-6);
+    // The targets survive exactly.
+    let original = inbetween_face::gltf_io::parse_gltf(
+        "ict",
+        "ict",
+        &std::fs::read(
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../inbetween-face/data/ict-facekit/ict_face_arkit53.glb"),
+        )
+        .unwrap(),
+        None,
+    )
+    .unwrap();
+    assert_eq!(original.targets[26].1, back.targets[26].1);
+}
+
+#[test]
 fn bad_input_is_one_line() {
     for (args, want) in [
         (

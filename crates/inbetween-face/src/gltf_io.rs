@@ -311,3 +311,277 @@ fn read_animations(
     }
     Ok(out)
 }
+
+/// A weight animation to write: key times and, per key, one weight per target (LINEAR).
+#[derive(Clone, Debug, PartialEq)]
+pub struct BakedWeights {
+    /// The animation's name.
+    pub name: String,
+    /// Key times, increasing.
+    pub times: Vec<f32>,
+    /// Per key, the weights.
+    pub weights: Vec<Vec<f32>>,
+}
+
+/// The GLB bytes of `mesh` with morph targets `targets` (name and per-vertex deltas;
+/// names in `mesh.extras.targetNames`) and an optional weight animation sampled at its
+/// keys (LINEAR), for viewers and engines to play back.
+pub fn glb_bytes(
+    mesh: &Mesh,
+    targets: &[(String, Vec<Vec3>)],
+    animation: Option<&BakedWeights>,
+    copyright: &str,
+) -> Result<Vec<u8>> {
+    use gltf::json::validation::Checked::Valid;
+    use gltf::json::validation::USize64;
+    use gltf::json::{self, accessor, animation as anim, buffer, mesh as jmesh};
+    let n = mesh.positions().len();
+    let invalid = |m: String| Error::Invalid(m);
+    for (name, d) in targets {
+        if d.len() != n {
+            return Err(Error::Mismatch {
+                reference: mesh.name().to_string(),
+                other: name.clone(),
+                what: format!("{} deltas for {n} vertices", d.len()),
+            });
+        }
+    }
+    if let Some(a) = animation {
+        if a.times.len() != a.weights.len() || a.times.is_empty() {
+            return Err(invalid(format!(
+                "animation {:?}: {} times for {} weight rows",
+                a.name,
+                a.times.len(),
+                a.weights.len()
+            )));
+        }
+        if a.times.windows(2).any(|w| !(w[1] > w[0])) || a.times.iter().any(|t| !t.is_finite()) {
+            return Err(invalid(format!(
+                "animation {:?}: key times must increase",
+                a.name
+            )));
+        }
+        if let Some(row) = a
+            .weights
+            .iter()
+            .position(|w| w.len() != targets.len() || w.iter().any(|x| !x.is_finite()))
+        {
+            return Err(invalid(format!(
+                "animation {:?}: key {row} needs {} finite weights",
+                a.name,
+                targets.len()
+            )));
+        }
+    }
+    let mut bin: Vec<u8> = Vec::new();
+    let mut root = json::Root {
+        asset: json::Asset {
+            copyright: Some(copyright.to_string()),
+            generator: Some("inbetween-face".into()),
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    // Appends floats (or u32s) as a buffer view and an accessor; returns the accessor.
+    let mut push = |root: &mut json::Root,
+                    bytes: Vec<u8>,
+                    count: usize,
+                    ty: accessor::Type,
+                    component: accessor::ComponentType,
+                    bounds: Option<(Vec<f32>, Vec<f32>)>,
+                    target: Option<buffer::Target>| {
+        while !bin.len().is_multiple_of(4) {
+            bin.push(0);
+        }
+        let view = root.push(buffer::View {
+            buffer: json::Index::new(0),
+            byte_length: USize64(bytes.len() as u64),
+            byte_offset: Some(USize64(bin.len() as u64)),
+            byte_stride: None,
+            name: None,
+            target: target.map(Valid),
+            extensions: None,
+            extras: Default::default(),
+        });
+        bin.extend_from_slice(&bytes);
+        let (min, max) = match bounds {
+            Some((lo, hi)) => (Some(json::Value::from(lo)), Some(json::Value::from(hi))),
+            None => (None, None),
+        };
+        root.push(accessor::Accessor {
+            buffer_view: Some(view),
+            byte_offset: None,
+            count: USize64(count as u64),
+            component_type: Valid(accessor::GenericComponentType(component)),
+            extensions: None,
+            extras: Default::default(),
+            type_: Valid(ty),
+            min,
+            max,
+            name: None,
+            normalized: false,
+            sparse: None,
+        })
+    };
+    let vec3_bytes = |v: &[Vec3]| {
+        v.iter()
+            .flat_map(|p| p.to_array())
+            .flat_map(f32::to_le_bytes)
+            .collect::<Vec<u8>>()
+    };
+    let bounds = |v: &[Vec3]| {
+        let (lo, hi) = v.iter().fold(
+            (Vec3::splat(f32::INFINITY), Vec3::splat(f32::NEG_INFINITY)),
+            |(a, b), p| (a.min(*p), b.max(*p)),
+        );
+        (lo.to_array().to_vec(), hi.to_array().to_vec())
+    };
+    let positions = push(
+        &mut root,
+        vec3_bytes(mesh.positions()),
+        n,
+        accessor::Type::Vec3,
+        accessor::ComponentType::F32,
+        Some(bounds(mesh.positions())),
+        Some(buffer::Target::ArrayBuffer),
+    );
+    let indices: Vec<u8> = mesh
+        .triangles()
+        .iter()
+        .flatten()
+        .flat_map(|i| i.to_le_bytes())
+        .collect();
+    let indices = push(
+        &mut root,
+        indices,
+        mesh.triangles().len() * 3,
+        accessor::Type::Scalar,
+        accessor::ComponentType::U32,
+        None,
+        Some(buffer::Target::ElementArrayBuffer),
+    );
+    let morphs: Vec<jmesh::MorphTarget> = targets
+        .iter()
+        .map(|(_, d)| jmesh::MorphTarget {
+            positions: Some(push(
+                &mut root,
+                vec3_bytes(d),
+                n,
+                accessor::Type::Vec3,
+                accessor::ComponentType::F32,
+                Some(bounds(d)),
+                Some(buffer::Target::ArrayBuffer),
+            )),
+            normals: None,
+            tangents: None,
+        })
+        .collect();
+    let names: Vec<&str> = targets.iter().map(|(name, _)| name.as_str()).collect();
+    let extras =
+        serde_json::value::RawValue::from_string(serde_json::json!({ "targetNames": names }).to_string())
+            .map_err(|e| invalid(e.to_string()))?;
+    let mesh_index = root.push(jmesh::Mesh {
+        extensions: None,
+        extras: Some(extras),
+        name: Some(mesh.name().to_string()),
+        primitives: vec![jmesh::Primitive {
+            attributes: [(Valid(jmesh::Semantic::Positions), positions)]
+                .into_iter()
+                .collect(),
+            extensions: None,
+            extras: Default::default(),
+            indices: Some(indices),
+            material: None,
+            mode: Valid(jmesh::Mode::Triangles),
+            targets: if morphs.is_empty() { None } else { Some(morphs) },
+        }],
+        weights: if targets.is_empty() {
+            None
+        } else {
+            Some(vec![0.0; targets.len()])
+        },
+    });
+    let node = root.push(json::Node {
+        mesh: Some(mesh_index),
+        name: Some(mesh.name().to_string()),
+        ..Default::default()
+    });
+    let scene = root.push(json::Scene {
+        extensions: None,
+        extras: Default::default(),
+        name: None,
+        nodes: vec![node],
+    });
+    root.scene = Some(scene);
+    if let Some(a) = animation {
+        let times: Vec<u8> = a.times.iter().flat_map(|t| t.to_le_bytes()).collect();
+        let lo = a.times[0];
+        let hi = a.times[a.times.len() - 1];
+        let input = push(
+            &mut root,
+            times,
+            a.times.len(),
+            accessor::Type::Scalar,
+            accessor::ComponentType::F32,
+            Some((vec![lo], vec![hi])),
+            None,
+        );
+        let values: Vec<u8> = a.weights.iter().flatten().flat_map(|w| w.to_le_bytes()).collect();
+        let output = push(
+            &mut root,
+            values,
+            a.times.len() * targets.len(),
+            accessor::Type::Scalar,
+            accessor::ComponentType::F32,
+            None,
+            None,
+        );
+        root.push(anim::Animation {
+            extensions: None,
+            extras: Default::default(),
+            channels: vec![anim::Channel {
+                sampler: json::Index::new(0),
+                target: anim::Target {
+                    extensions: None,
+                    extras: Default::default(),
+                    node,
+                    path: Valid(anim::Property::MorphTargetWeights),
+                },
+                extensions: None,
+                extras: Default::default(),
+            }],
+            name: Some(a.name.clone()),
+            samplers: vec![anim::Sampler {
+                extensions: None,
+                extras: Default::default(),
+                input,
+                interpolation: Valid(anim::Interpolation::Linear),
+                output,
+            }],
+        });
+    }
+    while !bin.len().is_multiple_of(4) {
+        bin.push(0);
+    }
+    root.push(buffer::Buffer {
+        byte_length: USize64(bin.len() as u64),
+        name: None,
+        uri: None,
+        extensions: None,
+        extras: Default::default(),
+    });
+    let mut text = json::serialize::to_string(&root).map_err(|e| invalid(e.to_string()))?;
+    while !text.len().is_multiple_of(4) {
+        text.push(' ');
+    }
+    let glb = gltf::binary::Glb {
+        header: gltf::binary::Header {
+            magic: *b"glTF",
+            version: 2,
+            length: (12 + 8 + text.len() + 8 + bin.len()) as u32,
+        },
+        json: std::borrow::Cow::Owned(text.into_bytes()),
+        bin: Some(std::borrow::Cow::Owned(bin)),
+    };
+    glb.to_vec().map_err(|e| invalid(e.to_string()))
+}

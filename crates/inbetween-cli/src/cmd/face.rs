@@ -24,8 +24,8 @@ enum FaceCommand {
     /// Principal components of the model's shapes (or of OBJ poses): variance per
     /// component and the counts for 80/90/95/99 %.
     Pca(PcaArgs),
-    /// Bake an animation (the model's glTF weight animation, or keyed rig controls) to
-    /// an OBJ sequence at a frame rate.
+    /// Bake an animation (the model's glTF weight animation, or keyed rig controls) at a
+    /// frame rate: an OBJ sequence, or a GLB with the morph targets and the weights.
     Bake(BakeArgs),
 }
 
@@ -105,7 +105,8 @@ struct BakeArgs {
     /// Frames per second.
     #[arg(long, default_value_t = 30.0)]
     rate: f64,
-    /// Folder for `frame_0000.obj`, … (created if missing).
+    /// Folder for `frame_0000.obj`, … (created if missing), or a `.glb` file: the mesh,
+    /// its morph targets and the baked weights as a LINEAR weight animation.
     #[arg(short, long)]
     out: PathBuf,
 }
@@ -389,6 +390,28 @@ fn bake(args: BakeArgs) -> Result<(), String> {
     let frames = ((span.1 - span.0) as f64 * args.rate).floor() as usize + 1;
     if frames > 100_000 {
         return Err(format!("{frames} frames is more than 100,000; lower --rate"));
+    }
+    if args
+        .out
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("glb"))
+    {
+        let times: Vec<f32> = (0..frames)
+            .map(|f| span.0 + (f as f64 / args.rate) as f32)
+            .collect();
+        let weights = times.iter().map(|&t| sample(t)).collect::<Result<Vec<_>, _>>()?;
+        let baked = inbetween_face::gltf_io::BakedWeights {
+            name: args.animation.clone().unwrap_or_else(|| "baked".into()),
+            times,
+            weights,
+        };
+        let bytes =
+            inbetween_face::gltf_io::glb_bytes(&model.mesh, &model.targets, Some(&baked), crate::ict::CREDIT)
+                .map_err(|e| e.to_string())?;
+        inbetween_io::atomic::write_atomic(&args.out, &bytes).map_err(|e| e.to_string())?;
+        println!("{frames} frames of weights in {}", args.out.display());
+        return Ok(());
     }
     std::fs::create_dir_all(&args.out).map_err(|e| format!("{}: {e}", args.out.display()))?;
     let bar = indicatif::ProgressBar::new(frames as u64);
