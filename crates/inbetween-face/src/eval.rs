@@ -238,7 +238,10 @@ impl Evaluator {
             let out = &mut slice[j - start..end - start];
             match &self.store {
                 Store::Dense(d) => blocked(out, active, |k| &d[k][j..end], |v: f32| v),
-                Store::Half(h) => blocked(out, active, |k| &h[k][j..end], half_to_f32),
+                Store::Half(h) => {
+                    let table = half_table();
+                    blocked(out, active, |k| &h[k][j..end], |v: u16| table[v as usize])
+                }
                 Store::Quantized(q) => {
                     let scaled: Vec<(usize, f32)> =
                         active.iter().map(|&(k, c)| (k, c * q[k].1[axis])).collect();
@@ -289,6 +292,19 @@ fn blocked<'a, T: Copy + 'a>(
     }
 }
 
+/// Every half value as `f32`, indexed by its bits (256 KB, built once): decoding by
+/// table lookup beats the arithmetic decode on targets without F16C.
+fn half_table() -> &'static [f32; 65536] {
+    static TABLE: std::sync::OnceLock<Box<[f32; 65536]>> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        let mut t = Box::new([0.0f32; 65536]);
+        for (bits, v) in t.iter_mut().enumerate() {
+            *v = half_to_f32(bits as u16);
+        }
+        t
+    })
+}
+
 /// IEEE half bits to `f32`, branch-free so that it vectorises: normal halves by moving
 /// the fields into place (exponent rebiased by 112), subnormal halves (and zero) as
 /// `mantissa · 2⁻²⁴`, selected by a mask. (The shortcut of rescaling by 2¹¹² would
@@ -301,7 +317,8 @@ fn half_to_f32(h: u16) -> f32 {
     let exponent = (h >> 10) & 0x1f;
     let mantissa = h & 0x3ff;
     let normal = ((exponent + 112) << 23) | (mantissa << 13);
-    let subnormal = (mantissa as f32 * f32::from_bits(0x3380_0000)).to_bits();
+    // Through i32, which SSE2 converts in one instruction (u32 it does not).
+    let subnormal = ((mantissa as i32) as f32 * f32::from_bits(0x3380_0000)).to_bits();
     let is_normal = 0u32.wrapping_sub((exponent != 0) as u32);
     f32::from_bits(sign | (normal & is_normal) | (subnormal & !is_normal))
 }
