@@ -24,6 +24,10 @@ pub struct MorphModel {
     pub default_weights: Vec<f32>,
     /// The animations of the mesh's weights.
     pub animations: Vec<WeightAnimation>,
+    /// Scalar per-vertex attributes, for painted masks: custom float attributes by
+    /// their glTF names (`_MASK`, …) and the red channel of `COLOR_0` as `COLOR_0`
+    /// (0 on primitives that lack one).
+    pub attributes: std::collections::BTreeMap<String, Vec<f32>>,
 }
 
 /// A glTF animation channel of morph-target weights.
@@ -128,6 +132,7 @@ pub fn parse_gltf(file: &str, stem: &str, bytes: &[u8], base: Option<&Path>) -> 
     let mut triangles: Vec<[u32; 3]> = Vec::new();
     let mut targets: Vec<Vec<Vec3>> = Vec::new();
     let mut accessor_names: Vec<Option<String>> = Vec::new();
+    let mut attributes: std::collections::BTreeMap<String, Vec<f32>> = Default::default();
     for (p, primitive) in gltf_mesh.primitives().enumerate() {
         if primitive.mode() != gltf::mesh::Mode::Triangles {
             return Err(fail(format!("primitive {p}: only triangles are supported")));
@@ -158,7 +163,43 @@ pub fn parse_gltf(file: &str, stem: &str, bytes: &[u8], base: Option<&Path>) -> 
                 (0..count as u32 / 3).map(|t| [3 * t + offset, 3 * t + 1 + offset, 3 * t + 2 + offset]),
             ),
         }
+        let before = positions.len();
+        for (semantic, accessor) in primitive.attributes() {
+            use gltf::mesh::Semantic;
+            let (name, values): (String, Option<Vec<f32>>) = match &semantic {
+                Semantic::Colors(0) => (
+                    "COLOR_0".into(),
+                    reader
+                        .read_colors(0)
+                        .map(|c| c.into_rgb_f32().map(|c| c[0]).collect()),
+                ),
+                Semantic::Extras(n)
+                    if accessor.data_type() == gltf::accessor::DataType::F32
+                        && accessor.dimensions() == gltf::accessor::Dimensions::Scalar =>
+                {
+                    (
+                        format!("_{n}"),
+                        gltf::accessor::Iter::<f32>::new(accessor.clone(), get).map(|i| i.collect()),
+                    )
+                }
+                _ => continue,
+            };
+            let values =
+                values.ok_or_else(|| fail(format!("primitive {p}: attribute {name} cannot be read")))?;
+            if values.len() != count || values.iter().any(|v| !v.is_finite()) {
+                return Err(fail(format!(
+                    "primitive {p}: attribute {name} needs {count} finite values, has {}",
+                    values.len()
+                )));
+            }
+            let column = attributes.entry(name).or_insert_with(|| vec![0.0; before]);
+            column.resize(before, 0.0);
+            column.extend(values);
+        }
         positions.extend(own);
+        for column in attributes.values_mut() {
+            column.resize(positions.len(), 0.0);
+        }
         let morphs: Vec<Vec<Vec3>> = reader
             .read_morph_targets()
             .map(|(pos, _, _)| match pos {
@@ -211,6 +252,7 @@ pub fn parse_gltf(file: &str, stem: &str, bytes: &[u8], base: Option<&Path>) -> 
         targets: names.into_iter().zip(targets).collect(),
         default_weights,
         animations,
+        attributes,
     })
 }
 
@@ -325,10 +367,13 @@ pub struct BakedWeights {
 
 /// The GLB bytes of `mesh` with morph targets `targets` (name and per-vertex deltas;
 /// names in `mesh.extras.targetNames`) and an optional weight animation sampled at its
-/// keys (LINEAR), for viewers and engines to play back.
+/// keys (LINEAR), for viewers and engines to play back; `attributes` are written as
+/// custom scalar float vertex attributes (names start with `_`, for example a painted
+/// mask as `_MASK`).
 pub fn glb_bytes(
     mesh: &Mesh,
     targets: &[(String, Vec<Vec3>)],
+    attributes: &[(String, Vec<f32>)],
     animation: Option<&BakedWeights>,
     copyright: &str,
 ) -> Result<Vec<u8>> {
@@ -476,6 +521,33 @@ pub fn glb_bytes(
             tangents: None,
         })
         .collect();
+    let mut vertex_attributes = vec![(Valid(jmesh::Semantic::Positions), positions)];
+    for (name, values) in attributes {
+        let Some(custom) = name.strip_prefix('_') else {
+            return Err(invalid(format!(
+                "attribute {name:?}: custom attribute names start with _"
+            )));
+        };
+        if values.len() != n || values.iter().any(|v| !v.is_finite()) {
+            return Err(invalid(format!(
+                "attribute {name:?}: needs {n} finite values, has {}",
+                values.len()
+            )));
+        }
+        let lo = values.iter().copied().fold(f32::INFINITY, f32::min);
+        let hi = values.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+        let bytes = values.iter().flat_map(|v| v.to_le_bytes()).collect();
+        let accessor = push(
+            &mut root,
+            bytes,
+            n,
+            accessor::Type::Scalar,
+            accessor::ComponentType::F32,
+            Some((vec![lo], vec![hi])),
+            Some(buffer::Target::ArrayBuffer),
+        );
+        vertex_attributes.push((Valid(jmesh::Semantic::Extras(custom.to_string())), accessor));
+    }
     let names: Vec<&str> = targets.iter().map(|(name, _)| name.as_str()).collect();
     let extras =
         serde_json::value::RawValue::from_string(serde_json::json!({ "targetNames": names }).to_string())
@@ -485,9 +557,7 @@ pub fn glb_bytes(
         extras: Some(extras),
         name: Some(mesh.name().to_string()),
         primitives: vec![jmesh::Primitive {
-            attributes: [(Valid(jmesh::Semantic::Positions), positions)]
-                .into_iter()
-                .collect(),
+            attributes: vertex_attributes.into_iter().collect(),
             extensions: None,
             extras: Default::default(),
             indices: Some(indices),

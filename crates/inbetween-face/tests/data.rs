@@ -154,3 +154,39 @@ fn bad_files_give_errors_naming_file_and_element() {
     );
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn masks_painted_as_vertex_attributes_round_trip_through_glb() {
+    use inbetween_face::Mask;
+    use inbetween_face::gltf_io::{glb_bytes, parse_gltf};
+    let model = read_gltf(&data("ict-facekit/ict_face_arkit53.glb")).unwrap();
+    let upper = Mask::plane("upper", &model.mesh, Vec3::new(0.0, 1.5, 0.0), Vec3::Y, 3.0).unwrap();
+    let bytes = glb_bytes(
+        &model.mesh,
+        &model.targets[..2],
+        &[("_MASK".into(), upper.values().to_vec())],
+        None,
+        "test",
+    )
+    .unwrap();
+    let back = parse_gltf("painted.glb", "painted", &bytes, None).unwrap();
+    let painted = Mask::from_attribute(&back, "_MASK").unwrap();
+    assert_eq!(painted.values(), upper.values());
+    assert_eq!(back.targets[1].1, model.targets[1].1);
+    assert!(matches!(
+        Mask::from_attribute(&back, "_NOPE"),
+        Err(Error::UnknownName { .. })
+    ));
+    // Only custom (underscore) names, with one finite value per vertex.
+    assert!(
+        glb_bytes(
+            &model.mesh,
+            &[],
+            &[("MASK".into(), upper.values().to_vec())],
+            None,
+            "t"
+        )
+        .is_err()
+    );
+    assert!(glb_bytes(&model.mesh, &[], &[("_M".into(), vec![0.5; 3])], None, "t").is_err());
+}

@@ -62,6 +62,10 @@ struct BlendArgs {
     /// The region as a painted mask (JSON: `{"values": […]}` or `{"indices": […]}`).
     #[arg(long, conflicts_with = "plane")]
     mask: Option<PathBuf>,
+    /// The region as a mask painted on the model as a vertex attribute (`_MASK`, or
+    /// `COLOR_0` for its red channel).
+    #[arg(long, conflicts_with_all = ["plane", "mask"])]
+    mask_attribute: Option<String>,
     /// Output: `.obj` or `.png` (written atomically).
     #[arg(short, long)]
     output: PathBuf,
@@ -212,7 +216,12 @@ fn blend(args: BlendArgs) -> Result<(), String> {
             let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
             Some(Mask::from_json(&path.display().to_string(), mesh, &text).map_err(|e| e.to_string())?)
         }
-        (None, None) => None,
+        (None, None) => match &args.mask_attribute {
+            Some(name) => {
+                Some(Mask::from_attribute(&model, name).map_err(|e| format!("--mask-attribute: {e}"))?)
+            }
+            None => None,
+        },
     };
     let pose = match mask {
         Some(mask) => {
@@ -406,9 +415,14 @@ fn bake(args: BakeArgs) -> Result<(), String> {
             times,
             weights,
         };
-        let bytes =
-            inbetween_face::gltf_io::glb_bytes(&model.mesh, &model.targets, Some(&baked), crate::ict::CREDIT)
-                .map_err(|e| e.to_string())?;
+        let bytes = inbetween_face::gltf_io::glb_bytes(
+            &model.mesh,
+            &model.targets,
+            &[],
+            Some(&baked),
+            crate::ict::CREDIT,
+        )
+        .map_err(|e| e.to_string())?;
         inbetween_io::atomic::write_atomic(&args.out, &bytes).map_err(|e| e.to_string())?;
         println!("{frames} frames of weights in {}", args.out.display());
         return Ok(());
