@@ -379,3 +379,73 @@ fn dragging_the_mouth_corner_finds_the_smile() {
         .is_err()
     );
 }
+
+/// PCA recovers ICT's identity model: faces sampled as the neutral plus the 10 identity
+/// modes with N(0, 1) weights have exactly 10 significant components, and every mode
+/// lies in their span.
+#[test]
+fn pca_recovers_the_ict_identity_modes() {
+    let model = read_gltf(
+        &Path::new(env!("CARGO_MANIFEST_DIR")).join("data/ict-facekit/ict_face_identity_pca10.glb"),
+    )
+    .unwrap();
+    assert_eq!(model.targets.len(), 10);
+    assert_eq!(model.targets[0].0, "identity000");
+    let neutral = model.mesh.positions();
+    // Standard normal weights by Box-Muller from a fixed stream.
+    let mut state = 12345u64;
+    let mut uniform = move || {
+        state = state
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((state >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    };
+    let poses: Vec<Vec<Vec3>> = (0..60)
+        .map(|_| {
+            let w: Vec<f32> = (0..10)
+                .map(|_| ((-2.0 * uniform().ln()).sqrt() * (std::f64::consts::TAU * uniform()).cos()) as f32)
+                .collect();
+            neutral
+                .iter()
+                .enumerate()
+                .map(|(v, n)| {
+                    *n + model
+                        .targets
+                        .iter()
+                        .zip(&w)
+                        .map(|((_, d), w)| d[v] * *w)
+                        .sum::<Vec3>()
+                })
+                .collect()
+        })
+        .collect();
+    let pca = Pca::fit(&poses, None).unwrap();
+    assert_eq!(
+        pca.len(),
+        10,
+        "singular values {:?}",
+        &pca.singular_values()[..12]
+    );
+    // Every identity mode lies in the span of the 10 components.
+    for (name, mode) in &model.targets {
+        let m: Vec<f64> = mode
+            .iter()
+            .flat_map(|p| [p.x as f64, p.y as f64, p.z as f64])
+            .collect();
+        let norm2: f64 = m.iter().map(|x| x * x).sum();
+        let captured: f64 = (0..pca.len())
+            .map(|i| {
+                pca.component_coordinates(i)
+                    .iter()
+                    .zip(&m)
+                    .map(|(a, b)| a * b)
+                    .sum::<f64>()
+                    .powi(2)
+            })
+            .sum();
+        assert!(
+            (1.0 - captured / norm2).abs() < 1e-6,
+            "{name}: {captured} of {norm2}"
+        );
+    }
+}
