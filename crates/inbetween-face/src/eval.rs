@@ -267,21 +267,37 @@ fn blocked<'a, T: Copy + 'a>(
     let mut eights = active.chunks_exact(8);
     for block in &mut eights {
         let c: [f32; 8] = std::array::from_fn(|i| block[i].1);
-        let d: [&[T]; 8] = std::array::from_fn(|i| &row(block[i].0)[..n]);
+        // Separate locals sliced to `n`, so the compiler sees every index in bounds and
+        // vectorises the loop.
+        let (d0, d1, d2, d3) = (
+            &row(block[0].0)[..n],
+            &row(block[1].0)[..n],
+            &row(block[2].0)[..n],
+            &row(block[3].0)[..n],
+        );
+        let (d4, d5, d6, d7) = (
+            &row(block[4].0)[..n],
+            &row(block[5].0)[..n],
+            &row(block[6].0)[..n],
+            &row(block[7].0)[..n],
+        );
         for i in 0..n {
-            out[i] += (c[0] * conv(d[0][i]) + c[1] * conv(d[1][i]))
-                + (c[2] * conv(d[2][i]) + c[3] * conv(d[3][i]))
-                + ((c[4] * conv(d[4][i]) + c[5] * conv(d[5][i]))
-                    + (c[6] * conv(d[6][i]) + c[7] * conv(d[7][i])));
+            out[i] += (c[0] * conv(d0[i]) + c[1] * conv(d1[i]))
+                + (c[2] * conv(d2[i]) + c[3] * conv(d3[i]))
+                + ((c[4] * conv(d4[i]) + c[5] * conv(d5[i])) + (c[6] * conv(d6[i]) + c[7] * conv(d7[i])));
         }
     }
     let mut fours = eights.remainder().chunks_exact(4);
     for block in &mut fours {
         let c: [f32; 4] = std::array::from_fn(|i| block[i].1);
-        let d: [&[T]; 4] = std::array::from_fn(|i| &row(block[i].0)[..n]);
+        let (d0, d1, d2, d3) = (
+            &row(block[0].0)[..n],
+            &row(block[1].0)[..n],
+            &row(block[2].0)[..n],
+            &row(block[3].0)[..n],
+        );
         for i in 0..n {
-            out[i] +=
-                (c[0] * conv(d[0][i]) + c[1] * conv(d[1][i])) + (c[2] * conv(d[2][i]) + c[3] * conv(d[3][i]));
+            out[i] += (c[0] * conv(d0[i]) + c[1] * conv(d1[i])) + (c[2] * conv(d2[i]) + c[3] * conv(d3[i]));
         }
     }
     for &(k, c) in fours.remainder() {
