@@ -12,27 +12,18 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use inbetween_bench::{active_weights, ict_head, production_face, triad};
+use inbetween_bench::{active_weights, ict_head, production_face, thread_pools, triad};
 use inbetween_face::{Evaluator, Layout};
 
 /// Floats per triad array: 3 × 256 MB, beyond the caches.
 const TRIAD: usize = 64 << 20;
 
 fn bench_face(c: &mut Criterion) {
-    let threads = [1, rayon::current_num_threads()];
-    let pools: Vec<rayon::ThreadPool> = threads
-        .iter()
-        .map(|&t| {
-            rayon::ThreadPoolBuilder::new()
-                .num_threads(t)
-                .build()
-                .expect("a pool")
-        })
-        .collect();
+    let (threads, pools): (Vec<usize>, Vec<rayon::ThreadPool>) = thread_pools().into_iter().unzip();
     let mut g = c.benchmark_group("face");
     g.sample_size(10);
     let (mut a, b, cc) = (vec![0.0f32; TRIAD], vec![1.0f32; TRIAD], vec![2.0f32; TRIAD]);
-    for (pool, t) in pools.iter().zip(threads) {
+    for (pool, t) in pools.iter().zip(threads.iter().copied()) {
         g.bench_function(format!("triad {t} thread(s), 768 MB"), |bench| {
             bench.iter(|| pool.install(|| triad(&mut a, &b, &cc, 0.5)))
         });
@@ -46,7 +37,7 @@ fn bench_face(c: &mut Criterion) {
         for layout in [Layout::Dense, Layout::Sparse] {
             let eval = Evaluator::new(&head, layout);
             let mut out = vec![0.0f32; 3 * n];
-            for (pool, t) in pools.iter().zip(threads) {
+            for (pool, t) in pools.iter().zip(threads.iter().copied()) {
                 g.bench_function(format!("ICT head, {label}, {layout:?}, {t} thread(s)"), |bench| {
                     bench.iter(|| pool.install(|| eval.evaluate_into(black_box(&coefficients), &mut out)))
                 });
@@ -59,7 +50,7 @@ fn bench_face(c: &mut Criterion) {
         let mut out = vec![0.0f32; 3 * neutral.len()];
         for (label, every) in [("all 946 active", 1), ("10% active", 10)] {
             let coefficients = active_weights(deltas.len(), every);
-            for (pool, t) in pools.iter().zip(threads) {
+            for (pool, t) in pools.iter().zip(threads.iter().copied()) {
                 g.bench_function(
                     format!("946 shapes, {label}, {layout:?}, {t} thread(s)"),
                     |bench| {

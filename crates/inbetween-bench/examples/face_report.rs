@@ -6,7 +6,7 @@
 
 use std::time::Instant;
 
-use inbetween_bench::{SplitMix64, active_weights, ict_head, production_face, triad};
+use inbetween_bench::{SplitMix64, active_weights, ict_head, production_face, thread_pools, triad};
 use inbetween_face::{Evaluator, Layout, Pca};
 
 fn best(reps: usize, mut f: impl FnMut()) -> f64 {
@@ -29,16 +29,7 @@ fn triad_gbs(pool: &rayon::ThreadPool) -> f64 {
 fn main() {
     let pca = !std::env::args().any(|a| a == "--no-pca");
     let frames = !std::env::args().any(|a| a == "--pca-only");
-    let threads = [1, rayon::current_num_threads()];
-    let pools: Vec<rayon::ThreadPool> = threads
-        .iter()
-        .map(|&t| {
-            rayon::ThreadPoolBuilder::new()
-                .num_threads(t)
-                .build()
-                .expect("a pool")
-        })
-        .collect();
+    let (threads, pools): (Vec<usize>, Vec<rayon::ThreadPool>) = thread_pools().into_iter().unzip();
     let triads: Vec<f64> = pools.iter().map(triad_gbs).collect();
     for (t, g) in threads.iter().zip(&triads) {
         println!("triad, {t} thread(s): {g:.1} GB/s");
@@ -47,7 +38,7 @@ fn main() {
     let report = |name: &str, eval: &Evaluator, coefficients: &[f32], layout: Layout| {
         let bytes = eval.bytes_per_frame(coefficients) as f64;
         let mut out = vec![0.0f32; 3 * eval.vertices()];
-        for ((pool, t), triad) in pools.iter().zip(threads).zip(&triads) {
+        for ((pool, t), triad) in pools.iter().zip(threads.iter().copied()).zip(&triads) {
             let secs = best(7, || pool.install(|| eval.evaluate_into(coefficients, &mut out)));
             let gbs = bytes / secs / 1e9;
             println!(

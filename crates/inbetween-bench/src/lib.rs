@@ -173,6 +173,23 @@ pub fn triad(a: &mut [f32], b: &[f32], c: &[f32], s: f32) {
         });
 }
 
+/// Thread pools of one thread and of all of them, with their sizes (the face
+/// benchmarks measure both).
+pub fn thread_pools() -> Vec<(usize, rayon::ThreadPool)> {
+    [1, rayon::current_num_threads()]
+        .into_iter()
+        .map(|t| {
+            (
+                t,
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(t)
+                    .build()
+                    .expect("a pool"),
+            )
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -128,6 +128,18 @@ impl Blendshapes {
             })
     }
 
+    /// A weight vector from `(shape name, weight)` pairs, the other shapes at 0.
+    ///
+    /// # Errors
+    /// `UnknownName` for a name the model does not have.
+    pub fn weights_of(&self, set: &[(&str, f32)]) -> Result<Vec<f32>> {
+        let mut w = vec![0.0; self.shapes.len()];
+        for &(name, v) in set {
+            w[self.index(name)?] = v;
+        }
+        Ok(w)
+    }
+
     /// The stored deltas (main targets, in-betweens and correctives, in the order
     /// [`Blendshapes::coefficients`] weighs them).
     pub fn deltas(&self) -> &[Vec<Vec3>] {

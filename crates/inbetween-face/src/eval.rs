@@ -214,10 +214,16 @@ impl Evaluator {
                 });
             return;
         }
+        // Per axis, the coefficients as the kernel reads them (for i16 deltas, times the
+        // shape's scale on that axis), computed once per frame.
+        let per_axis: [Vec<(usize, f32)>; 3] = std::array::from_fn(|axis| match &self.store {
+            Store::Quantized(q) => active.iter().map(|&(k, c)| (k, c * q[k].1[axis])).collect(),
+            _ => active.clone(),
+        });
         out.par_chunks_mut(CHUNK).enumerate().for_each(|(chunk, slice)| {
             let start = chunk * CHUNK;
             slice.copy_from_slice(&self.neutral[start..start + slice.len()]);
-            self.accumulate(&active, start, slice);
+            self.accumulate(&per_axis, start, slice);
         });
     }
 
@@ -230,23 +236,20 @@ impl Evaluator {
 
     /// Adds the active deltas to `slice`, the floats `start..` of the output, axis
     /// segment by axis segment (a chunk may straddle the end of the x or y part).
-    fn accumulate(&self, active: &[(usize, f32)], start: usize, slice: &mut [f32]) {
+    fn accumulate(&self, per_axis: &[Vec<(usize, f32)>; 3], start: usize, slice: &mut [f32]) {
         let mut j = start;
         while j < start + slice.len() {
             let axis = j / self.n;
             let end = ((axis + 1) * self.n).min(start + slice.len());
             let out = &mut slice[j - start..end - start];
+            let active = &per_axis[axis];
             match &self.store {
                 Store::Dense(d) => blocked(out, active, |k| &d[k][j..end], |v: f32| v),
                 Store::Half(h) => {
                     let table = half_table();
                     blocked(out, active, |k| &h[k][j..end], |v: u16| table[v as usize])
                 }
-                Store::Quantized(q) => {
-                    let scaled: Vec<(usize, f32)> =
-                        active.iter().map(|&(k, c)| (k, c * q[k].1[axis])).collect();
-                    blocked(out, &scaled, |k| &q[k].0[j..end], |v: i16| v as f32)
-                }
+                Store::Quantized(q) => blocked(out, active, |k| &q[k].0[j..end], |v: i16| v as f32),
                 Store::Sparse(_) => unreachable!("sparse frames are evaluated by vertex range"),
             }
             j = end;

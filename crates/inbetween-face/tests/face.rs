@@ -21,11 +21,7 @@ fn shapes() -> Blendshapes {
 }
 
 fn weights(model: &Blendshapes, set: &[(&str, f32)]) -> Vec<f32> {
-    let mut w = vec![0.0; model.len()];
-    for (name, v) in set {
-        w[model.index(name).unwrap()] = *v;
-    }
-    w
+    model.weights_of(set).unwrap()
 }
 
 fn triangle() -> Mesh {

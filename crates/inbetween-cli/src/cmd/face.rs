@@ -158,11 +158,9 @@ fn pairs(items: &[String], what: &str) -> Result<Vec<(String, f32)>, String> {
 }
 
 fn shape_weights(shapes: &Blendshapes, items: &[String], what: &str) -> Result<Vec<f32>, String> {
-    let mut w = vec![0.0; shapes.len()];
-    for (name, v) in pairs(items, what)? {
-        w[shapes.index(&name).map_err(|e| format!("--{what}: {e}"))?] = v;
-    }
-    Ok(w)
+    let set = pairs(items, what)?;
+    let refs: Vec<(&str, f32)> = set.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+    shapes.weights_of(&refs).map_err(|e| format!("--{what}: {e}"))
 }
 
 fn blend(args: BlendArgs) -> Result<(), String> {

@@ -26,12 +26,7 @@ fn head() -> &'static Blendshapes {
 }
 
 fn weights(set: &[(&str, f32)]) -> Vec<f32> {
-    let model = head();
-    let mut w = vec![0.0; model.len()];
-    for (name, v) in set {
-        w[model.index(name).expect("an ICT shape")] = *v;
-    }
-    w
+    head().weights_of(set).expect("ICT shape names")
 }
 
 /// The face framed (cm: x right, y up).
