@@ -1,13 +1,15 @@
-//! Flattens 2,000 random cubics at a tolerance (default 0.01), for profilers such as
-//! callgrind: `valgrind --tool=callgrind target/release/examples/flatten_profile 0.1`.
+//! Flattens 2,000 random cubics at a tolerance (default 0.01) for a number of rounds
+//! (default 1), printing the segments and the fastest round's segments per µs; for
+//! profilers such as callgrind or perf:
+//! `valgrind --tool=callgrind target/release/examples/flatten_profile 0.1`.
 use glam::DVec2;
 use inbetween::draw::{Flatten, Polyline};
 use inbetween::{CubicBez, Curve};
+use std::time::Instant;
 fn main() {
-    let tol: f64 = std::env::args()
-        .nth(1)
-        .and_then(|a| a.parse().ok())
-        .unwrap_or(0.01);
+    let mut args = std::env::args().skip(1);
+    let tol: f64 = args.next().and_then(|a| a.parse().ok()).unwrap_or(0.01);
+    let rounds: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(1);
     let curves: Vec<CubicBez<DVec2>> = inbetween_bench::box_cubics(2_000, 42)
         .iter()
         .map(|p| CubicBez::new(p[0], p[1], p[2], p[3]))
@@ -16,14 +18,24 @@ fn main() {
         points: Vec::with_capacity(1 << 16),
         params: Vec::with_capacity(1 << 16),
     };
+    let mut best = f64::INFINITY;
     let mut n = 0;
-    for c in &curves {
-        out.points.clear();
-        out.params.clear();
-        out.points.push(c.eval(0.0));
-        out.params.push(0.0);
-        c.flatten_into(tol, 0.0, 1.0, &mut out);
-        n += out.points.len() - 1;
+    for _ in 0..rounds {
+        n = 0;
+        let start = Instant::now();
+        for c in &curves {
+            out.points.clear();
+            out.params.clear();
+            out.points.push(c.eval(0.0));
+            out.params.push(0.0);
+            c.flatten_into(tol, 0.0, 1.0, &mut out);
+            n += out.points.len() - 1;
+        }
+        best = best.min(start.elapsed().as_secs_f64());
     }
-    println!("{n} segments");
+    println!(
+        "{n} segments, fastest round {:.3} ms, {:.1} segments/µs",
+        best * 1e3,
+        n as f64 / best / 1e6
+    );
 }
