@@ -1,6 +1,8 @@
 //! Arc length against 30-digit mpmath quadrature (tests/data/arclen.json, made by
 //! tests/data/make_arclen.py), its inverse, and the arc-length parameterisation.
 
+mod common;
+
 use glam::{DVec2, DVec3};
 use inbetween::measure::{ArcLength, ArcLengthParam};
 use inbetween::prelude::*;
@@ -236,4 +238,54 @@ fn polynomial_lengths_agree_with_gauss_kronrod() {
         DVec2::new(1.0, 0.0),
     );
     check("cusp", &cusp);
+}
+
+/// The plane-cubic path (`CubicBez::arclen_range` in 2-D, the bound computed from the
+/// power form) and the general polynomial routine are both within the accuracy, so they
+/// agree within twice it: random cubics with loops and cusps, coincident and collinear
+/// control points, elevated quadratics, sub-ranges, reversed and empty ranges, in `f64`
+/// and `f32`.
+#[test]
+fn plane_cubic_path_agrees_with_the_general_routine() {
+    let mut next = common::uniform(0x853C_49E6_748F_EA9Bu64);
+    for i in 0..600 {
+        let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
+        let (a, b, c, d) = (p(), p(), p(), p());
+        let q = match i % 6 {
+            0 => CubicBez::new(a, b, c, d),
+            1 => CubicBez::new(a, a, d, d),
+            2 => CubicBez::new(a, b, b, a),
+            3 => CubicBez::new(a, a.lerp(d, 0.3), a.lerp(d, 0.6), d),
+            4 => QuadBez::new(a, b, c).elevate(),
+            // A cusp: the crossed control polygon (0,0), (1,1), (0,1), (1,0), scaled.
+            _ => {
+                let s = 1.0 + next() * 500.0;
+                let at = |x: f64, y: f64| a + DVec2::new(x, y) * s;
+                CubicBez::new(at(0.0, 0.0), at(1.0, 1.0), at(0.0, 1.0), at(1.0, 0.0))
+            }
+        };
+        let (t0, t1) = match i % 4 {
+            0 => (0.0, 1.0),
+            1 => (next() * 0.5, 0.5 + next() * 0.5),
+            2 => (0.9, 0.1),
+            _ => (0.4, 0.4),
+        };
+        for accuracy in [1e-3, 1e-6, 1e-9] {
+            let fast = q.arclen_range(t0, t1, accuracy);
+            let general = inbetween::measure::polynomial_speed_integral(&q, 3, t0, t1, accuracy);
+            let floor = 128.0 * f64::EPSILON * general.abs().max(1.0);
+            assert!(
+                (fast - general).abs() <= 2.0 * accuracy + floor,
+                "case {i} [{t0}, {t1}] @ {accuracy}: {fast} vs {general}"
+            );
+        }
+        let q32 = CubicBez::new(q.p0.as_vec2(), q.p1.as_vec2(), q.p2.as_vec2(), q.p3.as_vec2());
+        let fast = q32.arclen_range(t0 as f32, t1 as f32, 1e-2);
+        let general = inbetween::measure::polynomial_speed_integral(&q32, 3, t0 as f32, t1 as f32, 1e-2);
+        let floor = 256.0 * f32::EPSILON * general.abs().max(1.0);
+        assert!(
+            (fast - general).abs() <= 2e-2 + floor,
+            "f32 case {i}: {fast} vs {general}"
+        );
+    }
 }

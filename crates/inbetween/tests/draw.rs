@@ -1,19 +1,15 @@
 //! Drawing: the four polyline methods, the deviation measure, and the guaranteed
 //! tolerance of the adaptive flattener on hard curves.
 
+mod common;
+
 use glam::{DVec2, DVec3};
 use inbetween::draw::{self, Polyline};
 use inbetween::prelude::*;
 
 /// Deterministic test curves: random ones in a 1000-unit box plus the hard cases.
 fn curves() -> Vec<(String, CubicBez<DVec2>)> {
-    let mut state = 0x2545_F491_4F6C_DD1Du64;
-    let mut next = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut next = common::uniform(0x2545_F491_4F6C_DD1Du64);
     let mut out: Vec<(String, CubicBez<DVec2>)> = (0..60)
         .map(|i| {
             let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
@@ -396,13 +392,8 @@ impl Vector for Five {
 #[test]
 fn flattener_honours_the_tolerance_in_every_dimension() {
     use glam::{DVec4, Vec2};
-    let mut state = 0x9E37_79B9_7F4A_7C15u64;
-    let mut next = move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64 * 1000.0
-    };
+    let mut unit = common::uniform(0x9E37_79B9_7F4A_7C15u64);
+    let mut next = move || unit() * 1000.0;
     fn check<P: Vector<Scalar = S>, S: Scalar>(c: &CubicBez<P>, tol: S, slack: f64) {
         let p = draw::flatten(c, tol);
         let dev = draw::deviation(c, &p).distance.to_f64();

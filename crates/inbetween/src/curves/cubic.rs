@@ -216,6 +216,25 @@ impl<P: Vector> Differentiable for CubicBez<P> {
     fn polynomial_degree(&self) -> Option<usize> {
         Some(3)
     }
+    /// [`polynomial_speed_integral`](crate::measure::polynomial_speed_integral), with the
+    /// bound computed directly from the power form for plane cubics (the common case,
+    /// and the same proof).
+    fn speed_integral(&self, t0: P::Scalar, t1: P::Scalar, accuracy: P::Scalar) -> P::Scalar {
+        if P::DIM == 2 {
+            let q = self.to_poly();
+            let f = |v: P| [v.component(0).to_f64(), v.component(1).to_f64()];
+            let (a, b, acc) = (t0.to_f64(), t1.to_f64(), accuracy.to_f64());
+            let eps = P::Scalar::epsilon().to_f64();
+            return P::Scalar::from_f64(crate::measure::plane_cubic_speed_integral(
+                [f(q.a), f(q.b), f(q.c)],
+                a,
+                b,
+                acc,
+                eps,
+            ));
+        }
+        crate::measure::polynomial_speed_integral(self, 3, t0, t1, accuracy)
+    }
 }
 
 impl<P: Vector> Hodograph for CubicBez<P> {

@@ -16,8 +16,8 @@ use crate::vector::{Scalar, Vector};
 
 use super::complex_roots::{Complex, roots};
 use super::gauss_legendre::{
-    ORDERS, W4, W8, W12, W16, W20, W24, W28, W32, W40, W48, W56, W64, X4, X8, X12, X16, X20, X24, X28, X32,
-    X40, X48, X56, X64,
+    ORDERS, W4, W8, W12, W16, W20, W24, W28, W32, W40, W48, W56, W64, W80, W96, W128, X4, X8, X12, X16, X20,
+    X24, X28, X32, X40, X48, X56, X64, X80, X96, X128,
 };
 
 /// Positive Kronrod nodes, outermost first (the last is 0).
@@ -116,7 +116,7 @@ pub const MAX_POLYNOMIAL_DEGREE: usize = 8;
 /// `|√p| ≤ M = √(|lead| Πⱼ (h a + |m - zⱼ|))` on it (`a = (ρ + 1/ρ)/2` its semi-major
 /// axis), and the `n`-point Gauss rule is then within `(64/15) M h ρ⁻²ⁿ / (ρ² - 1)` of the
 /// integral (Trefethen, *Approximation Theory and Approximation Practice*, Theorem
-/// 19.3). The smallest order of 4, 8, ..., 32, 40, 48, 56, 64 that meets the piece's share of the
+/// 19.3). The smallest order of 4, 8, ..., 32, 40, 48, 56, 64, 80, 96, 128 that meets the piece's share of the
 /// accuracy is used; otherwise (a cusp or a tight turn nearby) the piece is halved. A
 /// piece so small that `2h · max √p` is within its share is accepted as it is. The result
 /// is within `accuracy` of the exact length (rounding aside: the accuracy is floored at
@@ -153,6 +153,204 @@ pub fn polynomial_speed_integral<C: Differentiable + ?Sized>(
     let tol = accuracy.abs().to_f64().max(floor).max(f64::MIN_POSITIVE);
     let mut budget = 4096usize;
     polynomial_rec(curve, degree, &speed, a, b, tol, &mut budget)
+}
+
+/// [`polynomial_speed_integral`] for a plane cubic given by its power-form
+/// coefficients (`Q(t) = a t³ + b t² + c t + d`, each `[x, y]`): the same bound and the
+/// same splitting, computed directly. The speed is `|z(t)|` with `z = x' + i y'` a
+/// complex quadratic, so `|z| = |lead| Πⱼ |t - zⱼ|` over its (at most two) zeros, found
+/// once in closed form; on a piece `[m - h, m + h]` the nearest zero fixes the Bernstein
+/// ellipse `ρ` and `M ≤ |lead| Πⱼ (h a + |m - zⱼ|)` on it (`a` its semi-major axis).
+/// The computation is in `f64`; `epsilon` is the precision of the caller's values (the
+/// accuracy is floored at 64 of its ulps of the length).
+pub(crate) fn plane_cubic_speed_integral(
+    coef: [[f64; 2]; 3],
+    t0: f64,
+    t1: f64,
+    accuracy: f64,
+    epsilon: f64,
+) -> f64 {
+    if t1 < t0 {
+        return -plane_cubic_speed_integral(coef, t1, t0, accuracy, epsilon);
+    }
+    if !(t1 > t0) {
+        return 0.0;
+    }
+    let speed = PlaneSpeed::new(coef, t0, t1);
+    let (h, m) = ((t1 - t0) * 0.5, (t0 + t1) * 0.5);
+    // The rounding floor, from the upper bound 2h max|z| of the length.
+    let floor = epsilon * 64.0 * (2.0 * h) * speed.bound(m, h);
+    let tol = accuracy.abs().max(floor).max(f64::MIN_POSITIVE);
+    let mut budget = 4096usize;
+    speed.integral(t0, t1, tol, &mut budget)
+}
+
+/// The smallest Gauss-Legendre order in [`ORDERS`] with `lhs ≤ ρ^(2n) · factor`, if
+/// any: the powers `ρ⁸ … ρ¹²⁸` by squaring and the orders' powers as their products (a
+/// shallow tree of multiplications rather than a chain).
+#[inline]
+fn order_for(rho: f64, lhs: f64, factor: f64) -> Option<usize> {
+    let r2 = rho * rho;
+    let r4 = r2 * r2;
+    let q8 = r4 * r4;
+    let q16 = q8 * q8;
+    let q32 = q16 * q16;
+    let q64 = q32 * q32;
+    let q128 = q64 * q64;
+    // ρ^(2n) for the entries of ORDERS: n = 4, 8, ..., 32, 40, 48, 56, 64, 80, 96, 128.
+    let powers = [
+        q8,
+        q16,
+        q16 * q8,
+        q32,
+        q32 * q8,
+        q32 * q16,
+        q32 * (q16 * q8),
+        q64,
+        q64 * q16,
+        q64 * q32,
+        q64 * (q32 * q16),
+        q128,
+        q128 * q32,
+        q128 * q64,
+        q128 * q128,
+    ];
+    for (&n, p) in ORDERS.iter().zip(powers) {
+        if !(lhs > p * factor) {
+            return Some(n);
+        }
+    }
+    None
+}
+
+/// A plane cubic's `Q'` (power form in `t`, `[x, y]`: `Q' = 3a t² + 2b t + c`) and the
+/// zeros of `z = x' + i y'` with its leading coefficient's modulus.
+struct PlaneSpeed {
+    coef: [[f64; 2]; 3],
+    zeros: [Complex; 2],
+    count: usize,
+    lead: f64,
+}
+
+impl PlaneSpeed {
+    fn new(coef: [[f64; 2]; 3], t0: f64, t1: f64) -> Self {
+        let [a, b, c] = coef;
+        // Solved about the middle m, in s = (t - m)/h, where the coefficients are of
+        // similar size: z = U0 + U1 s + U2 s².
+        let h = (t1 - t0) * 0.5;
+        let m = t0 + h;
+        let u0 = Complex::new(
+            (3.0 * a[0] * m + 2.0 * b[0]) * m + c[0],
+            (3.0 * a[1] * m + 2.0 * b[1]) * m + c[1],
+        );
+        let u1 = Complex::new(
+            (6.0 * a[0] * m + 2.0 * b[0]) * h,
+            (6.0 * a[1] * m + 2.0 * b[1]) * h,
+        );
+        let u2 = Complex::new(3.0 * a[0] * h * h, 3.0 * a[1] * h * h);
+        let mut zeros = [Complex::ZERO; 2];
+        let to_t = |w: Complex| Complex::new(m + h * w.re, h * w.im);
+        // Exact zeros lower the degree, as in `roots`; the modulus of the leading
+        // coefficient is that of `t`'s power, hence the division by powers of h.
+        let (count, lead) = if u2 != Complex::ZERO {
+            // s = (-U1 ± √(U1² - 4 U2 U0)) / 2 U2, the pair taken stably.
+            let d = (u1 * u1 - u2 * u0 * 4.0).sqrt();
+            let sign = if u1.re * d.re + u1.im * d.im >= 0.0 {
+                1.0
+            } else {
+                -1.0
+            };
+            let q = (u1 + d * sign) * -0.5;
+            if q != Complex::ZERO {
+                zeros = [to_t(q / u2), to_t(u0 / q)];
+            } else {
+                zeros = [to_t(Complex::ZERO); 2];
+            }
+            (2, u2.abs() / (h * h))
+        } else if u1 != Complex::ZERO {
+            zeros[0] = to_t(-u0 / u1);
+            (1, u1.abs() / h)
+        } else {
+            (0, u0.abs())
+        };
+        PlaneSpeed {
+            coef,
+            zeros,
+            count,
+            lead,
+        }
+    }
+
+    /// An upper bound of `|z|` on the disk of radius `r` about the real point `m`.
+    #[inline]
+    fn bound(&self, m: f64, r: f64) -> f64 {
+        self.zeros[..self.count]
+            .iter()
+            .fold(self.lead, |acc, z| acc * (r + Complex::new(z.re - m, z.im).abs()))
+    }
+
+    /// `∫ₐᵇ |z|` within `tol`, as `polynomial_rec`, with shortcuts that keep the bound
+    /// rigorous and shorten its chain of square roots and divisions: the ellipse through
+    /// the nearest zero has semi-major axis `α` (the least of the zeros' `αⱼ`) and
+    /// semi-minor `β = √(α² - 1)`, so `ρ = α + β` and `ρ² - 1 = 2ρβ` without dividing;
+    /// `|m - zⱼ| ≤ h αⱼ` (a point on an ellipse with foci `m ± h` is no farther from `m`
+    /// than its semi-major axis), which saves two square roots; and the order test
+    /// `need ≤ ρ^(2n)` is made as `(64/15) M h ≤ ρ^(2n) · 2ρβ · tol`.
+    fn integral(&self, a: f64, b: f64, tol: f64, budget: &mut usize) -> f64 {
+        let h = (b - a) * 0.5;
+        let m = a + h;
+        let mut semis = [f64::INFINITY; 2];
+        for (z, semi_j) in self.zeros[..self.count].iter().zip(&mut semis) {
+            let (x, y) = ((z.re - m) / h, z.im / h);
+            *semi_j = 0.5 * (((x - 1.0) * (x - 1.0) + y * y).sqrt() + ((x + 1.0) * (x + 1.0) + y * y).sqrt());
+        }
+        let near = usize::from(semis[1] < semis[0]);
+        // No zero near (constant speed, or all far away): the bound at ρ = 1000, whose
+        // ellipse has α = 500.0005.
+        let semi = semis[near].min(500.0005);
+        let minor = (semi * semi - 1.0).max(0.0).sqrt();
+        let rho = semi + minor;
+        if rho > 1.0 + 1e-9 {
+            // M ≤ |lead| Π (h α + |m - zⱼ|) ≤ |lead| hᵏ Π (α + αⱼ).
+            let mut bound = self.lead;
+            for &sj in &semis[..self.count] {
+                bound *= h * (semi + sj);
+            }
+            // (64/15) M h ρ^(-2n) / (ρ² - 1) ≤ tol.
+            if let Some(n) = order_for(rho, 64.0 / 15.0 * bound * h, 2.0 * rho * minor * tol) {
+                return self.rule(n, a, b);
+            }
+        }
+        let tiny = !(h > f64::EPSILON * (a.abs() + b.abs()) * 4.0);
+        if 2.0 * h * self.bound(m, h) <= tol || *budget == 0 || tiny {
+            return self.rule(8, a, b);
+        }
+        *budget -= 1;
+        let nearest = if self.count > 0 { self.zeros[near].re } else { m };
+        let cut = nearest.clamp(a + 0.2 * (b - a), b - 0.2 * (b - a));
+        let share = tol / (b - a);
+        self.integral(a, cut, share * (cut - a), budget) + self.integral(cut, b, share * (b - cut), budget)
+    }
+
+    /// The `n`-point rule on `[a, b]`, from the Taylor expansion of `Q'` about the middle.
+    fn rule(&self, n: usize, a: f64, b: f64) -> f64 {
+        let [ca, cb, cc] = self.coef;
+        let h = (b - a) * 0.5;
+        let m = a + h;
+        let v0 = [
+            (3.0 * ca[0] * m + 2.0 * cb[0]) * m + cc[0],
+            (3.0 * ca[1] * m + 2.0 * cb[1]) * m + cc[1],
+        ];
+        let v1 = [6.0 * ca[0] * m + 2.0 * cb[0], 6.0 * ca[1] * m + 2.0 * cb[1]];
+        let v2 = [3.0 * ca[0], 3.0 * ca[1]];
+        let (xs, ws) = rule(n);
+        let t = [
+            [v0[0], v0[1], 0.0, 0.0],
+            [v1[0], v1[1], 0.0, 0.0],
+            [v2[0], v2[1], 0.0, 0.0],
+        ];
+        cubic_rule::<2>(&t, xs, ws, h) * h
+    }
 }
 
 /// The complex zeros of a polynomial curve's squared speed and its leading coefficient
@@ -306,7 +504,7 @@ fn polynomial_rec<C: Differentiable + ?Sized>(
             }
         }
     }
-    // Too close to a zero of the speed for a rule of order 64. A piece whose crude bound
+    // Too close to a zero of the speed for a rule of order 128. A piece whose crude bound
     // (integral and rule both within [0, 2h max √p]) already meets its share is done.
     let max_p = speed.max_on_disk(m, h);
     let tiny = !(h > f64::EPSILON * (a.abs() + b.abs()) * 4.0);
@@ -336,7 +534,10 @@ fn rule(n: usize) -> (&'static [f64], &'static [f64]) {
         40 => (&X40, &W40),
         48 => (&X48, &W48),
         56 => (&X56, &W56),
-        _ => (&X64, &W64),
+        64 => (&X64, &W64),
+        80 => (&X80, &W80),
+        96 => (&X96, &W96),
+        _ => (&X128, &W128),
     }
 }
 

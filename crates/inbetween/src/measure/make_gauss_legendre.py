@@ -6,7 +6,7 @@ orders the arc-length quadrature uses, from mpmath at 40 digits.
 import mpmath
 
 mpmath.mp.dps = 40
-ORDERS = [4, 8, 12, 16, 20, 24, 28, 32, 40, 48, 56, 64]
+ORDERS = [4, 8, 12, 16, 20, 24, 28, 32, 40, 48, 56, 64, 80, 96, 128]
 
 def rule(n):
     nodes = []

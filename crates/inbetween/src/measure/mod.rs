@@ -9,6 +9,7 @@ mod nearest;
 pub mod roots;
 
 pub use aabb::Aabb;
+pub(crate) use arclen::plane_cubic_speed_integral;
 pub use arclen::{ArcLength, ArcLengthParam, MAX_POLYNOMIAL_DEGREE, integrate, polynomial_speed_integral};
 pub use hull::{ConvexHull2, ConvexHull3};
 pub use nearest::{Nearest, NearestPoint, nearest_sampled};
