@@ -91,6 +91,10 @@ const AIM: f64 = 0.9;
 /// Pieces are evaluated and tested this many at a time, in structure-of-arrays form.
 const CHUNK: usize = 32;
 
+/// Slots of a batch: the previous vertex, `CHUNK` new ones, and room for the last
+/// vector of four lanes to run past them.
+const SLOTS: usize = CHUNK + 4;
+
 impl<P: Vector> Flatten for CubicBez<P> {
     /// The cubic flattener.
     ///
@@ -106,19 +110,20 @@ impl<P: Vector> Flatten for CubicBez<P> {
     fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
         #[cfg(target_arch = "x86_64")]
         {
-            if std::arch::is_x86_feature_detected!("avx2") {
-                // SAFETY: the CPU supports AVX2, checked just above.
+            if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+                // SAFETY: the CPU supports AVX2 and FMA, checked just above.
                 unsafe { flatten_cubic_avx2(self, tol, offset, scale, out) };
                 return;
             }
         }
-        flatten_cubic(self, tol, offset, scale, out);
+        flatten_cubic(self, tol, offset, scale, out, false);
     }
 }
 
-/// [`flatten_cubic`] compiled for AVX2 (four `f64` lanes in the evaluation and tests).
+/// [`flatten_cubic`] compiled for AVX2 and FMA (four `f64` lanes in the evaluation and
+/// tests; the plane batch written with intrinsics).
 #[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
+#[target_feature(enable = "avx2,fma")]
 unsafe fn flatten_cubic_avx2<P: Vector>(
     curve: &CubicBez<P>,
     tol: P::Scalar,
@@ -126,10 +131,11 @@ unsafe fn flatten_cubic_avx2<P: Vector>(
     scale: P::Scalar,
     out: &mut Polyline<P>,
 ) {
-    flatten_cubic(curve, tol, offset, scale, out);
+    flatten_cubic(curve, tol, offset, scale, out, true);
 }
 
-/// The body of the cubic flattener (see the [`Flatten`] implementation of [`CubicBez`]).
+/// The body of the cubic flattener (see the [`Flatten`] implementation of [`CubicBez`]);
+/// `simd`: the processor has AVX2 and FMA (checked by the caller).
 #[inline(always)]
 fn flatten_cubic<P: Vector>(
     this: &CubicBez<P>,
@@ -137,6 +143,7 @@ fn flatten_cubic<P: Vector>(
     offset: P::Scalar,
     scale: P::Scalar,
     out: &mut Polyline<P>,
+    simd: bool,
 ) {
     if flat_within(this, tol) {
         // One segment is enough (straight pieces of outlines, short curves).
@@ -145,8 +152,6 @@ fn flatten_cubic<P: Vector>(
         return;
     }
     let zero = P::Scalar::ZERO;
-    let one = P::Scalar::ONE;
-    let half = P::Scalar::from_f64(0.5);
     let two = P::Scalar::from_f64(2.0);
     // Power form: Q' = A t² + B t + C, Q'' = 2A t + B.
     let q = this.to_poly();
@@ -158,36 +163,50 @@ fn flatten_cubic<P: Vector>(
     let eight_tol = P::Scalar::from_f64(8.0) * tol;
     let wang = ((a6 + b2).length().max(b2.length()) / eight_tol).sqrt();
     let n = ((wang.to_f64() / 4.0).ceil() as usize).clamp(4, MAX_CELLS);
-    let width = one / P::Scalar::from_usize(n);
-    let inv = one / (P::Scalar::from_f64(AIM) * eight_tol).sqrt();
-    let mut rho = [zero; MAX_CELLS + 1];
-    for (k, r) in rho.iter_mut().enumerate().take(n + 1) {
-        let t = width * P::Scalar::from_usize(k);
-        let d1 = (a3 * t + b2) * t + q.c;
-        let d2 = a6 * t + b2;
-        let (s2, a2, dot) = (d1.length_squared(), d2.length_squared(), d1.dot(d2));
-        let across2 = if s2 > zero { a2 - dot * dot / s2 } else { a2 };
-        *r = across2.max(zero).sqrt().sqrt() * inv;
+    let width = 1.0 / n as f64;
+    let inv = 1.0 / (AIM * eight_tol.to_f64()).sqrt();
+    // ρ at the cells' ends, in f64 (padded for the vector loop).
+    let mut rho = [0.0f64; MAX_CELLS + 4];
+    let done = {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if P::DIM == 2 && simd {
+                let f = |v: P| [v.component(0).to_f64(), v.component(1).to_f64()];
+                // SAFETY: `simd` is set only where the processor has AVX2 and FMA.
+                unsafe { avx2::density([f(a3), f(b2), f(q.c)], n, width, inv, &mut rho) };
+                true
+            } else {
+                false
+            }
+        }
+        #[cfg(not(target_arch = "x86_64"))]
+        false
+    };
+    if !done {
+        for (k, r) in rho.iter_mut().enumerate().take(n + 1) {
+            let t = P::Scalar::from_f64(width * k as f64);
+            let d1 = (a3 * t + b2) * t + q.c;
+            let d2 = a6 * t + b2;
+            let (s2, a2, dot) = (d1.length_squared(), d2.length_squared(), d1.dot(d2));
+            let across2 = if s2 > zero { a2 - dot * dot / s2 } else { a2 };
+            *r = across2.max(zero).sqrt().sqrt().to_f64() * inv;
+        }
     }
-    let mut density = [zero; MAX_CELLS];
-    let mut cumulative = [zero; MAX_CELLS + 1];
+    let mut density = [0.0f64; MAX_CELLS];
+    let mut cumulative = [0.0f64; MAX_CELLS + 1];
     for k in 0..n {
-        density[k] = (rho[k] + rho[k + 1]) * half;
+        density[k] = (rho[k] + rho[k + 1]) * 0.5;
         cumulative[k + 1] = cumulative[k] + density[k] * width;
     }
     let total = cumulative[n];
-    let count = total.ceil().to_f64().clamp(1.0, 1e7) as usize;
+    let count = total.ceil().clamp(1.0, 1e7) as usize;
     out.points.reserve(count + 1);
     out.params.reserve(count + 1);
-    let step = total / P::Scalar::from_usize(count);
-    let inv_step = if total > zero {
-        P::Scalar::from_usize(count) / total
-    } else {
-        zero
-    };
+    let step = total / count as f64;
+    let inv_step = if total > 0.0 { count as f64 / total } else { 0.0 };
     let plan = Plan {
         n,
-        width: width.to_f64(),
+        width,
         rho: &rho,
         cumulative: &cumulative,
         density: &density,
@@ -205,11 +224,11 @@ fn flatten_cubic<P: Vector>(
         scale,
     };
     match P::DIM {
-        1 => place::<P, 1>(this, &plan, parts, out),
-        2 => place::<P, 2>(this, &plan, parts, out),
-        3 => place::<P, 3>(this, &plan, parts, out),
-        4 => place::<P, 4>(this, &plan, parts, out),
-        _ => place::<P, 0>(this, &plan, parts, out),
+        1 => place::<P, 1>(this, &plan, parts, out, simd),
+        2 => place::<P, 2>(this, &plan, parts, out, simd),
+        3 => place::<P, 3>(this, &plan, parts, out, simd),
+        4 => place::<P, 4>(this, &plan, parts, out, simd),
+        _ => place::<P, 0>(this, &plan, parts, out, simd),
     }
 }
 
@@ -243,15 +262,15 @@ fn flat_within<P: Vector>(c: &CubicBez<P>, tol: P::Scalar) -> bool {
 
 /// Where a cubic's vertices go: the density cells and the integral's steps.
 #[derive(Clone, Copy)]
-struct Plan<'a, S> {
+struct Plan<'a> {
     n: usize,
     width: f64,
-    rho: &'a [S],
-    cumulative: &'a [S],
-    density: &'a [S],
+    rho: &'a [f64],
+    cumulative: &'a [f64],
+    density: &'a [f64],
     count: usize,
-    step: S,
-    inv_step: S,
+    step: f64,
+    inv_step: f64,
 }
 
 /// The cubic in the forms the batch needs, and the output mapping.
@@ -270,11 +289,11 @@ struct Parts<P: Vector> {
 #[inline(always)]
 fn place<P: Vector, const D: usize>(
     this: &CubicBez<P>,
-    plan: &Plan<'_, P::Scalar>,
+    plan: &Plan<'_>,
     parts: Parts<P>,
     out: &mut Polyline<P>,
+    simd: bool,
 ) {
-    let zero = P::Scalar::ZERO;
     let Plan {
         n,
         width: w,
@@ -285,19 +304,19 @@ fn place<P: Vector, const D: usize>(
         step,
         inv_step,
     } = *plan;
-    let mut batch = Batch::<P, D>::new(this, parts);
+    let mut batch = Batch::<P, D>::new(this, parts, simd);
     let mut i = 1;
     for k in 0..n {
         if i >= count {
             break;
         }
-        let last = ((cumulative[k + 1] * inv_step).to_f64() as usize).min(count - 1);
-        if last < i || density[k] <= zero {
+        let last = ((cumulative[k + 1] * inv_step) as usize).min(count - 1);
+        if last < i || density[k] <= 0.0 {
             continue;
         }
         // Within the cell the density is linear, ρ0 + σx, so the integral from the
         // cell's start is ρ0 x + σx²/2 and x = 2g / (ρ0 + √(ρ0² + 2σg)).
-        let (r0, r1) = (rho[k].to_f64(), rho[k + 1].to_f64());
+        let (r0, r1) = (rho[k], rho[k + 1]);
         let start = w * k as f64;
         batch.extend_cell(
             Cell {
@@ -305,8 +324,8 @@ fn place<P: Vector, const D: usize>(
                 sigma2: 2.0 * (r1 - r0) / w,
                 start,
                 end: start + w,
-                g0: (step * P::Scalar::from_usize(i) - cumulative[k]).to_f64(),
-                step: step.to_f64(),
+                g0: step * i as f64 - cumulative[k],
+                step,
             },
             last - i + 1,
             out,
@@ -336,26 +355,29 @@ struct Batch<P: Vector, const D: usize> {
     coef: [[f64; 4]; D],
     first: [[f64; 3]; D],
     len: usize,
-    t: [f64; CHUNK + 1],
-    x: [[f64; CHUNK + 1]; D],
-    v: [[f64; CHUNK + 1]; D],
-    ok: [bool; CHUNK + 1],
+    t: [f64; SLOTS],
+    x: [[f64; SLOTS]; D],
+    v: [[f64; SLOTS]; D],
+    ok: [bool; SLOTS],
     /// The previous vertex, for values of more than four components.
     prev: P,
+    /// The processor has AVX2 and FMA (the plane kernels use them).
+    simd: bool,
 }
 
 impl<P: Vector, const D: usize> Batch<P, D> {
-    fn new(curve: &CubicBez<P>, parts: Parts<P>) -> Self {
+    fn new(curve: &CubicBez<P>, parts: Parts<P>, simd: bool) -> Self {
         let mut batch = Batch {
             coef: [[0.0; 4]; D],
             first: [[0.0; 3]; D],
             len: 0,
-            t: [0.0; CHUNK + 1],
-            x: [[0.0; CHUNK + 1]; D],
-            v: [[0.0; CHUNK + 1]; D],
-            ok: [false; CHUNK + 1],
+            t: [0.0; SLOTS],
+            x: [[0.0; SLOTS]; D],
+            v: [[0.0; SLOTS]; D],
+            ok: [false; SLOTS],
             prev: curve.p0,
             parts,
+            simd,
         };
         let q = batch.parts.q;
         for d in 0..D {
@@ -377,6 +399,18 @@ impl<P: Vector, const D: usize> Batch<P, D> {
             let take = (CHUNK - self.len).min(count - done);
             let base = self.len + 1;
             let first = cell.g0 + cell.step * done as f64;
+            #[cfg(target_arch = "x86_64")]
+            if self.simd {
+                // SAFETY: `simd` is set only where the processor has AVX2 and FMA, and
+                // `base + take <= CHUNK + 1`.
+                unsafe { avx2::place(&cell, first, base, take, &mut self.t) };
+                self.len += take;
+                done += take;
+                if self.len == CHUNK {
+                    self.process(None, out);
+                }
+                continue;
+            }
             for (j, slot) in self.t[base..base + take].iter_mut().enumerate() {
                 let g = (first + cell.step * j as f64).max(0.0);
                 let denom = cell.r0 + (cell.r0 * cell.r0 + cell.sigma2 * g).max(0.0).sqrt();
@@ -436,6 +470,35 @@ impl<P: Vector, const D: usize> Batch<P, D> {
     #[inline(always)]
     fn evaluate_and_test(&mut self, m: usize, end: Option<P>) -> usize {
         let m = m.min(CHUNK);
+        #[cfg(target_arch = "x86_64")]
+        if D == 2 && self.simd {
+            let end = end.map(|e| [e.component(0).to_f64(), e.component(1).to_f64()]);
+            let coef = [self.coef[0], self.coef[1.min(D - 1)]];
+            let first = [self.first[0], self.first[1.min(D - 1)]];
+            let tol2 = self.parts.tol.to_f64() * self.parts.tol.to_f64();
+            let (x, rest) = self.x.split_at_mut(1);
+            let (v, vrest) = self.v.split_at_mut(1);
+            // SAFETY: `simd` is set only where the processor has AVX2 and FMA.
+            let mask = unsafe {
+                avx2::evaluate_and_test(
+                    &coef,
+                    &first,
+                    &self.t,
+                    m,
+                    [&mut x[0], &mut rest[0]],
+                    [&mut v[0], &mut vrest[0]],
+                    end,
+                    tol2,
+                )
+            };
+            let passed = mask.count_ones() as usize;
+            if passed < m {
+                for j in 1..m + 1 {
+                    self.ok[j] = mask >> j & 1 == 1;
+                }
+            }
+            return passed;
+        }
         let t = &self.t;
         for d in 0..D {
             let [a, b, c, e] = self.coef[d];
@@ -502,9 +565,11 @@ impl<P: Vector, const D: usize> Batch<P, D> {
         for j in 1..m + 1 {
             let p1 = self.point(j);
             let t1 = P::Scalar::from_f64(self.t[j]);
-            if self.ok[j] || (D == 2 && self.planar_exact_holds(j)) {
+            if self.ok[j] {
                 out.points.push(p1);
                 out.params.push(offset + scale * t1);
+            } else if D == 2 {
+                self.exact_plane(self.plane_point(j - 1), self.plane_point(j), out, 0);
             } else {
                 self.exact(P::Scalar::from_f64(self.t[j - 1]), prev, t1, p1, out);
             }
@@ -512,39 +577,97 @@ impl<P: Vector, const D: usize> Batch<P, D> {
         }
     }
 
+    /// Vertex `j` of a plane batch.
+    #[inline]
+    fn plane_point(&self, j: usize) -> PlanePoint {
+        let y = 1.min(D - 1);
+        PlanePoint {
+            t: self.t[j],
+            p: [self.x[0][j], self.x[y][j]],
+            v: [self.v[0][j], self.v[y][j]],
+        }
+    }
+
+    /// The exact test for a plane piece from `a` to `b` that failed the cheap bound, and
+    /// its repair: the piece is emitted if its deviation (in closed form when its inner
+    /// control points project onto the chord, else bounded by their distance to the
+    /// chord segment) is within the tolerance, otherwise cut into
+    /// `k = ⌈√(deviation / 0.9 τ)⌉` equal parts (the deviation falls with the square of
+    /// the length, so the parts usually pass at once), each tested the same way.
+    fn exact_plane(&self, a: PlanePoint, b: PlanePoint, out: &mut Polyline<P>, depth: u32) {
+        let tol = self.parts.tol.to_f64();
+        let h = b.t - a.t;
+        let c = [b.p[0] - a.p[0], b.p[1] - a.p[1]];
+        let deviation = match plane_offset(h, c, a.v, b.v) {
+            Some((best2, l2)) if best2 <= tol * tol * l2 => 0.0,
+            Some((best2, l2)) => (best2 / l2).sqrt(),
+            None => {
+                // The projection leaves the chord (a cusp or a tight turn nearby): the
+                // largest distance from an inner control point to the chord segment
+                // bounds the piece's distance to it (the curve lies in its control
+                // points' hull, and the distance to a segment is convex).
+                let third = h / 3.0;
+                let to_segment = |q: [f64; 2]| {
+                    let (qx, qy) = (q[0] - a.p[0], q[1] - a.p[1]);
+                    let l2 = c[0] * c[0] + c[1] * c[1];
+                    let u = if l2 > 0.0 {
+                        ((qx * c[0] + qy * c[1]) / l2).clamp(0.0, 1.0)
+                    } else {
+                        0.0
+                    };
+                    let (dx, dy) = (qx - u * c[0], qy - u * c[1]);
+                    (dx * dx + dy * dy).sqrt()
+                };
+                let inner = [
+                    [a.p[0] + third * a.v[0], a.p[1] + third * a.v[1]],
+                    [b.p[0] - third * b.v[0], b.p[1] - third * b.v[1]],
+                ];
+                let d = to_segment(inner[0]).max(to_segment(inner[1]));
+                if d <= tol { 0.0 } else { d }
+            }
+        };
+        if deviation == 0.0 || depth >= 32 || !(deviation.is_finite()) {
+            out.points.push(
+                P::ZERO
+                    .with_component(0, P::Scalar::from_f64(b.p[0]))
+                    .with_component(1, P::Scalar::from_f64(b.p[1])),
+            );
+            out.params
+                .push(self.parts.offset + self.parts.scale * P::Scalar::from_f64(b.t));
+            return;
+        }
+        let k = ((deviation / (AIM * tol)).sqrt().ceil() as usize).clamp(2, 16);
+        let mut prev = a;
+        for i in 1..k + 1 {
+            let next = if i == k {
+                b
+            } else {
+                let t = a.t + h * (i as f64 / k as f64);
+                let [cx, cy] = [self.coef[0], self.coef[1.min(D - 1)]];
+                let [fx, fy] = [self.first[0], self.first[1.min(D - 1)]];
+                PlanePoint {
+                    t,
+                    p: [
+                        ((cx[0] * t + cx[1]) * t + cx[2]) * t + cx[3],
+                        ((cy[0] * t + cy[1]) * t + cy[2]) * t + cy[3],
+                    ],
+                    v: [(fx[0] * t + fx[1]) * t + fx[2], (fy[0] * t + fy[1]) * t + fy[2]],
+                }
+            };
+            self.exact_plane(prev, next, out, depth + 1);
+            prev = next;
+        }
+    }
+
     /// The exact test for piece `j` of a plane cubic: its inner control points project
     /// onto the chord and the largest offset `max |3u(1-u)((1-u) d1 + u d2)|` (from the
     /// root of a quadratic) is within the tolerance.
+    #[cfg(test)]
     fn planar_exact_holds(&self, j: usize) -> bool {
-        let (x, y) = (&self.x[0], &self.x[1.min(D - 1)]);
-        let (vx, vy) = (&self.v[0], &self.v[1.min(D - 1)]);
-        let h = self.t[j] - self.t[j - 1];
-        let (cx, cy) = (x[j] - x[j - 1], y[j] - y[j - 1]);
-        let l2 = cx * cx + cy * cy;
-        let (e0, e1) = (
-            h * (cx * vx[j - 1] + cy * vy[j - 1]),
-            h * (cx * vx[j] + cy * vy[j]),
-        );
-        if !(l2 > 0.0 && e0 >= 0.0 && e0 <= 3.0 * l2 && e1 >= 0.0 && e1 <= 3.0 * l2) {
-            return false;
-        }
-        // Offsets times |c|: d1 = h/3 c×Q'(t0), d2 = -h/3 c×Q'(t1).
-        let d1 = h / 3.0 * (cx * vy[j - 1] - cy * vx[j - 1]);
-        let d2 = -h / 3.0 * (cx * vy[j] - cy * vx[j]);
-        let k = d2 - d1;
-        let g = |u: f64| 3.0 * u * (1.0 - u) * (d1 + k * u);
-        // g'/3 = d1 + 2(k - d1) u - 3k u².
-        let mut best = g(0.5).abs();
-        if k.abs() > 1e-300 {
-            let disc = ((k - d1) * (k - d1) + 3.0 * k * d1).max(0.0).sqrt();
-            for u in [((k - d1) + disc) / (3.0 * k), ((k - d1) - disc) / (3.0 * k)] {
-                if u > 0.0 && u < 1.0 {
-                    best = best.max(g(u).abs());
-                }
-            }
-        }
+        let (a, b) = (self.plane_point(j - 1), self.plane_point(j));
+        let c = [b.p[0] - a.p[0], b.p[1] - a.p[1]];
         let tol = self.parts.tol.to_f64();
-        best * best <= tol * tol * l2
+        plane_offset(b.t - a.t, c, a.v, b.v).is_some_and(|(best2, l2)| best2 <= tol * tol * l2)
     }
 
     #[inline(always)]
@@ -625,6 +748,46 @@ impl<P: Vector, const D: usize> Batch<P, D> {
     }
 }
 
+/// A vertex of a plane cubic's polyline in `f64`: parameter, point and `Q'`.
+#[derive(Clone, Copy)]
+struct PlanePoint {
+    t: f64,
+    p: [f64; 2],
+    v: [f64; 2],
+}
+
+/// The exact deviation of a plane cubic's piece from its chord `c`, given `h = t1 - t0`
+/// and `Q'` at the ends, where the inner control points project onto the chord
+/// (`0 ≤ h Q'(tk)·c ≤ 3|c|²`, so the distance to the segment is the distance to its
+/// line): `Some((m², |c|²))` with `m = max |3u(1-u)((1-u) d1 + u d2)|`, the offsets
+/// `d1 = h/3 c×Q'(t0)` and `d2 = -h/3 c×Q'(t1)` times `|c|` (the maximum from the roots
+/// of a quadratic), so the deviation is `m / |c|`; `None` where the projection leaves
+/// the chord.
+#[inline]
+fn plane_offset(h: f64, c: [f64; 2], v0: [f64; 2], v1: [f64; 2]) -> Option<(f64, f64)> {
+    let [cx, cy] = c;
+    let l2 = cx * cx + cy * cy;
+    let (e0, e1) = (h * (cx * v0[0] + cy * v0[1]), h * (cx * v1[0] + cy * v1[1]));
+    if !(l2 > 0.0 && e0 >= 0.0 && e0 <= 3.0 * l2 && e1 >= 0.0 && e1 <= 3.0 * l2) {
+        return None;
+    }
+    let d1 = h / 3.0 * (cx * v0[1] - cy * v0[0]);
+    let d2 = -h / 3.0 * (cx * v1[1] - cy * v1[0]);
+    let k = d2 - d1;
+    let g = |u: f64| 3.0 * u * (1.0 - u) * (d1 + k * u);
+    // g'/3 = d1 + 2(k - d1) u - 3k u².
+    let mut best = g(0.5).abs();
+    if k.abs() > 1e-300 {
+        let disc = ((k - d1) * (k - d1) + 3.0 * k * d1).max(0.0).sqrt();
+        for u in [((k - d1) + disc) / (3.0 * k), ((k - d1) - disc) / (3.0 * k)] {
+            if u > 0.0 && u < 1.0 {
+                best = best.max(g(u).abs());
+            }
+        }
+    }
+    Some((best * best, l2))
+}
+
 /// Whether a piece of a value type of more than four components needs the exact test: the
 /// same bound as `cheap_bound_holds` with the Lagrange identity for the cross product.
 fn exact_or_split_needed<P: Vector>(c: P, h: P::Scalar, s0: P, s1: P, tol: P::Scalar) -> bool {
@@ -684,6 +847,246 @@ struct Piece<P: Vector> {
     t1: P::Scalar,
     p1: P,
     d1: P,
+}
+
+/// The batch's kernels written with AVX2 and FMA intrinsics, four pieces per vector.
+#[cfg(target_arch = "x86_64")]
+mod avx2 {
+    use super::{CHUNK, Cell, MAX_CELLS, SLOTS};
+    use std::arch::x86_64::*;
+
+    /// The density `ρ = √(|Q''⊥|) · inv` at `t = k · width` for `k = 0..=n` into `rho`
+    /// (four at a time; slots past `n` get values that are not used), for a plane cubic
+    /// with `Q' = A t² + B t + C` given as `first = [A, B, C]` (per component) and
+    /// `Q'' = 2A t + B`. `|Q''⊥| = |Q' × Q''| / |Q'|`, or `|Q''|` where `Q' = 0`.
+    ///
+    /// # Safety
+    /// The processor must have AVX2 and FMA; `n <= MAX_CELLS`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) unsafe fn density(
+        first: [[f64; 2]; 3],
+        n: usize,
+        width: f64,
+        inv: f64,
+        rho: &mut [f64; MAX_CELLS + 4],
+    ) {
+        let splat = |c: f64| _mm256_set1_pd(c);
+        let [a, b, c] = first;
+        let (ax, ay, bx, by, cx, cy) = (
+            splat(a[0]),
+            splat(a[1]),
+            splat(b[0]),
+            splat(b[1]),
+            splat(c[0]),
+            splat(c[1]),
+        );
+        let (ax2, ay2) = (splat(2.0 * a[0]), splat(2.0 * a[1]));
+        let (zero, inv, width) = (_mm256_setzero_pd(), splat(inv), splat(width));
+        let mut index = _mm256_setr_pd(0.0, 1.0, 2.0, 3.0);
+        let four = splat(4.0);
+        let mut k = 0;
+        while k <= n.min(MAX_CELLS) {
+            let t = _mm256_mul_pd(width, index);
+            let d1x = _mm256_fmadd_pd(_mm256_fmadd_pd(ax, t, bx), t, cx);
+            let d1y = _mm256_fmadd_pd(_mm256_fmadd_pd(ay, t, by), t, cy);
+            let d2x = _mm256_fmadd_pd(ax2, t, bx);
+            let d2y = _mm256_fmadd_pd(ay2, t, by);
+            let s2 = _mm256_fmadd_pd(d1x, d1x, _mm256_mul_pd(d1y, d1y));
+            let a2 = _mm256_fmadd_pd(d2x, d2x, _mm256_mul_pd(d2y, d2y));
+            let cross = _mm256_fmsub_pd(d1x, d2y, _mm256_mul_pd(d1y, d2x));
+            // |Q''⊥|² = cross² / s2 (Lagrange), or |Q''|² where Q' vanishes.
+            let moving = _mm256_cmp_pd(s2, zero, _CMP_GT_OQ);
+            let across2 = _mm256_blendv_pd(a2, _mm256_div_pd(_mm256_mul_pd(cross, cross), s2), moving);
+            let r = _mm256_mul_pd(_mm256_sqrt_pd(_mm256_sqrt_pd(_mm256_max_pd(across2, zero))), inv);
+            // SAFETY: k + 3 <= MAX_CELLS + 3 < MAX_CELLS + 4.
+            unsafe { _mm256_storeu_pd(rho.as_mut_ptr().add(k), r) };
+            index = _mm256_add_pd(index, four);
+            k += 4;
+        }
+    }
+
+    /// Writes the `take` vertices of `cell` whose integral targets are `first + i·step`
+    /// into `t[base..]`, four at a time (the last vector may write up to three slots past
+    /// them, into slots that are written again before they are read): `x = 2g / (ρ0 +
+    /// √(ρ0² + 2σg))` from the cell's start, clamped to its end. Where `g = 0` the
+    /// denominator's floor gives `x = 0`; `ρ0 = 0` with `σ = 0` does not occur (the cell
+    /// would have no density).
+    ///
+    /// # Safety
+    /// The processor must have AVX2 and FMA; `base + take <= CHUNK + 1`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) unsafe fn place(cell: &Cell, first: f64, base: usize, take: usize, t: &mut [f64; SLOTS]) {
+        debug_assert!(base + take <= CHUNK + 1);
+        let last = first + cell.step * take as f64;
+        // The offsets within the cell in f32 (square root and division four at a time
+        // off the f64 divider; the placement needs no more precision, the tests check
+        // every piece) unless the values could leave f32's range.
+        if cell.r0 < 1e15 && (cell.sigma2 * last).abs() < 1e30 && last < 1e30 {
+            let splat = |c: f64| _mm_set1_ps(c as f32);
+            let (r0, sigma2, step) = (splat(cell.r0), splat(cell.sigma2), splat(cell.step));
+            let r0_squared = splat(cell.r0 * cell.r0);
+            let (start, end) = (_mm256_set1_pd(cell.start), _mm256_set1_pd(cell.end));
+            let (zero, floor, two) = (_mm_setzero_ps(), _mm_set1_ps(f32::MIN_POSITIVE), _mm_set1_ps(2.0));
+            let mut index = _mm_setr_ps(0.0, 1.0, 2.0, 3.0);
+            let four = _mm_set1_ps(4.0);
+            let first = splat(first);
+            let mut i = 0;
+            while i < take {
+                let g = _mm_max_ps(_mm_fmadd_ps(step, index, first), zero);
+                let disc = _mm_max_ps(_mm_fmadd_ps(sigma2, g, r0_squared), zero);
+                let denom = _mm_max_ps(_mm_add_ps(r0, _mm_sqrt_ps(disc)), floor);
+                let x = _mm_div_ps(_mm_mul_ps(two, g), denom);
+                let v = _mm256_min_pd(_mm256_add_pd(start, _mm256_cvtps_pd(x)), end);
+                // SAFETY: base + i + 3 <= CHUNK + 3 < SLOTS.
+                unsafe { _mm256_storeu_pd(t.as_mut_ptr().add(base + i), v) };
+                index = _mm_add_ps(index, four);
+                i += 4;
+            }
+            return;
+        }
+        let splat = |c: f64| _mm256_set1_pd(c);
+        let (r0, sigma2, start, end, step) = (
+            splat(cell.r0),
+            splat(cell.sigma2),
+            splat(cell.start),
+            splat(cell.end),
+            splat(cell.step),
+        );
+        let r0_squared = splat(cell.r0 * cell.r0);
+        let (zero, floor, two) = (_mm256_setzero_pd(), splat(f64::MIN_POSITIVE), splat(2.0));
+        let mut index = _mm256_setr_pd(0.0, 1.0, 2.0, 3.0);
+        let four = splat(4.0);
+        let first = splat(first);
+        let mut i = 0;
+        while i < take {
+            let g = _mm256_max_pd(_mm256_fmadd_pd(step, index, first), zero);
+            let disc = _mm256_max_pd(_mm256_fmadd_pd(sigma2, g, r0_squared), zero);
+            let denom = _mm256_max_pd(_mm256_add_pd(r0, _mm256_sqrt_pd(disc)), floor);
+            let x = _mm256_div_pd(_mm256_mul_pd(two, g), denom);
+            let v = _mm256_min_pd(_mm256_add_pd(start, x), end);
+            // SAFETY: base + i + 3 <= CHUNK + 3 < SLOTS.
+            unsafe { _mm256_storeu_pd(t.as_mut_ptr().add(base + i), v) };
+            index = _mm256_add_pd(index, four);
+            i += 4;
+        }
+    }
+
+    /// Evaluates `Q` and `Q'` at `t[1..=m]` into `x` and `v` (per component; the point at
+    /// `m` replaced by `end` where given) and tests the pieces `t[j-1]..t[j]` by
+    /// `cheap_bound_holds`, returning the mask of those that pass (bit `j`).
+    ///
+    /// # Safety
+    /// The processor must have AVX2 and FMA; `m <= CHUNK`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    pub(super) unsafe fn evaluate_and_test(
+        coef: &[[f64; 4]; 2],
+        first: &[[f64; 3]; 2],
+        t: &[f64; SLOTS],
+        m: usize,
+        x: [&mut [f64; SLOTS]; 2],
+        v: [&mut [f64; SLOTS]; 2],
+        end: Option<[f64; 2]>,
+        tol2: f64,
+    ) -> u64 {
+        let m = m.min(CHUNK);
+        let [x0, x1] = x;
+        let [v0, v1] = v;
+        let splat = |c: f64| _mm256_set1_pd(c);
+        let (ax, bx, cx, dx) = (
+            splat(coef[0][0]),
+            splat(coef[0][1]),
+            splat(coef[0][2]),
+            splat(coef[0][3]),
+        );
+        let (ay, by, cy, dy) = (
+            splat(coef[1][0]),
+            splat(coef[1][1]),
+            splat(coef[1][2]),
+            splat(coef[1][3]),
+        );
+        let (fx3, fx2, fx1) = (splat(first[0][0]), splat(first[0][1]), splat(first[0][2]));
+        let (fy3, fy2, fy1) = (splat(first[1][0]), splat(first[1][1]), splat(first[1][2]));
+        // Evaluation: slots 1..=m, four at a time (the last vector may run into the
+        // padding, which is never read as a result).
+        let mut j = 1;
+        while j <= m {
+            // SAFETY: j + 3 <= m + 3 <= CHUNK + 3 < SLOTS.
+            unsafe {
+                let tj = _mm256_loadu_pd(t.as_ptr().add(j));
+                let px = _mm256_fmadd_pd(_mm256_fmadd_pd(_mm256_fmadd_pd(ax, tj, bx), tj, cx), tj, dx);
+                let py = _mm256_fmadd_pd(_mm256_fmadd_pd(_mm256_fmadd_pd(ay, tj, by), tj, cy), tj, dy);
+                let qx = _mm256_fmadd_pd(_mm256_fmadd_pd(fx3, tj, fx2), tj, fx1);
+                let qy = _mm256_fmadd_pd(_mm256_fmadd_pd(fy3, tj, fy2), tj, fy1);
+                _mm256_storeu_pd(x0.as_mut_ptr().add(j), px);
+                _mm256_storeu_pd(x1.as_mut_ptr().add(j), py);
+                _mm256_storeu_pd(v0.as_mut_ptr().add(j), qx);
+                _mm256_storeu_pd(v1.as_mut_ptr().add(j), qy);
+            }
+            j += 4;
+        }
+        if let Some([ex, ey]) = end {
+            x0[m] = ex;
+            x1[m] = ey;
+        }
+        let zero = _mm256_setzero_pd();
+        let three = splat(3.0);
+        let quarter = splat(0.25);
+        let ratio = splat(4.0 / 27.0);
+        let tol2 = splat(tol2);
+        let sign = splat(-0.0);
+        let mut mask = 0u64;
+        let mut j = 1;
+        while j <= m {
+            // SAFETY: j - 1 >= 0 and j + 3 < SLOTS, as above.
+            unsafe {
+                let at = |a: &[f64; SLOTS], k: usize| _mm256_loadu_pd(a.as_ptr().add(k));
+                let h = _mm256_sub_pd(at(t, j), at(t, j - 1));
+                let cxv = _mm256_sub_pd(at(x0, j), at(x0, j - 1));
+                let cyv = _mm256_sub_pd(at(x1, j), at(x1, j - 1));
+                let (vx0, vy0, vx1, vy1) = (at(v0, j - 1), at(v1, j - 1), at(v0, j), at(v1, j));
+                let l2 = _mm256_fmadd_pd(cxv, cxv, _mm256_mul_pd(cyv, cyv));
+                let e0 = _mm256_mul_pd(h, _mm256_fmadd_pd(cxv, vx0, _mm256_mul_pd(cyv, vy0)));
+                let e1 = _mm256_mul_pd(h, _mm256_fmadd_pd(cxv, vx1, _mm256_mul_pd(cyv, vy1)));
+                let s0 = _mm256_fmsub_pd(cxv, vy0, _mm256_mul_pd(cyv, vx0));
+                let s1 = _mm256_fmsub_pd(cxv, vy1, _mm256_mul_pd(cyv, vx1));
+                let a0 = _mm256_mul_pd(h, _mm256_andnot_pd(sign, s0));
+                let a1 = _mm256_mul_pd(h, _mm256_andnot_pd(sign, s1));
+                // Inner control points on opposite sides of the chord when the crosses
+                // have the same sign.
+                let opposite = _mm256_cmp_pd(_mm256_mul_pd(s0, s1), zero, _CMP_GT_OQ);
+                let three_l2 = _mm256_mul_pd(three, l2);
+                let on_chord = _mm256_and_pd(
+                    _mm256_and_pd(
+                        _mm256_cmp_pd(e0, zero, _CMP_GE_OQ),
+                        _mm256_cmp_pd(e0, three_l2, _CMP_LE_OQ),
+                    ),
+                    _mm256_and_pd(
+                        _mm256_cmp_pd(e1, zero, _CMP_GE_OQ),
+                        _mm256_cmp_pd(e1, three_l2, _CMP_LE_OQ),
+                    ),
+                );
+                let larger = _mm256_max_pd(a0, a1);
+                let by_max = _mm256_mul_pd(quarter, larger);
+                let by_sum = _mm256_mul_pd(ratio, _mm256_add_pd(a0, a1));
+                let same_side = _mm256_min_pd(by_max, by_sum);
+                let bound = _mm256_blendv_pd(same_side, _mm256_mul_pd(ratio, larger), opposite);
+                let within = _mm256_cmp_pd(_mm256_mul_pd(bound, bound), _mm256_mul_pd(tol2, l2), _CMP_LE_OQ);
+                let pass = _mm256_and_pd(
+                    _mm256_and_pd(_mm256_cmp_pd(l2, zero, _CMP_GT_OQ), on_chord),
+                    within,
+                );
+                mask |= (_mm256_movemask_pd(pass) as u64) << j;
+            }
+            j += 4;
+        }
+        // Only the pieces 1..=m.
+        let keep = if m >= 63 { u64::MAX } else { (1u64 << (m + 1)) - 1 };
+        mask & keep & !1
+    }
 }
 
 /// Emits the piece if it is within `tol` of its chord, else splits it in two.
@@ -986,7 +1389,7 @@ mod tests {
                         scale: 1.0,
                     }
                 };
-                let mut b = Batch::<DVec2, 2>::new(&c, parts);
+                let mut b = Batch::<DVec2, 2>::new(&c, parts, false);
                 b.t[0] = t0;
                 b.t[1] = t1;
                 b.len = 1;
