@@ -166,7 +166,7 @@ fn flatten_cubic<P: Vector>(
     let width = 1.0 / n as f64;
     let inv = 1.0 / (AIM * eight_tol.to_f64()).sqrt();
     // ρ at the cells' ends, in f64 (padded for the vector loop).
-    let mut rho = [0.0f64; MAX_CELLS + 4];
+    let mut rho = [0.0f64; MAX_CELLS + 8];
     let done = {
         #[cfg(target_arch = "x86_64")]
         {
@@ -443,17 +443,20 @@ impl<P: Vector, const D: usize> Batch<P, D> {
             return self.process_one_by_one(end, out);
         }
         let passed = self.evaluate_and_test(m, end);
-        let (offset, scale) = (self.parts.offset, self.parts.scale);
         if passed == m {
             // Every piece passed (the common case): append without per-vertex tests.
-            out.points.extend((1..m + 1).map(|j| self.point(j)));
-            out.params.extend(
-                self.t[1..m + 1]
-                    .iter()
-                    .map(|&t| offset + scale * P::Scalar::from_f64(t)),
-            );
+            self.emit_run(1, m + 1, out);
         } else {
-            self.emit_tested(m, out);
+            // Runs of passing pieces in bulk, the others through the exact test.
+            let mut j = 1;
+            while j <= m {
+                let run = (j..m + 1).find(|&k| !self.ok[k]).unwrap_or(m + 1);
+                self.emit_run(j, run, out);
+                if run <= m {
+                    self.emit_failed(run, out);
+                }
+                j = run + 1;
+            }
         }
         // The last vertex becomes the next batch's start.
         self.t[0] = self.t[m];
@@ -557,24 +560,28 @@ impl<P: Vector, const D: usize> Batch<P, D> {
         passed
     }
 
-    /// Emits the batch piece by piece, sending the failures to the exact test.
+    /// Sends piece `j`, which failed the cheap bound, through the exact test.
     #[cold]
-    fn emit_tested(&self, m: usize, out: &mut Polyline<P>) {
-        let (offset, scale) = (self.parts.offset, self.parts.scale);
-        let mut prev = self.point(0);
-        for j in 1..m + 1 {
-            let p1 = self.point(j);
-            let t1 = P::Scalar::from_f64(self.t[j]);
-            if self.ok[j] {
-                out.points.push(p1);
-                out.params.push(offset + scale * t1);
-            } else if D == 2 {
-                self.exact_plane(self.plane_point(j - 1), self.plane_point(j), out, 0);
-            } else {
-                self.exact(P::Scalar::from_f64(self.t[j - 1]), prev, t1, p1, out);
-            }
-            prev = p1;
+    #[inline(never)]
+    fn emit_failed(&self, j: usize, out: &mut Polyline<P>) {
+        if D == 2 {
+            self.exact_plane(self.plane_point(j - 1), self.plane_point(j), out, 0);
+        } else {
+            let t = |k: usize| P::Scalar::from_f64(self.t[k]);
+            self.exact(t(j - 1), self.point(j - 1), t(j), self.point(j), out);
         }
+    }
+
+    /// Appends the vertices `from..to` of the batch, whose pieces passed.
+    #[inline(always)]
+    fn emit_run(&self, from: usize, to: usize, out: &mut Polyline<P>) {
+        let (offset, scale) = (self.parts.offset, self.parts.scale);
+        out.points.extend((from..to).map(|j| self.point(j)));
+        out.params.extend(
+            self.t[from..to]
+                .iter()
+                .map(|&t| offset + scale * P::Scalar::from_f64(t)),
+        );
     }
 
     /// Vertex `j` of a plane batch.
@@ -856,9 +863,16 @@ mod avx2 {
     use std::arch::x86_64::*;
 
     /// The density `ρ = √(|Q''⊥|) · inv` at `t = k · width` for `k = 0..=n` into `rho`
-    /// (four at a time; slots past `n` get values that are not used), for a plane cubic
+    /// (eight at a time; slots past `n` get values that are not used), for a plane cubic
     /// with `Q' = A t² + B t + C` given as `first = [A, B, C]` (per component) and
-    /// `Q'' = 2A t + B`. `|Q''⊥| = |Q' × Q''| / |Q'|`, or `|Q''|` where `Q' = 0`.
+    /// `Q'' = 2A t + B`, from `|Q''⊥|² = (Q' × Q'')² / |Q'|²` (or `|Q''|²` where `Q'`
+    /// vanishes).
+    ///
+    /// The density only places the vertices (every piece is then tested), so it is
+    /// computed in `f32` with the reciprocal and reciprocal-square-root estimates
+    /// (relative error about 10⁻³, and no use of the divider): `ρ ≈ rsqrt(rsqrt(x))` for
+    /// `x = cross² · rcp(|Q'|²)`. The coefficients are first scaled by a power of four
+    /// so that they are near 1 (f32's range), and `ρ` scaled back by its square root.
     ///
     /// # Safety
     /// The processor must have AVX2 and FMA; `n <= MAX_CELLS`.
@@ -869,9 +883,33 @@ mod avx2 {
         n: usize,
         width: f64,
         inv: f64,
-        rho: &mut [f64; MAX_CELLS + 4],
+        rho: &mut [f64; MAX_CELLS + 8],
     ) {
-        let splat = |c: f64| _mm256_set1_pd(c);
+        let largest = first.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+        if !(largest > 0.0 && largest < 1e300) {
+            // Nothing to scale (a straight or degenerate cubic, or non-finite input): the
+            // f64 computation.
+            for (k, r) in rho.iter_mut().enumerate().take(n + 1) {
+                let t = width * k as f64;
+                let [a, b, c] = first;
+                let d1 = [(a[0] * t + b[0]) * t + c[0], (a[1] * t + b[1]) * t + c[1]];
+                let d2 = [2.0 * a[0] * t + b[0], 2.0 * a[1] * t + b[1]];
+                let s2 = d1[0] * d1[0] + d1[1] * d1[1];
+                let cross = d1[0] * d2[1] - d1[1] * d2[0];
+                let a2 = d2[0] * d2[0] + d2[1] * d2[1];
+                let across2 = if s2 > 0.0 { cross * cross / s2 } else { a2 };
+                *r = across2.max(0.0).sqrt().sqrt() * inv;
+            }
+            return;
+        }
+        // largest · 4^(-e) in [1/4, 1]: scale = 4^(-e), and ρ scales by 2^(-e).
+        // From the exponent bits (largest = f · 2^p with f in [1, 2)), no logarithm.
+        let p = ((largest.to_bits() >> 52) & 0x7ff) as i64 - 1023;
+        let e = (p + 2).div_euclid(2).clamp(-500, 500);
+        let power_of_two = |x: i64| f64::from_bits(((1023 + x) as u64) << 52);
+        let scale = power_of_two(-2 * e);
+        let back = power_of_two(e) * inv;
+        let splat = |c: f64| _mm256_set1_ps((c * scale) as f32);
         let [a, b, c] = first;
         let (ax, ay, bx, by, cx, cy) = (
             splat(a[0]),
@@ -882,27 +920,38 @@ mod avx2 {
             splat(c[1]),
         );
         let (ax2, ay2) = (splat(2.0 * a[0]), splat(2.0 * a[1]));
-        let (zero, inv, width) = (_mm256_setzero_pd(), splat(inv), splat(width));
-        let mut index = _mm256_setr_pd(0.0, 1.0, 2.0, 3.0);
-        let four = splat(4.0);
+        let zero = _mm256_setzero_ps();
+        let width = _mm256_set1_ps(width as f32);
+        let back = _mm256_set1_pd(back);
+        let mut index = _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0);
+        let eight = _mm256_set1_ps(8.0);
         let mut k = 0;
         while k <= n.min(MAX_CELLS) {
-            let t = _mm256_mul_pd(width, index);
-            let d1x = _mm256_fmadd_pd(_mm256_fmadd_pd(ax, t, bx), t, cx);
-            let d1y = _mm256_fmadd_pd(_mm256_fmadd_pd(ay, t, by), t, cy);
-            let d2x = _mm256_fmadd_pd(ax2, t, bx);
-            let d2y = _mm256_fmadd_pd(ay2, t, by);
-            let s2 = _mm256_fmadd_pd(d1x, d1x, _mm256_mul_pd(d1y, d1y));
-            let a2 = _mm256_fmadd_pd(d2x, d2x, _mm256_mul_pd(d2y, d2y));
-            let cross = _mm256_fmsub_pd(d1x, d2y, _mm256_mul_pd(d1y, d2x));
-            // |Q''⊥|² = cross² / s2 (Lagrange), or |Q''|² where Q' vanishes.
-            let moving = _mm256_cmp_pd(s2, zero, _CMP_GT_OQ);
-            let across2 = _mm256_blendv_pd(a2, _mm256_div_pd(_mm256_mul_pd(cross, cross), s2), moving);
-            let r = _mm256_mul_pd(_mm256_sqrt_pd(_mm256_sqrt_pd(_mm256_max_pd(across2, zero))), inv);
-            // SAFETY: k + 3 <= MAX_CELLS + 3 < MAX_CELLS + 4.
-            unsafe { _mm256_storeu_pd(rho.as_mut_ptr().add(k), r) };
-            index = _mm256_add_pd(index, four);
-            k += 4;
+            let t = _mm256_mul_ps(width, index);
+            let d1x = _mm256_fmadd_ps(_mm256_fmadd_ps(ax, t, bx), t, cx);
+            let d1y = _mm256_fmadd_ps(_mm256_fmadd_ps(ay, t, by), t, cy);
+            let d2x = _mm256_fmadd_ps(ax2, t, bx);
+            let d2y = _mm256_fmadd_ps(ay2, t, by);
+            let s2 = _mm256_fmadd_ps(d1x, d1x, _mm256_mul_ps(d1y, d1y));
+            let a2 = _mm256_fmadd_ps(d2x, d2x, _mm256_mul_ps(d2y, d2y));
+            let cross = _mm256_fmsub_ps(d1x, d2y, _mm256_mul_ps(d1y, d2x));
+            let moving = _mm256_cmp_ps(s2, _mm256_set1_ps(1e-30), _CMP_GT_OQ);
+            let across2 = _mm256_blendv_ps(
+                a2,
+                _mm256_mul_ps(_mm256_mul_ps(cross, cross), _mm256_rcp_ps(s2)),
+                moving,
+            );
+            // across2^(1/4); rsqrt(0) = ∞ and rsqrt(∞) = 0, so zero stays zero.
+            let r = _mm256_rsqrt_ps(_mm256_rsqrt_ps(_mm256_max_ps(across2, zero)));
+            let lo = _mm256_mul_pd(_mm256_cvtps_pd(_mm256_castps256_ps128(r)), back);
+            let hi = _mm256_mul_pd(_mm256_cvtps_pd(_mm256_extractf128_ps(r, 1)), back);
+            // SAFETY: k + 7 <= MAX_CELLS + 7; the array has MAX_CELLS + 8 slots.
+            unsafe {
+                _mm256_storeu_pd(rho.as_mut_ptr().add(k), lo);
+                _mm256_storeu_pd(rho.as_mut_ptr().add(k + 4), hi);
+            }
+            index = _mm256_add_ps(index, eight);
+            k += 8;
         }
     }
 
@@ -1075,10 +1124,46 @@ mod avx2 {
                 let same_side = _mm256_min_pd(by_max, by_sum);
                 let bound = _mm256_blendv_pd(same_side, _mm256_mul_pd(ratio, larger), opposite);
                 let within = _mm256_cmp_pd(_mm256_mul_pd(bound, bound), _mm256_mul_pd(tol2, l2), _CMP_LE_OQ);
-                let pass = _mm256_and_pd(
-                    _mm256_and_pd(_mm256_cmp_pd(l2, zero, _CMP_GT_OQ), on_chord),
-                    within,
-                );
+                let valid = _mm256_and_pd(_mm256_cmp_pd(l2, zero, _CMP_GT_OQ), on_chord);
+                let mut pass = _mm256_and_pd(valid, within);
+                if _mm256_movemask_pd(pass) != _mm256_movemask_pd(valid) {
+                    // Some pieces on their chords failed the cheap bound: the exact
+                    // offset in closed form for this vector (as `plane_offset`),
+                    // m = max |g(u)| over u = 1/2 and the roots of g' in (0, 1), with
+                    // g(u) = 3u(1-u)(d1 + k u), d1 = h/3 s0, d2 = -h/3 s1, k = d2 - d1.
+                    let third = _mm256_mul_pd(h, splat(1.0 / 3.0));
+                    let d1 = _mm256_mul_pd(third, s0);
+                    let d2 = _mm256_sub_pd(zero, _mm256_mul_pd(third, s1));
+                    let k = _mm256_sub_pd(d2, d1);
+                    let one = splat(1.0);
+                    let g = |u: __m256d| {
+                        let w = _mm256_mul_pd(three, _mm256_mul_pd(u, _mm256_sub_pd(one, u)));
+                        _mm256_andnot_pd(sign, _mm256_mul_pd(w, _mm256_fmadd_pd(k, u, d1)))
+                    };
+                    let mut best = g(splat(0.5));
+                    let km = _mm256_sub_pd(k, d1);
+                    let disc = _mm256_sqrt_pd(_mm256_max_pd(
+                        _mm256_fmadd_pd(km, km, _mm256_mul_pd(three, _mm256_mul_pd(k, d1))),
+                        zero,
+                    ));
+                    let three_k = _mm256_mul_pd(three, k);
+                    let curved = _mm256_cmp_pd(_mm256_andnot_pd(sign, k), splat(1e-300), _CMP_GT_OQ);
+                    for u in [
+                        _mm256_div_pd(_mm256_add_pd(km, disc), three_k),
+                        _mm256_div_pd(_mm256_sub_pd(km, disc), three_k),
+                    ] {
+                        let inside = _mm256_and_pd(
+                            curved,
+                            _mm256_and_pd(
+                                _mm256_cmp_pd(u, zero, _CMP_GT_OQ),
+                                _mm256_cmp_pd(u, one, _CMP_LT_OQ),
+                            ),
+                        );
+                        best = _mm256_blendv_pd(best, _mm256_max_pd(best, g(u)), inside);
+                    }
+                    let exact = _mm256_cmp_pd(_mm256_mul_pd(best, best), _mm256_mul_pd(tol2, l2), _CMP_LE_OQ);
+                    pass = _mm256_or_pd(pass, _mm256_and_pd(valid, exact));
+                }
                 mask |= (_mm256_movemask_pd(pass) as u64) << j;
             }
             j += 4;
@@ -1405,6 +1490,171 @@ mod tests {
                     b.planar_exact_holds(1)
                 };
                 assert_eq!(inside, expect, "piece {t0}..{t1}, deviation {exact}, tol {tol}");
+            }
+        }
+    }
+
+    fn xorshift(seed: u64) -> impl FnMut() -> f64 {
+        let mut state = seed;
+        move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
+    /// The AVX2 batch's test is a proof: it never accepts a piece whose exact deviation
+    /// exceeds the tolerance, and it accepts every piece the scalar cheap bound accepts.
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn vector_test_never_accepts_a_piece_over_the_tolerance() {
+        if !(std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")) {
+            return;
+        }
+        let mut next = xorshift(0x5DEE_CE66_D1CE_4E5B);
+        let (mut accepted, mut by_cheap) = (0, 0);
+        for _ in 0..400 {
+            let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
+            let c = CubicBez::new(p(), p(), p(), p());
+            let q = c.to_poly();
+            let tol = 0.01 + next();
+            let parts = Parts {
+                q,
+                a3: q.a * 3.0,
+                b2: q.b * 2.0,
+                a6: q.a * 6.0,
+                tol,
+                offset: 0.0,
+                scale: 1.0,
+            };
+            let mut b = Batch::<DVec2, 2>::new(&c, parts, true);
+            // A random increasing sequence of 32 parameters from a random start.
+            let mut t = next() * 0.5;
+            b.t[0] = t;
+            let v = c.hodograph().eval(t);
+            let (x0, v0) = (q.eval(t), v);
+            b.x[0][0] = x0.x;
+            b.x[1][0] = x0.y;
+            b.v[0][0] = v0.x;
+            b.v[1][0] = v0.y;
+            for j in 1..CHUNK + 1 {
+                t = (t + next() * 0.02).min(1.0);
+                b.t[j] = t;
+            }
+            b.len = CHUNK;
+            let passed = b.evaluate_and_test(CHUNK, None);
+            for j in 1..CHUNK + 1 {
+                let (t0, t1) = (b.t[j - 1], b.t[j]);
+                let exact = piece_deviation(&c, t0, t1);
+                if b.ok[j] || passed == CHUNK {
+                    accepted += 1;
+                    assert!(
+                        exact <= tol * (1.0 + 1e-9),
+                        "accepted {exact} over {tol} ({t0}..{t1})"
+                    );
+                }
+                // The scalar cheap bound on the same piece.
+                let (pa, pb) = (b.plane_point(j - 1), b.plane_point(j));
+                let cv = DVec2::new(pb.p[0] - pa.p[0], pb.p[1] - pa.p[1]);
+                let (va, vb) = (DVec2::from(pa.v), DVec2::from(pb.v));
+                let h = t1 - t0;
+                let (s0, s1) = (cv.perp_dot(va), cv.perp_dot(vb));
+                let cheap = cheap_bound_holds(
+                    cv.length_squared(),
+                    h * cv.dot(va),
+                    h * cv.dot(vb),
+                    h * s0.abs(),
+                    h * s1.abs(),
+                    s0 * s1 > 0.0,
+                    tol * tol,
+                );
+                if cheap {
+                    by_cheap += 1;
+                    assert!(
+                        b.ok[j] || passed == CHUNK,
+                        "the vector test rejected a piece the cheap bound accepts"
+                    );
+                }
+            }
+        }
+        assert!(
+            accepted >= by_cheap && by_cheap > 0,
+            "{accepted} accepted, {by_cheap} by the cheap bound"
+        );
+    }
+
+    /// The portable flattener (no AVX2) and the vector one both honour the tolerance on
+    /// hard curves (loops, cusps, near-straight, 1e6 scale) and agree closely in count.
+    #[test]
+    fn portable_and_vector_flatteners_both_honour_the_tolerance() {
+        let mut next = xorshift(0x2545_F491_4F6C_DD1D);
+        let mut curves: Vec<CubicBez<DVec2>> = (0..40)
+            .map(|_| {
+                let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
+                CubicBez::new(p(), p(), p(), p())
+            })
+            .collect();
+        let at = |x: f64, y: f64| DVec2::new(x, y);
+        curves.push(CubicBez::new(
+            at(0.0, 0.0),
+            at(100.0, 100.0),
+            at(0.0, 100.0),
+            at(100.0, 0.0),
+        ));
+        curves.push(CubicBez::new(
+            at(0.0, 0.0),
+            at(300.0, 200.0),
+            at(-100.0, 200.0),
+            at(200.0, 0.0),
+        ));
+        curves.push(CubicBez::new(
+            at(0.0, 0.0),
+            at(1.0, 1e-9),
+            at(2.0, -1e-9),
+            at(3.0, 0.0),
+        ));
+        curves.push(CubicBez::new(
+            at(1e6, 1e6),
+            at(2e6, 3e6),
+            at(3e6, -1e6),
+            at(4e6, 1e6),
+        ));
+        #[cfg(target_arch = "x86_64")]
+        let vector =
+            std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma");
+        #[cfg(not(target_arch = "x86_64"))]
+        let vector = false;
+        for c in &curves {
+            for tol in [0.1, 0.01] {
+                let run = |simd: bool| {
+                    let mut out = Polyline {
+                        points: vec![c.p0],
+                        params: vec![0.0],
+                    };
+                    if simd {
+                        #[cfg(target_arch = "x86_64")]
+                        // SAFETY: the processor has AVX2 and FMA (checked above).
+                        unsafe {
+                            flatten_cubic_avx2(c, tol, 0.0, 1.0, &mut out)
+                        };
+                    } else {
+                        flatten_cubic(c, tol, 0.0, 1.0, &mut out, false);
+                    }
+                    out
+                };
+                let portable = run(false);
+                let dev = crate::draw::deviation(c, &portable).distance;
+                assert!(dev <= tol * (1.0 + 1e-9), "portable: {dev} over {tol}");
+                assert!(portable.params.windows(2).all(|w| w[0] <= w[1]));
+                if vector {
+                    let simd = run(true);
+                    let dev = crate::draw::deviation(c, &simd).distance;
+                    assert!(dev <= tol * (1.0 + 1e-9), "vector: {dev} over {tol}");
+                    assert!(simd.params.windows(2).all(|w| w[0] <= w[1]));
+                    let (a, b) = (portable.points.len() as f64, simd.points.len() as f64);
+                    assert!((a - b).abs() <= 0.05 * a + 2.0, "counts {a} and {b}");
+                }
             }
         }
     }
