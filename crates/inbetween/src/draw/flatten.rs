@@ -1380,13 +1380,7 @@ mod tests {
     /// most pieces whose deviation is comfortably inside.
     #[test]
     fn cheap_bound_never_accepts_a_piece_over_the_tolerance() {
-        let mut state = 0x2545_F491_4F6C_DD1Du64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = xorshift(0x2545_F491_4F6C_DD1Du64);
         let (mut accepted, mut comfortable) = (0, 0);
         for _ in 0..4000 {
             let mut p = || DVec3::new(next() * 1000.0, next() * 1000.0, next() * 1000.0);
@@ -1404,17 +1398,7 @@ mod tests {
             // 2-D, as the batch computes it.
             let (q, d) = (c2.to_poly(), c2.hodograph());
             let (p0, p1, v0, v1) = (q.eval(t0), q.eval(t1), d.eval(t0), d.eval(t1));
-            let c = p1 - p0;
-            let (s0, s1) = (c.perp_dot(v0), c.perp_dot(v1));
-            let ok2 = cheap_bound_holds(
-                c.length_squared(),
-                h * c.dot(v0),
-                h * c.dot(v1),
-                h * s0.abs(),
-                h * s1.abs(),
-                s0 * s1 > 0.0,
-                tol * tol,
-            );
+            let ok2 = plane_cheap(p1 - p0, h, v0, v1, tol);
             let exact2 = piece_deviation(&c2, t0, t1);
             assert!(
                 !ok2 || exact2 <= tol * (1.0 + 1e-12),
@@ -1494,6 +1478,20 @@ mod tests {
         }
     }
 
+    /// The cheap bound for a plane piece from its chord `c`, `h` and `Q'` at its ends.
+    fn plane_cheap(c: DVec2, h: f64, v0: DVec2, v1: DVec2, tol: f64) -> bool {
+        let (s0, s1) = (c.perp_dot(v0), c.perp_dot(v1));
+        cheap_bound_holds(
+            c.length_squared(),
+            h * c.dot(v0),
+            h * c.dot(v1),
+            h * s0.abs(),
+            h * s1.abs(),
+            s0 * s1 > 0.0,
+            tol * tol,
+        )
+    }
+
     fn xorshift(seed: u64) -> impl FnMut() -> f64 {
         let mut state = seed;
         move || {
@@ -1558,17 +1556,7 @@ mod tests {
                 let (pa, pb) = (b.plane_point(j - 1), b.plane_point(j));
                 let cv = DVec2::new(pb.p[0] - pa.p[0], pb.p[1] - pa.p[1]);
                 let (va, vb) = (DVec2::from(pa.v), DVec2::from(pb.v));
-                let h = t1 - t0;
-                let (s0, s1) = (cv.perp_dot(va), cv.perp_dot(vb));
-                let cheap = cheap_bound_holds(
-                    cv.length_squared(),
-                    h * cv.dot(va),
-                    h * cv.dot(vb),
-                    h * s0.abs(),
-                    h * s1.abs(),
-                    s0 * s1 > 0.0,
-                    tol * tol,
-                );
+                let cheap = plane_cheap(cv, t1 - t0, va, vb, tol);
                 if cheap {
                     by_cheap += 1;
                     assert!(
