@@ -110,6 +110,16 @@ fn main() {
             .map(|c| CubicBez::new(c[0], c[1], c[2], c[3]))
             .collect();
         let optimum: f64 = beziers.iter().map(|b| draw::optimal_segments(b, tol)).sum();
+        // No polyline can do better than a whole number of segments per curve, at least
+        // one: the optimum rounded up curve by curve.
+        let rounded: f64 = beziers
+            .iter()
+            .map(|b| draw::optimal_segments(b, tol).ceil().max(1.0))
+            .sum();
+        println!(
+            "| {tol} | (optimum rounded up per curve) | {rounded} | {:.3}× | | |",
+            rounded / optimum
+        );
         for method in ["inbetween", "kurbo", "lyon_geom"] {
             let (mut segs, mut worst, mut over) = (0usize, 0.0f64, 0usize);
             for (c, b) in curves.iter().zip(&beziers) {

@@ -7,10 +7,15 @@
 //! `g` at the ends of a few cells, takes it as linear within each, places `⌈∫g⌉`
 //! vertices at equal steps of the integral (aiming at `0.9 τ` to leave room for the
 //! approximation), then proves every piece within `τ`: first with a cheap bound from the
-//! piece's control points (no square root, vectorised over 32 pieces at a time), then,
-//! for the few it cannot prove, with the exact deviation, splitting any piece that
-//! really exceeds `τ`. The tolerance is therefore guaranteed, and the count stays close
-//! to the asymptotic optimum.
+//! piece's control points (no square root), then, for the pieces it cannot prove, with
+//! the exact deviation in closed form, and cuts any piece that really exceeds `τ` into
+//! parts that are tested the same way. The tolerance is therefore guaranteed, and the
+//! count stays close to the asymptotic optimum.
+//!
+//! The placement only has to be good, not exact (every piece is tested), so on x86-64
+//! processors with AVX2 and FMA the density is computed in `f32` from reciprocal
+//! estimates and the vertices' offsets in `f32`, while the points, derivatives and tests
+//! stay in `f64`, 32 pieces at a time in structure-of-arrays form, four per vector.
 
 use crate::curve::{Curve, Differentiable};
 use crate::curves::{Bezier, CubicBez, CubicHermite, CubicPoly, Line, Polynomial, QuadBez};
@@ -104,9 +109,11 @@ impl<P: Vector> Flatten for CubicBez<P> {
     /// within each cell, and the vertices placed at equal steps of its integral (the
     /// inverse of a quadratic within a cell), aiming at `0.9 τ`. Every piece is then
     /// tested with a cheap rigorous bound from its control points (see
-    /// `cheap_bound_holds`), 32 pieces at a time in structure-of-arrays `f64` so the
-    /// arithmetic vectorises (AVX2 where the processor has it); the few it cannot prove
-    /// get the exact deviation and are split in two until they pass.
+    /// `cheap_bound_holds`), 32 pieces at a time in structure-of-arrays `f64` (AVX2 and
+    /// FMA intrinsics for plane curves where the processor has them); pieces it cannot
+    /// prove get the exact deviation (in closed form when the inner control points
+    /// project onto the chord, else bounded by their distance to it) and are cut into
+    /// `⌈√(deviation / 0.9τ)⌉` parts until they pass.
     fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
         #[cfg(target_arch = "x86_64")]
         {
