@@ -370,6 +370,8 @@ struct Batch<P: Vector, const D: usize> {
     prev: P,
     /// The processor has AVX2 and FMA (the plane kernels use them).
     simd: bool,
+    /// Bit `j` set: piece `j` passed (from the vector kernel; otherwise `ok` holds it).
+    passed: u64,
 }
 
 impl<P: Vector, const D: usize> Batch<P, D> {
@@ -385,6 +387,7 @@ impl<P: Vector, const D: usize> Batch<P, D> {
             prev: curve.p0,
             parts,
             simd,
+            passed: 0,
         };
         let q = batch.parts.q;
         for d in 0..D {
@@ -454,16 +457,19 @@ impl<P: Vector, const D: usize> Batch<P, D> {
             // Every piece passed (the common case): append without per-vertex tests.
             self.emit_run(1, m + 1, out);
         } else {
-            // Runs of passing pieces in bulk, the others through the exact test.
+            // Runs of passing pieces in bulk, the others through the exact test, found
+            // from the bit mask of the pieces that passed.
+            let all = if m >= 63 { u64::MAX } else { (1u64 << (m + 1)) - 1 } & !1;
+            let mut failed = all & !self.passed_mask(m);
             let mut j = 1;
-            while j <= m {
-                let run = (j..m + 1).find(|&k| !self.ok[k]).unwrap_or(m + 1);
-                self.emit_run(j, run, out);
-                if run <= m {
-                    self.emit_failed(run, out);
-                }
-                j = run + 1;
+            while failed != 0 {
+                let k = failed.trailing_zeros() as usize;
+                self.emit_run(j, k, out);
+                self.emit_failed(k, out);
+                j = k + 1;
+                failed &= failed - 1;
             }
+            self.emit_run(j, m + 1, out);
         }
         // The last vertex becomes the next batch's start.
         self.t[0] = self.t[m];
@@ -501,13 +507,8 @@ impl<P: Vector, const D: usize> Batch<P, D> {
                     tol2,
                 )
             };
-            let passed = mask.count_ones() as usize;
-            if passed < m {
-                for j in 1..m + 1 {
-                    self.ok[j] = mask >> j & 1 == 1;
-                }
-            }
-            return passed;
+            self.passed = mask;
+            return mask.count_ones() as usize;
         }
         let t = &self.t;
         for d in 0..D {
@@ -589,6 +590,15 @@ impl<P: Vector, const D: usize> Batch<P, D> {
                 .iter()
                 .map(|&t| offset + scale * P::Scalar::from_f64(t)),
         );
+    }
+
+    /// The pieces `1..=m` that passed, as bits.
+    #[inline]
+    fn passed_mask(&self, m: usize) -> u64 {
+        if D == 2 && self.simd {
+            return self.passed;
+        }
+        (1..m + 1).fold(0u64, |bits, j| bits | (u64::from(self.ok[j]) << j))
     }
 
     /// Vertex `j` of a plane batch.
@@ -1549,10 +1559,12 @@ mod tests {
             }
             b.len = CHUNK;
             let passed = b.evaluate_and_test(CHUNK, None);
+            assert_eq!(passed, b.passed.count_ones() as usize);
             for j in 1..CHUNK + 1 {
                 let (t0, t1) = (b.t[j - 1], b.t[j]);
                 let exact = piece_deviation(&c, t0, t1);
-                if b.ok[j] || passed == CHUNK {
+                let ok = b.passed >> j & 1 == 1;
+                if ok {
                     accepted += 1;
                     assert!(
                         exact <= tol * (1.0 + 1e-9),
@@ -1566,10 +1578,7 @@ mod tests {
                 let cheap = plane_cheap(cv, t1 - t0, va, vb, tol);
                 if cheap {
                     by_cheap += 1;
-                    assert!(
-                        b.ok[j] || passed == CHUNK,
-                        "the vector test rejected a piece the cheap bound accepts"
-                    );
+                    assert!(ok, "the vector test rejected a piece the cheap bound accepts");
                 }
             }
         }
