@@ -312,6 +312,8 @@ fn place<P: Vector, const D: usize>(
         inv_step,
     } = *plan;
     let mut batch = Batch::<P, D>::new(this, parts, simd);
+    // 2σ = 2 (ρ1 - ρ0) / w with w = 1/n.
+    let two_n = 2.0 * n as f64;
     let mut i = 1;
     for k in 0..n {
         if i >= count {
@@ -328,7 +330,7 @@ fn place<P: Vector, const D: usize>(
         batch.extend_cell(
             Cell {
                 r0,
-                sigma2: 2.0 * (r1 - r0) / w,
+                sigma2: (r1 - r0) * two_n,
                 start,
                 end: start + w,
                 g0: step * i as f64 - cumulative[k],
