@@ -5,7 +5,7 @@
 //! fewest segments that honour a tolerance `τ` follow the density
 //! `g(t) = √(|Q''⊥(t)| / 8τ)` (in arc length, `√(|κ| / 8τ) ds`). The flattener samples
 //! `g` at the ends of a few cells, takes it as linear within each, places `⌈∫g⌉`
-//! vertices at equal steps of the integral (aiming at `0.9 τ` to leave room for the
+//! vertices at equal steps of the integral (aiming at `0.95 τ` to leave room for the
 //! approximation), then proves every piece within `τ`: first with a cheap bound from the
 //! piece's control points (no square root), then, for the pieces it cannot prove, with
 //! the exact deviation in closed form, and cuts any piece that really exceeds `τ` into
@@ -90,8 +90,11 @@ pub fn flatten_to<C: Flatten>(
 const MAX_CELLS: usize = 32;
 
 /// The vertices aim at this share of the tolerance (deviation grows with the square of
-/// the spacing), leaving room for the density's approximation.
-const AIM: f64 = 0.9;
+/// the spacing), leaving room for the density's approximation. Measured on the random
+/// cubics and the glyphs at 0.1: 0.9 gives 1.076× and 1.170× the optimum, 0.95 gives
+/// 1.056× and 1.141× (the glyphs' optimum rounded up per curve is 1.125×) for about
+/// 10 % more time on random cubics (more pieces fail and are cut).
+const AIM: f64 = 0.95;
 
 /// Pieces are evaluated and tested this many at a time, in structure-of-arrays form.
 const CHUNK: usize = 32;
@@ -107,13 +110,13 @@ impl<P: Vector> Flatten for CubicBez<P> {
     /// `Q''` across the tangent). `ρ` is sampled at the ends of up to 32 cells (one per
     /// four segments of Wang's uniform count `√(max|Q''| / 8τ)`), taken as linear
     /// within each cell, and the vertices placed at equal steps of its integral (the
-    /// inverse of a quadratic within a cell), aiming at `0.9 τ`. Every piece is then
+    /// inverse of a quadratic within a cell), aiming at `0.95 τ`. Every piece is then
     /// tested with a cheap rigorous bound from its control points (see
     /// `cheap_bound_holds`), 32 pieces at a time in structure-of-arrays `f64` (AVX2 and
     /// FMA intrinsics for plane curves where the processor has them); pieces it cannot
     /// prove get the exact deviation (in closed form when the inner control points
     /// project onto the chord, else bounded by their distance to it) and are cut into
-    /// `⌈√(deviation / 0.9τ)⌉` parts until they pass.
+    /// `⌈√(deviation / 0.95τ)⌉` parts until they pass.
     fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
         #[cfg(target_arch = "x86_64")]
         {
@@ -618,7 +621,7 @@ impl<P: Vector, const D: usize> Batch<P, D> {
     /// its repair: the piece is emitted if its deviation (in closed form when its inner
     /// control points project onto the chord, else bounded by their distance to the
     /// chord segment) is within the tolerance, otherwise cut into
-    /// `k = ⌈√(deviation / 0.9 τ)⌉` equal parts (the deviation falls with the square of
+    /// `k = ⌈√(deviation / 0.95 τ)⌉` equal parts (the deviation falls with the square of
     /// the length, so the parts usually pass at once), each tested the same way.
     fn exact_plane(&self, a: PlanePoint, b: PlanePoint, out: &mut Polyline<P>, depth: u32) {
         let tol = self.parts.tol.to_f64();
