@@ -426,3 +426,27 @@ fn flattener_honours_the_tolerance_in_every_dimension() {
         }
     }
 }
+
+/// A tolerance far below the curve's scale (millions of vertices, well over 100,000 in
+/// some density cells): the vertices stay in parameter order and each piece stays
+/// within the tolerance of its chord (checked on a sample of pieces).
+#[test]
+fn flattening_to_millions_of_vertices_keeps_them_in_order() {
+    let q = CubicBez::new(
+        DVec2::new(0.0, 0.0),
+        DVec2::new(300.0, 1000.0),
+        DVec2::new(700.0, -1000.0),
+        DVec2::new(1000.0, 0.0),
+    );
+    let tol = 1e-10;
+    let p = draw::flatten(&q, tol);
+    assert!(p.points.len() > 2_000_000, "{} vertices", p.points.len());
+    assert!(
+        p.params.windows(2).all(|w| w[0] < w[1]),
+        "parameters out of order"
+    );
+    for k in (0..p.params.len() - 1).step_by(9973) {
+        let d = draw::piece_deviation(&q, p.params[k], p.params[k + 1]);
+        assert!(d <= tol * (1.0 + 1e-6) + 1e-12, "piece {k}: {d}");
+    }
+}

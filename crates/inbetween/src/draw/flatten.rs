@@ -418,7 +418,7 @@ impl<P: Vector, const D: usize> Batch<P, D> {
             if self.simd {
                 // SAFETY: `simd` is set only where the processor has AVX2 and FMA, and
                 // `base + take <= CHUNK + 1`.
-                unsafe { avx2::place(&cell, first, base, take, &mut self.t) };
+                unsafe { avx2::place(&cell, first, base, take, count, &mut self.t) };
                 self.len += take;
                 done += take;
                 if self.len == CHUNK {
@@ -988,13 +988,23 @@ mod avx2 {
     /// The processor must have AVX2 and FMA; `base + take <= CHUNK + 1`.
     #[target_feature(enable = "avx2,fma")]
     #[inline]
-    pub(super) unsafe fn place(cell: &Cell, first: f64, base: usize, take: usize, t: &mut [f64; SLOTS]) {
+    #[allow(clippy::too_many_arguments)]
+    pub(super) unsafe fn place(
+        cell: &Cell,
+        first: f64,
+        base: usize,
+        take: usize,
+        in_cell: usize,
+        t: &mut [f64; SLOTS],
+    ) {
         debug_assert!(base + take <= CHUNK + 1);
         let last = first + cell.step * take as f64;
         // The offsets within the cell in f32 (square root and division four at a time
         // off the f64 divider; the placement needs no more precision, the tests check
-        // every piece) unless the values could leave f32's range.
-        if cell.r0 < 1e15 && (cell.sigma2 * last).abs() < 1e30 && last < 1e30 {
+        // every piece) unless the values could leave f32's range, or the cell holds so
+        // many vertices (`in_cell`) that f32's resolution of the offset (about 10⁻⁷ of
+        // the cell) could put two of them out of order.
+        if in_cell < 100_000 && cell.r0 < 1e15 && (cell.sigma2 * last).abs() < 1e30 && last < 1e30 {
             let splat = |c: f64| _mm_set1_ps(c as f32);
             let (r0, sigma2, step) = (splat(cell.r0), splat(cell.sigma2), splat(cell.step));
             let r0_squared = splat(cell.r0 * cell.r0);
