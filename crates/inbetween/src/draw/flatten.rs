@@ -210,8 +210,11 @@ fn flatten_cubic<P: Vector>(
     }
     let total = cumulative[n];
     let count = total.ceil().clamp(1.0, 1e7) as usize;
-    out.points.reserve(count + 1);
-    out.params.reserve(count + 1);
+    // Room for the pieces that fail their test and are cut (a few per hundred), so a
+    // repair does not reallocate and copy the polyline.
+    let room = count + count / 16 + 8;
+    out.points.reserve(room);
+    out.params.reserve(room);
     let step = total / count as f64;
     let inv_step = if total > 0.0 { count as f64 / total } else { 0.0 };
     let plan = Plan {
