@@ -14,8 +14,8 @@
 //!
 //! The placement only has to be good, not exact (every piece is tested), so on x86-64
 //! processors with AVX2 and FMA the density is computed in `f32` from reciprocal
-//! estimates and the vertices' offsets in `f32`, while the points, derivatives and tests
-//! stay in `f64`, 32 pieces at a time in structure-of-arrays form, four per vector.
+//! estimates, while the placement, points, derivatives and tests stay in `f64`, 32
+//! pieces at a time in structure-of-arrays form, four per vector.
 
 use crate::curve::{Curve, Differentiable};
 use crate::curves::{Bezier, CubicBez, CubicHermite, CubicPoly, Line, Polynomial, QuadBez};
@@ -421,7 +421,7 @@ impl<P: Vector, const D: usize> Batch<P, D> {
             if self.simd {
                 // SAFETY: `simd` is set only where the processor has AVX2 and FMA, and
                 // `base + take <= CHUNK + 1`.
-                unsafe { avx2::place(&cell, first, base, take, count, &mut self.t) };
+                unsafe { avx2::place(&cell, first, base, take, &mut self.t) };
                 self.len += take;
                 done += take;
                 if self.len == CHUNK {
@@ -991,45 +991,8 @@ mod avx2 {
     /// The processor must have AVX2 and FMA; `base + take <= CHUNK + 1`.
     #[target_feature(enable = "avx2,fma")]
     #[inline]
-    #[allow(clippy::too_many_arguments)]
-    pub(super) unsafe fn place(
-        cell: &Cell,
-        first: f64,
-        base: usize,
-        take: usize,
-        in_cell: usize,
-        t: &mut [f64; SLOTS],
-    ) {
+    pub(super) unsafe fn place(cell: &Cell, first: f64, base: usize, take: usize, t: &mut [f64; SLOTS]) {
         debug_assert!(base + take <= CHUNK + 1);
-        let last = first + cell.step * take as f64;
-        // The offsets within the cell in f32 (square root and division four at a time
-        // off the f64 divider; the placement needs no more precision, the tests check
-        // every piece) unless the values could leave f32's range, or the cell holds so
-        // many vertices (`in_cell`) that f32's resolution of the offset (about 10⁻⁷ of
-        // the cell) could put two of them out of order.
-        if in_cell < 100_000 && cell.r0 < 1e15 && (cell.sigma2 * last).abs() < 1e30 && last < 1e30 {
-            let splat = |c: f64| _mm_set1_ps(c as f32);
-            let (r0, sigma2, step) = (splat(cell.r0), splat(cell.sigma2), splat(cell.step));
-            let r0_squared = splat(cell.r0 * cell.r0);
-            let (start, end) = (_mm256_set1_pd(cell.start), _mm256_set1_pd(cell.end));
-            let (zero, floor, two) = (_mm_setzero_ps(), _mm_set1_ps(f32::MIN_POSITIVE), _mm_set1_ps(2.0));
-            let mut index = _mm_setr_ps(0.0, 1.0, 2.0, 3.0);
-            let four = _mm_set1_ps(4.0);
-            let first = splat(first);
-            let mut i = 0;
-            while i < take {
-                let g = _mm_max_ps(_mm_fmadd_ps(step, index, first), zero);
-                let disc = _mm_max_ps(_mm_fmadd_ps(sigma2, g, r0_squared), zero);
-                let denom = _mm_max_ps(_mm_add_ps(r0, _mm_sqrt_ps(disc)), floor);
-                let x = _mm_div_ps(_mm_mul_ps(two, g), denom);
-                let v = _mm256_min_pd(_mm256_add_pd(start, _mm256_cvtps_pd(x)), end);
-                // SAFETY: base + i + 3 <= CHUNK + 3 < SLOTS.
-                unsafe { _mm256_storeu_pd(t.as_mut_ptr().add(base + i), v) };
-                index = _mm_add_ps(index, four);
-                i += 4;
-            }
-            return;
-        }
         let splat = |c: f64| _mm256_set1_pd(c);
         let (r0, sigma2, start, end, step) = (
             splat(cell.r0),
