@@ -99,9 +99,23 @@ const AIM: f64 = 0.95;
 /// Pieces are evaluated and tested this many at a time, in structure-of-arrays form.
 const CHUNK: usize = 32;
 
-/// Slots of a batch: the previous vertex, `CHUNK` new ones, and room for the last
+/// Cells of up to this many vertices are placed in one go, a fixed number of vectors
+/// per curve (no branch on each cell's count).
+const WIDE: usize = 16;
+
+/// The most pieces a batch holds: a cell of up to `WIDE` vertices is queued whole while
+/// fewer than `CHUNK` wait, so a batch may run up to `WIDE - 1` past `CHUNK`.
+const FULL: usize = CHUNK + WIDE - 1;
+
+/// Slots of a batch: the previous vertex, up to `FULL` new ones, and room for the last
 /// vector of four lanes to run past them.
-const SLOTS: usize = CHUNK + 4;
+const SLOTS: usize = FULL + 5;
+
+/// Cells with at most this many vertices are placed with estimated square roots and
+/// reciprocals (refined by one Newton step, relative error below 10⁻⁶): their vertices
+/// are at least `1/(2·4097)` of the cell apart, far more than the error, so they stay in
+/// order. Larger cells use the exact operations.
+const ESTIMATED: usize = 4096;
 
 impl<P: Vector> Flatten for CubicBez<P> {
     /// The cubic flattener.
@@ -203,7 +217,8 @@ fn flatten_cubic<P: Vector>(
         }
     }
     let mut density = [0.0f64; MAX_CELLS];
-    let mut cumulative = [0.0f64; MAX_CELLS + 1];
+    // Padded for the vector loops that read one cell past the last.
+    let mut cumulative = [0.0f64; MAX_CELLS + 8];
     for k in 0..n {
         density[k] = (rho[k] + rho[k + 1]) * 0.5;
         cumulative[k + 1] = cumulative[k] + density[k] * width;
@@ -278,8 +293,8 @@ fn flat_within<P: Vector>(c: &CubicBez<P>, tol: P::Scalar) -> bool {
 struct Plan<'a> {
     n: usize,
     width: f64,
-    rho: &'a [f64],
-    cumulative: &'a [f64],
+    rho: &'a [f64; MAX_CELLS + 8],
+    cumulative: &'a [f64; MAX_CELLS + 8],
     density: &'a [f64],
     count: usize,
     step: f64,
@@ -317,18 +332,43 @@ fn place<P: Vector, const D: usize>(
         step,
         inv_step,
     } = *plan;
+    let _ = density;
     let mut batch = Batch::<P, D>::new(this, parts, simd);
+    #[cfg(target_arch = "x86_64")]
+    if simd {
+        let mut table = avx2::CellTable::default();
+        // SAFETY: `simd` is set only where the processor has AVX2 and FMA; `n <=
+        // MAX_CELLS` and both arrays have `MAX_CELLS + 8` slots.
+        let largest = unsafe { avx2::cell_table(rho, cumulative, n, w, inv_step, count, &mut table) };
+        // The same number of vectors for every cell of the curve (a branch-free loop);
+        // cells with more vertices than `WIDE` go through `extend_cell`.
+        let vectors = largest.clamp(1, WIDE).div_ceil(4);
+        for k in 0..n {
+            let take = table.take[k] as usize;
+            if take <= WIDE {
+                // SAFETY: as above; `len < CHUNK` between calls, so the vectors end
+                // by slot `CHUNK + WIDE < SLOTS`.
+                unsafe { avx2::place_row(&table, k, vectors, batch.len + 1, &mut batch.t) };
+                batch.len += take;
+                if batch.len >= CHUNK {
+                    batch.process(None, out);
+                }
+            } else {
+                batch.extend_cell(table.cell(k, w), take, out);
+            }
+        }
+        batch.finish(this.p3, out);
+        return;
+    }
     // 2σ = 2 (ρ1 - ρ0) / w with w = 1/n.
     let two_n = 2.0 * n as f64;
-    let mut i = 1;
+    // Vertices 1..=placed are queued; the last one, at t = 1, is the curve's end.
+    let mut placed = 0;
     for k in 0..n {
-        if i >= count {
-            break;
-        }
+        // Cells are visited whether or not they hold a vertex (no branch to mispredict
+        // on the few-vertex cells of coarse tolerances).
         let last = ((cumulative[k + 1] * inv_step) as usize).min(count - 1);
-        if last < i || density[k] <= 0.0 {
-            continue;
-        }
+        let take = last.saturating_sub(placed);
         // Within the cell the density is linear, ρ0 + σx, so the integral from the
         // cell's start is ρ0 x + σx²/2 and x = 2g / (ρ0 + √(ρ0² + 2σg)).
         let (r0, r1) = (rho[k], rho[k + 1]);
@@ -339,13 +379,14 @@ fn place<P: Vector, const D: usize>(
                 sigma2: (r1 - r0) * two_n,
                 start,
                 end: start + w,
-                g0: step * i as f64 - cumulative[k],
+                g0: step * (placed + 1) as f64 - cumulative[k],
                 step,
+                estimated: take <= ESTIMATED && r0.min(r1) >= 1e-15 && r0.max(r1) <= 1e15,
             },
-            last - i + 1,
+            take,
             out,
         );
-        i = last + 1;
+        placed += take;
     }
     batch.finish(this.p3, out);
 }
@@ -359,6 +400,10 @@ struct Cell {
     end: f64,
     g0: f64,
     step: f64,
+    /// The cell may be placed with estimated operations (see `ESTIMATED`): at most that
+    /// many vertices, and `ρ` within `[10⁻¹⁵, 10¹⁵]` at both ends (so `ρ²` is in
+    /// `f32`'s range).
+    estimated: bool,
 }
 
 /// Pieces of a cubic waiting to be evaluated and tested, in structure-of-arrays form
@@ -421,7 +466,13 @@ impl<P: Vector, const D: usize> Batch<P, D> {
             if self.simd {
                 // SAFETY: `simd` is set only where the processor has AVX2 and FMA, and
                 // `base + take <= CHUNK + 1`.
-                unsafe { avx2::place(&cell, first, base, take, &mut self.t) };
+                unsafe {
+                    if cell.estimated {
+                        avx2::place_estimated(&cell, first, base, take, &mut self.t)
+                    } else {
+                        avx2::place(&cell, first, base, take, &mut self.t)
+                    }
+                };
                 self.len += take;
                 done += take;
                 if self.len == CHUNK {
@@ -493,7 +544,7 @@ impl<P: Vector, const D: usize> Batch<P, D> {
     /// bound, returning how many passed. Plain loops over arrays, so they vectorise.
     #[inline(always)]
     fn evaluate_and_test(&mut self, m: usize, end: Option<P>) -> usize {
-        let m = m.min(CHUNK);
+        let m = m.min(FULL);
         #[cfg(target_arch = "x86_64")]
         if D == 2 && self.simd {
             let end = end.map(|e| [e.component(0).to_f64(), e.component(1).to_f64()]);
@@ -884,7 +935,7 @@ struct Piece<P: Vector> {
 /// The batch's kernels written with AVX2 and FMA intrinsics, four pieces per vector.
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
-    use super::{CHUNK, Cell, MAX_CELLS, SLOTS};
+    use super::{CHUNK, Cell, FULL, MAX_CELLS, SLOTS};
     use std::arch::x86_64::*;
 
     /// The density `ρ = √(|Q''⊥|) · inv` at `t = k · width` for `k = 0..=n` into `rho`
@@ -1020,12 +1071,231 @@ mod avx2 {
         }
     }
 
+    /// The cells of a curve's density in the units of the vertex count (the density
+    /// times `count / total`, so each piece takes one unit of its integral), four per
+    /// vector, as `place_row` reads them: `ρ0`, twice the slope, the cell's ends, the
+    /// integral from its start to its first vertex, and how many vertices it holds.
+    pub(super) struct CellTable {
+        pub(super) r0: [f64; MAX_CELLS + 4],
+        pub(super) sigma2: [f64; MAX_CELLS + 4],
+        pub(super) start: [f64; MAX_CELLS + 4],
+        pub(super) end: [f64; MAX_CELLS + 4],
+        pub(super) g0: [f64; MAX_CELLS + 4],
+        pub(super) take: [i32; MAX_CELLS + 4],
+    }
+
+    impl Default for CellTable {
+        fn default() -> Self {
+            let zero = [0.0; MAX_CELLS + 4];
+            CellTable {
+                r0: zero,
+                sigma2: zero,
+                start: zero,
+                end: zero,
+                g0: zero,
+                take: [0; MAX_CELLS + 4],
+            }
+        }
+    }
+
+    impl CellTable {
+        /// Cell `k` for `extend_cell` (steps of one unit).
+        pub(super) fn cell(&self, k: usize, width: f64) -> Cell {
+            let take = self.take[k] as usize;
+            let (r0, r1) = (self.r0[k], self.r0[k] + self.sigma2[k] * width * 0.5);
+            Cell {
+                r0: self.r0[k],
+                sigma2: self.sigma2[k],
+                start: self.start[k],
+                end: self.end[k],
+                g0: self.g0[k],
+                step: 1.0,
+                estimated: take <= super::ESTIMATED && r0.min(r1) >= 1e-15 && r0.max(r1) <= 1e15,
+            }
+        }
+    }
+
+    /// Fills `table` for the `n` cells of width `width` from the density `rho` at their
+    /// ends and its integral `cumulative` at their starts (vertex `i` where the integral
+    /// reaches `i / inv_step`; vertices `1..count`, the last being the curve's end, which
+    /// is not placed), and returns the most vertices a cell holds. A cell holds the
+    /// vertices between `⌊c0⌋` and `⌊c1⌋` (each capped at `count - 1`), `c` being the
+    /// integral at its ends in vertex units, and its first is `⌊c0⌋ + 1 - c0` past its
+    /// start.
+    ///
+    /// # Safety
+    /// The processor must have AVX2 and FMA; `n <= MAX_CELLS`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) unsafe fn cell_table(
+        rho: &[f64; MAX_CELLS + 8],
+        cumulative: &[f64; MAX_CELLS + 8],
+        n: usize,
+        width: f64,
+        inv_step: f64,
+        count: usize,
+        table: &mut CellTable,
+    ) -> usize {
+        let splat = |c: f64| _mm256_set1_pd(c);
+        let (scale, two_n, w, limit, one) = (
+            splat(inv_step),
+            splat(2.0 * n as f64),
+            splat(width),
+            splat(count.saturating_sub(1) as f64),
+            splat(1.0),
+        );
+        let mut index = _mm256_setr_pd(0.0, 1.0, 2.0, 3.0);
+        let cells = splat(n as f64);
+        let mut largest = _mm256_setzero_pd();
+        let mut k = 0;
+        while k < n {
+            // SAFETY: k + 4 <= MAX_CELLS + 3 < MAX_CELLS + 8 for the inputs, and k + 3 <
+            // MAX_CELLS + 4 for the table.
+            unsafe {
+                let at = |a: &[f64; MAX_CELLS + 8], i: usize| _mm256_loadu_pd(a.as_ptr().add(i));
+                let r0 = _mm256_mul_pd(at(rho, k), scale);
+                let r1 = _mm256_mul_pd(at(rho, k + 1), scale);
+                let c0 = _mm256_mul_pd(at(cumulative, k), scale);
+                let c1 = _mm256_mul_pd(at(cumulative, k + 1), scale);
+                let floor = |c: __m256d| _mm256_min_pd(_mm256_round_pd(c, _MM_FROUND_TO_NEG_INF), limit);
+                let (l0, l1) = (floor(c0), floor(c1));
+                let inside = _mm256_cmp_pd(index, cells, _CMP_LT_OQ);
+                let take = _mm256_and_pd(_mm256_max_pd(_mm256_sub_pd(l1, l0), _mm256_setzero_pd()), inside);
+                largest = _mm256_max_pd(largest, take);
+                let start = _mm256_mul_pd(index, w);
+                let put =
+                    |a: &mut [f64; MAX_CELLS + 4], v: __m256d| _mm256_storeu_pd(a.as_mut_ptr().add(k), v);
+                put(&mut table.r0, r0);
+                put(&mut table.sigma2, _mm256_mul_pd(_mm256_sub_pd(r1, r0), two_n));
+                put(&mut table.start, start);
+                put(&mut table.end, _mm256_add_pd(start, w));
+                put(&mut table.g0, _mm256_sub_pd(_mm256_add_pd(l0, one), c0));
+                _mm_storeu_si128(table.take.as_mut_ptr().add(k).cast(), _mm256_cvttpd_epi32(take));
+            }
+            index = _mm256_add_pd(index, splat(4.0));
+            k += 4;
+        }
+        let high = _mm_max_pd(_mm256_castpd256_pd128(largest), _mm256_extractf128_pd(largest, 1));
+        _mm_cvtsd_f64(_mm_max_sd(high, _mm_unpackhi_pd(high, high))) as usize
+    }
+
+    /// Places the vertices of cell `k` of `table` into `t[base..]`, `vectors` vectors of
+    /// four (slots past the cell's count are filled with values that later cells or the
+    /// curve's end overwrite): `x = 2g / (ρ0 + √(ρ0² + 2σg))` from the cell's start,
+    /// `g = g0 + i`, with the square root and the reciprocal estimated as in
+    /// [`place_estimated`]. For cells of at most `ESTIMATED` vertices: the density at
+    /// the vertices is floored at `10⁻¹⁵` (so a vertex where the density vanishes, at
+    /// `g = 0`, stays at `x = 0`), and in vertex units it is below `2·(count + 1)/width`
+    /// (in `f32`'s range).
+    ///
+    /// # Safety
+    /// The processor must have AVX2 and FMA; `k < MAX_CELLS` and
+    /// `base + 4·vectors <= SLOTS`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) unsafe fn place_row(
+        table: &CellTable,
+        k: usize,
+        vectors: usize,
+        base: usize,
+        t: &mut [f64; SLOTS],
+    ) {
+        debug_assert!(k < MAX_CELLS && base + 4 * vectors <= SLOTS);
+        let splat = |c: f64| _mm256_set1_pd(c);
+        let (r0, sigma2, start, end, first) = (
+            splat(table.r0[k]),
+            splat(table.sigma2[k]),
+            splat(table.start[k]),
+            splat(table.end[k]),
+            splat(table.g0[k]),
+        );
+        let r0_squared = _mm256_mul_pd(r0, r0);
+        let (zero, half, three_halves, two) = (_mm256_setzero_pd(), splat(0.5), splat(1.5), splat(2.0));
+        let floor = splat(1e-30);
+        let mut g = _mm256_add_pd(first, _mm256_setr_pd(0.0, 1.0, 2.0, 3.0));
+        for i in 0..vectors {
+            let gc = _mm256_max_pd(g, zero);
+            let disc = _mm256_max_pd(_mm256_fmadd_pd(sigma2, gc, r0_squared), floor);
+            let r = _mm256_cvtps_pd(_mm_rsqrt_ps(_mm256_cvtpd_ps(disc)));
+            let r = _mm256_mul_pd(
+                r,
+                _mm256_fnmadd_pd(_mm256_mul_pd(half, disc), _mm256_mul_pd(r, r), three_halves),
+            );
+            let denom = _mm256_fmadd_pd(disc, r, r0);
+            let y = _mm256_cvtps_pd(_mm_rcp_ps(_mm256_cvtpd_ps(denom)));
+            let y = _mm256_mul_pd(y, _mm256_fnmadd_pd(denom, y, two));
+            let x = _mm256_mul_pd(_mm256_add_pd(gc, gc), y);
+            let v = _mm256_min_pd(_mm256_add_pd(start, x), end);
+            // SAFETY: base + 4i + 3 < SLOTS (the caller's bound).
+            unsafe { _mm256_storeu_pd(t.as_mut_ptr().add(base + 4 * i), v) };
+            g = _mm256_add_pd(g, splat(4.0));
+        }
+    }
+
+    /// [`place`] with estimated square roots and reciprocals (the `f32` estimates,
+    /// refined by one Newton step in `f64`: relative error below 10⁻⁶, and no use of the
+    /// divider, which `place` waits on). For cells with `cell.estimated` set, and
+    /// `take` rounded up to whole vectors of four (at least one vector is written).
+    ///
+    /// # Safety
+    /// The processor must have AVX2 and FMA; `base + 4·⌈take/4⌉ <= SLOTS`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) unsafe fn place_estimated(
+        cell: &Cell,
+        first: f64,
+        base: usize,
+        take: usize,
+        t: &mut [f64; SLOTS],
+    ) {
+        debug_assert!(base + take.max(1).div_ceil(4) * 4 <= SLOTS);
+        let splat = |c: f64| _mm256_set1_pd(c);
+        let (r0, sigma2, start, end, step) = (
+            splat(cell.r0),
+            splat(cell.sigma2),
+            splat(cell.start),
+            splat(cell.end),
+            splat(cell.step),
+        );
+        let r0_squared = splat(cell.r0 * cell.r0);
+        let (zero, half, three_halves, two) = (_mm256_setzero_pd(), splat(0.5), splat(1.5), splat(2.0));
+        let mut index = _mm256_setr_pd(0.0, 1.0, 2.0, 3.0);
+        let four = splat(4.0);
+        let first = splat(first);
+        let mut i = 0;
+        loop {
+            let g = _mm256_max_pd(_mm256_fmadd_pd(step, index, first), zero);
+            // disc = (ρ0 + σx)², between the squares of the cell's end densities, so
+            // within f32's range; its square root as disc · rsqrt(disc).
+            let disc = _mm256_fmadd_pd(sigma2, g, r0_squared);
+            let r = _mm256_cvtps_pd(_mm_rsqrt_ps(_mm256_cvtpd_ps(disc)));
+            // Newton: r ← r (3/2 - disc r² / 2).
+            let r = _mm256_mul_pd(
+                r,
+                _mm256_fnmadd_pd(_mm256_mul_pd(half, disc), _mm256_mul_pd(r, r), three_halves),
+            );
+            let denom = _mm256_fmadd_pd(disc, r, r0);
+            let y = _mm256_cvtps_pd(_mm_rcp_ps(_mm256_cvtpd_ps(denom)));
+            // Newton: y ← y (2 - denom y).
+            let y = _mm256_mul_pd(y, _mm256_fnmadd_pd(denom, y, two));
+            let x = _mm256_mul_pd(_mm256_add_pd(g, g), y);
+            let v = _mm256_min_pd(_mm256_add_pd(start, x), end);
+            // SAFETY: base + i + 3 < SLOTS (the caller's bound).
+            unsafe { _mm256_storeu_pd(t.as_mut_ptr().add(base + i), v) };
+            index = _mm256_add_pd(index, four);
+            i += 4;
+            if i >= take {
+                break;
+            }
+        }
+    }
+
     /// Evaluates `Q` and `Q'` at `t[1..=m]` into `x` and `v` (per component; the point at
     /// `m` replaced by `end` where given) and tests the pieces `t[j-1]..t[j]` by
     /// `cheap_bound_holds`, returning the mask of those that pass (bit `j`).
     ///
     /// # Safety
-    /// The processor must have AVX2 and FMA; `m <= CHUNK`.
+    /// The processor must have AVX2 and FMA; `m <= FULL`.
     #[target_feature(enable = "avx2,fma")]
     #[inline]
     #[allow(clippy::too_many_arguments)]
@@ -1039,7 +1309,7 @@ mod avx2 {
         end: Option<[f64; 2]>,
         tol2: f64,
     ) -> u64 {
-        let m = m.min(CHUNK);
+        let m = m.min(FULL);
         let [x0, x1] = x;
         let [v0, v1] = v;
         let splat = |c: f64| _mm256_set1_pd(c);
@@ -1061,7 +1331,7 @@ mod avx2 {
         // padding, which is never read as a result).
         let mut j = 1;
         while j <= m {
-            // SAFETY: j + 3 <= m + 3 <= CHUNK + 3 < SLOTS.
+            // SAFETY: j + 3 <= m + 3 <= FULL + 3 < SLOTS.
             unsafe {
                 let tj = _mm256_loadu_pd(t.as_ptr().add(j));
                 let px = _mm256_fmadd_pd(_mm256_fmadd_pd(_mm256_fmadd_pd(ax, tj, bx), tj, cx), tj, dx);
