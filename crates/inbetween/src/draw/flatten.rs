@@ -901,6 +901,16 @@ fn exact_or_split_needed<P: Vector>(c: P, h: P::Scalar, s0: P, s1: P, tol: P::Sc
 /// arguments are `l2 = |c|²`, `e_k = h Q'(tk)·c` and `x_k = h |c × Q'(tk)|`; nothing is
 /// divided by `|c|`: the test is `0 ≤ e_k ≤ 3|c|²` and `m² ≤ τ²|c|²` with
 /// `m = min(¼ max(x0, x1), 4/27 (x0 + x1))`, or `4/27 max(x0, x1)` for opposite sides.
+///
+/// On the same side a tighter bound usually decides: with `s = 2u - 1`, `a = |D1|`,
+/// `b = |D2|`, `μ = (a + b)/2` and `δ = (b - a)/2` the distance is
+/// `¾ (1 - s²)(μ + δs) = ¾ (μ - μs² + δs(1 - s²)) ≤ ¾ (μ + δ²/4μ)` (the largest of
+/// `|δ||s| - μs²` is `δ²/4μ`), within a few per cent of the true largest distance for
+/// the nearly equal offsets of a well-placed piece, where the bounds above are 5–15 %
+/// over it. In the arguments' units, with `S = x0 + x1` and `Δ = x1 - x0`, that is
+/// `(4S² + Δ²)/(32 S) ≤ τ|c|`, tested squared as `(4S² + Δ²)² ≤ 1024 S² τ² |c|²` (where
+/// `4S² + Δ²` is at least `10⁻¹⁴⁰`, so its square has not underflowed; an overflow only
+/// rejects).
 #[inline(always)]
 fn cheap_bound_holds(l2: f64, e0: f64, e1: f64, x0: f64, x1: f64, opposite: bool, tol2: f64) -> bool {
     // Plain comparisons rather than `max` (no NaN propagation needed: a NaN fails every
@@ -917,7 +927,10 @@ fn cheap_bound_holds(l2: f64, e0: f64, e1: f64, x0: f64, x1: f64, opposite: bool
     } else {
         same_side
     };
-    (l2 > 0.0) & on_chord & (m * m <= tol2 * l2)
+    let (sum, delta) = (x0 + x1, x1 - x0);
+    let shape = 4.0 * sum * sum + delta * delta;
+    let by_shape = !opposite & (shape >= 1e-140) & (shape * shape <= 1024.0 * sum * sum * (tol2 * l2));
+    (l2 > 0.0) & on_chord & ((m * m <= tol2 * l2) | by_shape)
 }
 
 /// A piece of a cubic with its end points and end derivatives (carried from piece to
@@ -1391,7 +1404,26 @@ mod avx2 {
                 let by_sum = _mm256_mul_pd(ratio, _mm256_add_pd(a0, a1));
                 let same_side = _mm256_min_pd(by_max, by_sum);
                 let bound = _mm256_blendv_pd(same_side, _mm256_mul_pd(ratio, larger), opposite);
-                let within = _mm256_cmp_pd(_mm256_mul_pd(bound, bound), _mm256_mul_pd(tol2, l2), _CMP_LE_OQ);
+                let tol2_l2 = _mm256_mul_pd(tol2, l2);
+                let within = _mm256_cmp_pd(_mm256_mul_pd(bound, bound), tol2_l2, _CMP_LE_OQ);
+                // The tighter same-side bound of `cheap_bound_holds`:
+                // (4S² + Δ²)² ≤ 1024 S² τ² |c|².
+                let sum = _mm256_add_pd(a0, a1);
+                let delta = _mm256_sub_pd(a1, a0);
+                let sum2 = _mm256_mul_pd(sum, sum);
+                let shape = _mm256_fmadd_pd(splat(4.0), sum2, _mm256_mul_pd(delta, delta));
+                let by_shape = _mm256_andnot_pd(
+                    opposite,
+                    _mm256_and_pd(
+                        _mm256_cmp_pd(shape, splat(1e-140), _CMP_GE_OQ),
+                        _mm256_cmp_pd(
+                            _mm256_mul_pd(shape, shape),
+                            _mm256_mul_pd(_mm256_mul_pd(splat(1024.0), sum2), tol2_l2),
+                            _CMP_LE_OQ,
+                        ),
+                    ),
+                );
+                let within = _mm256_or_pd(within, by_shape);
                 let valid = _mm256_and_pd(_mm256_cmp_pd(l2, zero, _CMP_GT_OQ), on_chord);
                 let mut pass = _mm256_and_pd(valid, within);
                 if _mm256_movemask_pd(pass) != _mm256_movemask_pd(valid) {
@@ -1747,6 +1779,40 @@ mod tests {
     }
 
     /// The cheap bound for a plane piece from its chord `c`, `h` and `Q'` at its ends.
+    /// At the limit: for short pieces (as the flattener makes them) and tolerances just
+    /// below, at and just above each piece's exact deviation, the cheap bound never
+    /// accepts a piece over its tolerance, and accepts nearly every piece with 3 %
+    /// to spare (the same-side bound `(4S² + Δ²)/32S` is what makes it that tight).
+    #[test]
+    fn cheap_bound_is_sound_and_tight_at_the_limit() {
+        let mut next = xorshift(0x9E37_79B9_7F4A_7C15u64);
+        let (mut close, mut accepted) = (0, 0);
+        for _ in 0..20_000 {
+            let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
+            let c = CubicBez::new(p(), p(), p(), p());
+            let t0 = next() * 0.95;
+            let t1 = t0 + 0.002 + next() * 0.04;
+            let (q, d) = (c.to_poly(), c.hodograph());
+            let (p0, p1, v0, v1) = (q.eval(t0), q.eval(t1), d.eval(t0), d.eval(t1));
+            let exact = piece_deviation(&c, t0, t1);
+            if !(exact > 1e-9) {
+                continue;
+            }
+            for factor in [0.99, 0.999_999, 1.0 + 1e-9, 1.03] {
+                let ok = plane_cheap(p1 - p0, t1 - t0, v0, v1, exact * factor);
+                assert!(!ok || factor > 1.0, "accepted {exact} at {factor} of it");
+                if factor == 1.03 && (v0.perp_dot(p1 - p0) * v1.perp_dot(p1 - p0)) < 0.0 {
+                    close += 1;
+                    accepted += ok as usize;
+                }
+            }
+        }
+        assert!(
+            accepted * 100 >= close * 95,
+            "{accepted} of {close} accepted with 3 % to spare"
+        );
+    }
+
     fn plane_cheap(c: DVec2, h: f64, v0: DVec2, v1: DVec2, tol: f64) -> bool {
         let (s0, s1) = (c.perp_dot(v0), c.perp_dot(v1));
         cheap_bound_holds(
