@@ -342,7 +342,7 @@ fn place<P: Vector, const D: usize>(
         let largest = unsafe { avx2::cell_table(rho, cumulative, n, w, inv_step, count, &mut table) };
         // The same number of vectors for every cell of the curve (a branch-free loop);
         // cells with more vertices than `WIDE` go through `extend_cell`.
-        let vectors = largest.clamp(1, WIDE).div_ceil(4);
+        let vectors = largest.clamp(1, WIDE).div_ceil(8);
         for k in 0..n {
             let take = table.take[k] as usize;
             if take <= WIDE {
@@ -1193,17 +1193,20 @@ mod avx2 {
     }
 
     /// Places the vertices of cell `k` of `table` into `t[base..]`, `vectors` vectors of
-    /// four (slots past the cell's count are filled with values that later cells or the
+    /// eight (slots past the cell's count are filled with values that later cells or the
     /// curve's end overwrite): `x = 2g / (ρ0 + √(ρ0² + 2σg))` from the cell's start,
-    /// `g = g0 + i`, with the square root and the reciprocal estimated as in
-    /// [`place_estimated`]. For cells of at most `ESTIMATED` vertices: the density at
-    /// the vertices is floored at `10⁻¹⁵` (so a vertex where the density vanishes, at
-    /// `g = 0`, stays at `x = 0`), and in vertex units it is below `2·(count + 1)/width`
-    /// (in `f32`'s range).
+    /// `g = g0 + i`, in `f32` with the square root and the reciprocal estimated and
+    /// refined by one Newton step (relative error a few units in `f32`'s last place), and
+    /// `t = start + x` in `f64`. For cells of at most `WIDE` vertices: in vertex units
+    /// their density is below `2·(WIDE + 1)/width` (the integral over the cell is at
+    /// most `WIDE + 1` and the density linear), so `ρ²` is in `f32`'s range, and their
+    /// vertices are at least `width / (2·(WIDE + 1))` apart, far more than the error, so
+    /// they stay in order. The density at the vertices is floored at `10⁻¹⁵` (a vertex
+    /// where it vanishes, at `g = 0`, stays at `x = 0`).
     ///
     /// # Safety
     /// The processor must have AVX2 and FMA; `k < MAX_CELLS` and
-    /// `base + 4·vectors <= SLOTS`.
+    /// `base + 8·vectors <= SLOTS`.
     #[target_feature(enable = "avx2,fma")]
     #[inline]
     pub(super) unsafe fn place_row(
@@ -1213,35 +1216,40 @@ mod avx2 {
         base: usize,
         t: &mut [f64; SLOTS],
     ) {
-        debug_assert!(k < MAX_CELLS && base + 4 * vectors <= SLOTS);
-        let splat = |c: f64| _mm256_set1_pd(c);
-        let (r0, sigma2, start, end, first) = (
-            splat(table.r0[k]),
-            splat(table.sigma2[k]),
-            splat(table.start[k]),
-            splat(table.end[k]),
-            splat(table.g0[k]),
-        );
-        let r0_squared = _mm256_mul_pd(r0, r0);
-        let (zero, half, three_halves, two) = (_mm256_setzero_pd(), splat(0.5), splat(1.5), splat(2.0));
+        debug_assert!(k < MAX_CELLS && base + 8 * vectors <= SLOTS);
+        let splat = |c: f32| _mm256_set1_ps(c);
+        let (r0, sigma2) = (splat(table.r0[k] as f32), splat(table.sigma2[k] as f32));
+        let (start, end) = (_mm256_set1_pd(table.start[k]), _mm256_set1_pd(table.end[k]));
+        let r0_squared = _mm256_mul_ps(r0, r0);
+        let (zero, half, three_halves, two) = (_mm256_setzero_ps(), splat(0.5), splat(1.5), splat(2.0));
         let floor = splat(1e-30);
-        let mut g = _mm256_add_pd(first, _mm256_setr_pd(0.0, 1.0, 2.0, 3.0));
+        let mut g = _mm256_add_ps(
+            splat(table.g0[k] as f32),
+            _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0),
+        );
         for i in 0..vectors {
-            let gc = _mm256_max_pd(g, zero);
-            let disc = _mm256_max_pd(_mm256_fmadd_pd(sigma2, gc, r0_squared), floor);
-            let r = _mm256_cvtps_pd(_mm_rsqrt_ps(_mm256_cvtpd_ps(disc)));
-            let r = _mm256_mul_pd(
+            let gc = _mm256_max_ps(g, zero);
+            let disc = _mm256_max_ps(_mm256_fmadd_ps(sigma2, gc, r0_squared), floor);
+            let r = _mm256_rsqrt_ps(disc);
+            // Newton: r ← r (3/2 - disc r² / 2), then √disc = disc · r.
+            let r = _mm256_mul_ps(
                 r,
-                _mm256_fnmadd_pd(_mm256_mul_pd(half, disc), _mm256_mul_pd(r, r), three_halves),
+                _mm256_fnmadd_ps(_mm256_mul_ps(half, disc), _mm256_mul_ps(r, r), three_halves),
             );
-            let denom = _mm256_fmadd_pd(disc, r, r0);
-            let y = _mm256_cvtps_pd(_mm_rcp_ps(_mm256_cvtpd_ps(denom)));
-            let y = _mm256_mul_pd(y, _mm256_fnmadd_pd(denom, y, two));
-            let x = _mm256_mul_pd(_mm256_add_pd(gc, gc), y);
-            let v = _mm256_min_pd(_mm256_add_pd(start, x), end);
-            // SAFETY: base + 4i + 3 < SLOTS (the caller's bound).
-            unsafe { _mm256_storeu_pd(t.as_mut_ptr().add(base + 4 * i), v) };
-            g = _mm256_add_pd(g, splat(4.0));
+            let denom = _mm256_fmadd_ps(disc, r, r0);
+            let y = _mm256_rcp_ps(denom);
+            // Newton: y ← y (2 - denom y).
+            let y = _mm256_mul_ps(y, _mm256_fnmadd_ps(denom, y, two));
+            let x = _mm256_mul_ps(_mm256_add_ps(gc, gc), y);
+            let lo = _mm256_cvtps_pd(_mm256_castps256_ps128(x));
+            let hi = _mm256_cvtps_pd(_mm256_extractf128_ps(x, 1));
+            // SAFETY: base + 8i + 7 < SLOTS (the caller's bound).
+            unsafe {
+                let at = t.as_mut_ptr().add(base + 8 * i);
+                _mm256_storeu_pd(at, _mm256_min_pd(_mm256_add_pd(start, lo), end));
+                _mm256_storeu_pd(at.add(4), _mm256_min_pd(_mm256_add_pd(start, hi), end));
+            }
+            g = _mm256_add_ps(g, splat(8.0));
         }
     }
 
