@@ -425,6 +425,10 @@ struct Batch<P: Vector, const D: usize> {
     simd: bool,
     /// Bit `j` set: piece `j` passed (from the vector kernel; otherwise `ok` holds it).
     passed: u64,
+    /// Bit `j` set: piece `j` failed and its halves passed (the vector kernel), their
+    /// common vertex's parameter and point in `mid` at `j`.
+    split: u64,
+    mid: [[f64; SLOTS]; 3],
 }
 
 impl<P: Vector, const D: usize> Batch<P, D> {
@@ -441,6 +445,8 @@ impl<P: Vector, const D: usize> Batch<P, D> {
             parts,
             simd,
             passed: 0,
+            split: 0,
+            mid: [[0.0; SLOTS]; 3],
         };
         let q = batch.parts.q;
         for d in 0..D {
@@ -524,7 +530,13 @@ impl<P: Vector, const D: usize> Batch<P, D> {
             while failed != 0 {
                 let k = failed.trailing_zeros() as usize;
                 self.emit_run(j, k, out);
-                self.emit_failed(k, out);
+                if self.split >> k & 1 == 1 {
+                    // Halved and proven in the kernel.
+                    self.emit_mid(k, out);
+                    self.emit_run(k, k + 1, out);
+                } else {
+                    self.emit_failed(k, out);
+                }
                 j = k + 1;
                 failed &= failed - 1;
             }
@@ -554,7 +566,7 @@ impl<P: Vector, const D: usize> Batch<P, D> {
             let (x, rest) = self.x.split_at_mut(1);
             let (v, vrest) = self.v.split_at_mut(1);
             // SAFETY: `simd` is set only where the processor has AVX2 and FMA.
-            let mask = unsafe {
+            let (mask, split) = unsafe {
                 avx2::evaluate_and_test(
                     &coef,
                     &first,
@@ -562,11 +574,13 @@ impl<P: Vector, const D: usize> Batch<P, D> {
                     m,
                     [&mut x[0], &mut rest[0]],
                     [&mut v[0], &mut vrest[0]],
+                    &mut self.mid,
                     end,
                     tol2,
                 )
             };
             self.passed = mask;
+            self.split = split;
             return mask.count_ones() as usize;
         }
         let t = &self.t;
@@ -637,6 +651,19 @@ impl<P: Vector, const D: usize> Batch<P, D> {
             let t = |k: usize| P::Scalar::from_f64(self.t[k]);
             self.exact(t(j - 1), self.point(j - 1), t(j), self.point(j), out);
         }
+    }
+
+    /// Appends the common vertex of the halves of piece `j` (see `split`).
+    #[inline]
+    fn emit_mid(&self, j: usize, out: &mut Polyline<P>) {
+        let y = 1.min(D - 1);
+        out.points.push(
+            P::ZERO
+                .with_component(0, P::Scalar::from_f64(self.mid[1][j]))
+                .with_component(y, P::Scalar::from_f64(self.mid[2][j])),
+        );
+        out.params
+            .push(self.parts.offset + self.parts.scale * P::Scalar::from_f64(self.mid[0][j]));
     }
 
     /// Appends the vertices `from..to` of the batch, whose pieces passed.
@@ -1311,9 +1338,166 @@ mod avx2 {
         }
     }
 
+    /// The cubic's power form and first derivative as vectors of four equal lanes.
+    #[derive(Clone, Copy)]
+    pub(super) struct Poly4 {
+        point: [[__m256d; 4]; 2],
+        tangent: [[__m256d; 3]; 2],
+    }
+
+    impl Poly4 {
+        /// From the power coefficients `[a, b, c, d]` and `Q' = [3a, 2b, c]` per component.
+        #[target_feature(enable = "avx2,fma")]
+        #[inline]
+        pub(super) fn new(coef: &[[f64; 4]; 2], first: &[[f64; 3]; 2]) -> Self {
+            let s = |c: f64| _mm256_set1_pd(c);
+            let ([a, b], [f, g]) = (coef, first);
+            Poly4 {
+                point: [
+                    [s(a[0]), s(a[1]), s(a[2]), s(a[3])],
+                    [s(b[0]), s(b[1]), s(b[2]), s(b[3])],
+                ],
+                tangent: [[s(f[0]), s(f[1]), s(f[2])], [s(g[0]), s(g[1]), s(g[2])]],
+            }
+        }
+
+        /// `Q` and `Q'` at `t` (Horner): `(x, y, x', y')`.
+        #[target_feature(enable = "avx2,fma")]
+        #[inline]
+        fn at(&self, t: __m256d) -> [__m256d; 4] {
+            let point = |[a, b, c, d]: [__m256d; 4]| {
+                _mm256_fmadd_pd(_mm256_fmadd_pd(_mm256_fmadd_pd(a, t, b), t, c), t, d)
+            };
+            let tangent = |[a, b, c]: [__m256d; 3]| _mm256_fmadd_pd(_mm256_fmadd_pd(a, t, b), t, c);
+            [
+                point(self.point[0]),
+                point(self.point[1]),
+                tangent(self.tangent[0]),
+                tangent(self.tangent[1]),
+            ]
+        }
+    }
+
+    /// Tests four plane pieces of parameter lengths `h`, chords `(cxv, cyv)` and `Q'` at
+    /// their ends `(vx0, vy0)`, `(vx1, vy1)`: `cheap_bound_holds` (with its tighter
+    /// same-side bound), then, for pieces on their chords that it cannot prove, the exact
+    /// offset in closed form. Returns the lanes that pass (all bits set).
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    fn test4(
+        h: __m256d,
+        cxv: __m256d,
+        cyv: __m256d,
+        vx0: __m256d,
+        vy0: __m256d,
+        vx1: __m256d,
+        vy1: __m256d,
+        tol2: __m256d,
+    ) -> __m256d {
+        let splat = |c: f64| _mm256_set1_pd(c);
+        let zero = _mm256_setzero_pd();
+        let three = splat(3.0);
+        let quarter = splat(0.25);
+        let ratio = splat(4.0 / 27.0);
+        let sign = splat(-0.0);
+        let l2 = _mm256_fmadd_pd(cxv, cxv, _mm256_mul_pd(cyv, cyv));
+        let e0 = _mm256_mul_pd(h, _mm256_fmadd_pd(cxv, vx0, _mm256_mul_pd(cyv, vy0)));
+        let e1 = _mm256_mul_pd(h, _mm256_fmadd_pd(cxv, vx1, _mm256_mul_pd(cyv, vy1)));
+        let s0 = _mm256_fmsub_pd(cxv, vy0, _mm256_mul_pd(cyv, vx0));
+        let s1 = _mm256_fmsub_pd(cxv, vy1, _mm256_mul_pd(cyv, vx1));
+        let a0 = _mm256_mul_pd(h, _mm256_andnot_pd(sign, s0));
+        let a1 = _mm256_mul_pd(h, _mm256_andnot_pd(sign, s1));
+        // Inner control points on opposite sides of the chord when the crosses
+        // have the same sign.
+        let opposite = _mm256_cmp_pd(_mm256_mul_pd(s0, s1), zero, _CMP_GT_OQ);
+        let three_l2 = _mm256_mul_pd(three, l2);
+        let on_chord = _mm256_and_pd(
+            _mm256_and_pd(
+                _mm256_cmp_pd(e0, zero, _CMP_GE_OQ),
+                _mm256_cmp_pd(e0, three_l2, _CMP_LE_OQ),
+            ),
+            _mm256_and_pd(
+                _mm256_cmp_pd(e1, zero, _CMP_GE_OQ),
+                _mm256_cmp_pd(e1, three_l2, _CMP_LE_OQ),
+            ),
+        );
+        let larger = _mm256_max_pd(a0, a1);
+        let by_max = _mm256_mul_pd(quarter, larger);
+        let by_sum = _mm256_mul_pd(ratio, _mm256_add_pd(a0, a1));
+        let same_side = _mm256_min_pd(by_max, by_sum);
+        let bound = _mm256_blendv_pd(same_side, _mm256_mul_pd(ratio, larger), opposite);
+        let tol2_l2 = _mm256_mul_pd(tol2, l2);
+        let within = _mm256_cmp_pd(_mm256_mul_pd(bound, bound), tol2_l2, _CMP_LE_OQ);
+        // The tighter same-side bound of `cheap_bound_holds`:
+        // (4S² + Δ²)² ≤ 1024 S² τ² |c|².
+        let sum = _mm256_add_pd(a0, a1);
+        let delta = _mm256_sub_pd(a1, a0);
+        let sum2 = _mm256_mul_pd(sum, sum);
+        let shape = _mm256_fmadd_pd(splat(4.0), sum2, _mm256_mul_pd(delta, delta));
+        let by_shape = _mm256_andnot_pd(
+            opposite,
+            _mm256_and_pd(
+                _mm256_cmp_pd(shape, splat(1e-140), _CMP_GE_OQ),
+                _mm256_cmp_pd(
+                    _mm256_mul_pd(shape, shape),
+                    _mm256_mul_pd(_mm256_mul_pd(splat(1024.0), sum2), tol2_l2),
+                    _CMP_LE_OQ,
+                ),
+            ),
+        );
+        let within = _mm256_or_pd(within, by_shape);
+        let valid = _mm256_and_pd(_mm256_cmp_pd(l2, zero, _CMP_GT_OQ), on_chord);
+        let mut pass = _mm256_and_pd(valid, within);
+        if _mm256_movemask_pd(pass) != _mm256_movemask_pd(valid) {
+            // Some pieces on their chords failed the cheap bound: the exact
+            // offset in closed form for this vector (as `plane_offset`),
+            // m = max |g(u)| over u = 1/2 and the roots of g' in (0, 1), with
+            // g(u) = 3u(1-u)(d1 + k u), d1 = h/3 s0, d2 = -h/3 s1, k = d2 - d1.
+            let third = _mm256_mul_pd(h, splat(1.0 / 3.0));
+            let d1 = _mm256_mul_pd(third, s0);
+            let d2 = _mm256_sub_pd(zero, _mm256_mul_pd(third, s1));
+            let k = _mm256_sub_pd(d2, d1);
+            let one = splat(1.0);
+            let g = |u: __m256d| {
+                let w = _mm256_mul_pd(three, _mm256_mul_pd(u, _mm256_sub_pd(one, u)));
+                _mm256_andnot_pd(sign, _mm256_mul_pd(w, _mm256_fmadd_pd(k, u, d1)))
+            };
+            let mut best = g(splat(0.5));
+            let km = _mm256_sub_pd(k, d1);
+            let disc = _mm256_sqrt_pd(_mm256_max_pd(
+                _mm256_fmadd_pd(km, km, _mm256_mul_pd(three, _mm256_mul_pd(k, d1))),
+                zero,
+            ));
+            let three_k = _mm256_mul_pd(three, k);
+            let curved = _mm256_cmp_pd(_mm256_andnot_pd(sign, k), splat(1e-300), _CMP_GT_OQ);
+            for u in [
+                _mm256_div_pd(_mm256_add_pd(km, disc), three_k),
+                _mm256_div_pd(_mm256_sub_pd(km, disc), three_k),
+            ] {
+                let inside = _mm256_and_pd(
+                    curved,
+                    _mm256_and_pd(
+                        _mm256_cmp_pd(u, zero, _CMP_GT_OQ),
+                        _mm256_cmp_pd(u, one, _CMP_LT_OQ),
+                    ),
+                );
+                best = _mm256_blendv_pd(best, _mm256_max_pd(best, g(u)), inside);
+            }
+            let exact = _mm256_cmp_pd(_mm256_mul_pd(best, best), _mm256_mul_pd(tol2, l2), _CMP_LE_OQ);
+            pass = _mm256_or_pd(pass, _mm256_and_pd(valid, exact));
+        }
+        pass
+    }
+
     /// Evaluates `Q` and `Q'` at `t[1..=m]` into `x` and `v` (per component; the point at
     /// `m` replaced by `end` where given) and tests the pieces `t[j-1]..t[j]` by
-    /// `cheap_bound_holds`, returning the mask of those that pass (bit `j`).
+    /// `test4`, returning the mask of those that pass (bit `j`) and the mask of those
+    /// that failed but whose two halves pass, with the halves' common vertex (parameter
+    /// and point) in `mid` at `j`. A piece placed at `0.95 τ` that fails is rarely more
+    /// than 10 % over `τ`, so halving it (one more segment, as cutting it into
+    /// `⌈√(deviation / 0.95τ)⌉` parts would give) almost always repairs it here, in the
+    /// same vectors.
     ///
     /// # Safety
     /// The processor must have AVX2 and FMA; `m <= FULL`.
@@ -1327,38 +1511,21 @@ mod avx2 {
         m: usize,
         x: [&mut [f64; SLOTS]; 2],
         v: [&mut [f64; SLOTS]; 2],
+        mid: &mut [[f64; SLOTS]; 3],
         end: Option<[f64; 2]>,
         tol2: f64,
-    ) -> u64 {
+    ) -> (u64, u64) {
         let m = m.min(FULL);
+        let poly = Poly4::new(coef, first);
         let [x0, x1] = x;
         let [v0, v1] = v;
-        let splat = |c: f64| _mm256_set1_pd(c);
-        let (ax, bx, cx, dx) = (
-            splat(coef[0][0]),
-            splat(coef[0][1]),
-            splat(coef[0][2]),
-            splat(coef[0][3]),
-        );
-        let (ay, by, cy, dy) = (
-            splat(coef[1][0]),
-            splat(coef[1][1]),
-            splat(coef[1][2]),
-            splat(coef[1][3]),
-        );
-        let (fx3, fx2, fx1) = (splat(first[0][0]), splat(first[0][1]), splat(first[0][2]));
-        let (fy3, fy2, fy1) = (splat(first[1][0]), splat(first[1][1]), splat(first[1][2]));
         // Evaluation: slots 1..=m, four at a time (the last vector may run into the
         // padding, which is never read as a result).
         let mut j = 1;
         while j <= m {
             // SAFETY: j + 3 <= m + 3 <= FULL + 3 < SLOTS.
             unsafe {
-                let tj = _mm256_loadu_pd(t.as_ptr().add(j));
-                let px = _mm256_fmadd_pd(_mm256_fmadd_pd(_mm256_fmadd_pd(ax, tj, bx), tj, cx), tj, dx);
-                let py = _mm256_fmadd_pd(_mm256_fmadd_pd(_mm256_fmadd_pd(ay, tj, by), tj, cy), tj, dy);
-                let qx = _mm256_fmadd_pd(_mm256_fmadd_pd(fx3, tj, fx2), tj, fx1);
-                let qy = _mm256_fmadd_pd(_mm256_fmadd_pd(fy3, tj, fy2), tj, fy1);
+                let [px, py, qx, qy] = poly.at(_mm256_loadu_pd(t.as_ptr().add(j)));
                 _mm256_storeu_pd(x0.as_mut_ptr().add(j), px);
                 _mm256_storeu_pd(x1.as_mut_ptr().add(j), py);
                 _mm256_storeu_pd(v0.as_mut_ptr().add(j), qx);
@@ -1370,115 +1537,73 @@ mod avx2 {
             x0[m] = ex;
             x1[m] = ey;
         }
-        let zero = _mm256_setzero_pd();
-        let three = splat(3.0);
-        let quarter = splat(0.25);
-        let ratio = splat(4.0 / 27.0);
-        let tol2 = splat(tol2);
-        let sign = splat(-0.0);
-        let mut mask = 0u64;
+        let tol2 = _mm256_set1_pd(tol2);
+        let half = _mm256_set1_pd(0.5);
+        let (mut mask, mut split) = (0u64, 0u64);
         let mut j = 1;
         while j <= m {
             // SAFETY: j - 1 >= 0 and j + 3 < SLOTS, as above.
             unsafe {
                 let at = |a: &[f64; SLOTS], k: usize| _mm256_loadu_pd(a.as_ptr().add(k));
-                let h = _mm256_sub_pd(at(t, j), at(t, j - 1));
-                let cxv = _mm256_sub_pd(at(x0, j), at(x0, j - 1));
-                let cyv = _mm256_sub_pd(at(x1, j), at(x1, j - 1));
-                let (vx0, vy0, vx1, vy1) = (at(v0, j - 1), at(v1, j - 1), at(v0, j), at(v1, j));
-                let l2 = _mm256_fmadd_pd(cxv, cxv, _mm256_mul_pd(cyv, cyv));
-                let e0 = _mm256_mul_pd(h, _mm256_fmadd_pd(cxv, vx0, _mm256_mul_pd(cyv, vy0)));
-                let e1 = _mm256_mul_pd(h, _mm256_fmadd_pd(cxv, vx1, _mm256_mul_pd(cyv, vy1)));
-                let s0 = _mm256_fmsub_pd(cxv, vy0, _mm256_mul_pd(cyv, vx0));
-                let s1 = _mm256_fmsub_pd(cxv, vy1, _mm256_mul_pd(cyv, vx1));
-                let a0 = _mm256_mul_pd(h, _mm256_andnot_pd(sign, s0));
-                let a1 = _mm256_mul_pd(h, _mm256_andnot_pd(sign, s1));
-                // Inner control points on opposite sides of the chord when the crosses
-                // have the same sign.
-                let opposite = _mm256_cmp_pd(_mm256_mul_pd(s0, s1), zero, _CMP_GT_OQ);
-                let three_l2 = _mm256_mul_pd(three, l2);
-                let on_chord = _mm256_and_pd(
-                    _mm256_and_pd(
-                        _mm256_cmp_pd(e0, zero, _CMP_GE_OQ),
-                        _mm256_cmp_pd(e0, three_l2, _CMP_LE_OQ),
-                    ),
-                    _mm256_and_pd(
-                        _mm256_cmp_pd(e1, zero, _CMP_GE_OQ),
-                        _mm256_cmp_pd(e1, three_l2, _CMP_LE_OQ),
-                    ),
+                let (ta, tb) = (at(t, j - 1), at(t, j));
+                let (pxa, pya, pxb, pyb) = (at(x0, j - 1), at(x1, j - 1), at(x0, j), at(x1, j));
+                let (vxa, vya, vxb, vyb) = (at(v0, j - 1), at(v1, j - 1), at(v0, j), at(v1, j));
+                let sub = _mm256_sub_pd;
+                let pass = test4(
+                    sub(tb, ta),
+                    sub(pxb, pxa),
+                    sub(pyb, pya),
+                    vxa,
+                    vya,
+                    vxb,
+                    vyb,
+                    tol2,
                 );
-                let larger = _mm256_max_pd(a0, a1);
-                let by_max = _mm256_mul_pd(quarter, larger);
-                let by_sum = _mm256_mul_pd(ratio, _mm256_add_pd(a0, a1));
-                let same_side = _mm256_min_pd(by_max, by_sum);
-                let bound = _mm256_blendv_pd(same_side, _mm256_mul_pd(ratio, larger), opposite);
-                let tol2_l2 = _mm256_mul_pd(tol2, l2);
-                let within = _mm256_cmp_pd(_mm256_mul_pd(bound, bound), tol2_l2, _CMP_LE_OQ);
-                // The tighter same-side bound of `cheap_bound_holds`:
-                // (4S² + Δ²)² ≤ 1024 S² τ² |c|².
-                let sum = _mm256_add_pd(a0, a1);
-                let delta = _mm256_sub_pd(a1, a0);
-                let sum2 = _mm256_mul_pd(sum, sum);
-                let shape = _mm256_fmadd_pd(splat(4.0), sum2, _mm256_mul_pd(delta, delta));
-                let by_shape = _mm256_andnot_pd(
-                    opposite,
-                    _mm256_and_pd(
-                        _mm256_cmp_pd(shape, splat(1e-140), _CMP_GE_OQ),
-                        _mm256_cmp_pd(
-                            _mm256_mul_pd(shape, shape),
-                            _mm256_mul_pd(_mm256_mul_pd(splat(1024.0), sum2), tol2_l2),
-                            _CMP_LE_OQ,
-                        ),
-                    ),
-                );
-                let within = _mm256_or_pd(within, by_shape);
-                let valid = _mm256_and_pd(_mm256_cmp_pd(l2, zero, _CMP_GT_OQ), on_chord);
-                let mut pass = _mm256_and_pd(valid, within);
-                if _mm256_movemask_pd(pass) != _mm256_movemask_pd(valid) {
-                    // Some pieces on their chords failed the cheap bound: the exact
-                    // offset in closed form for this vector (as `plane_offset`),
-                    // m = max |g(u)| over u = 1/2 and the roots of g' in (0, 1), with
-                    // g(u) = 3u(1-u)(d1 + k u), d1 = h/3 s0, d2 = -h/3 s1, k = d2 - d1.
-                    let third = _mm256_mul_pd(h, splat(1.0 / 3.0));
-                    let d1 = _mm256_mul_pd(third, s0);
-                    let d2 = _mm256_sub_pd(zero, _mm256_mul_pd(third, s1));
-                    let k = _mm256_sub_pd(d2, d1);
-                    let one = splat(1.0);
-                    let g = |u: __m256d| {
-                        let w = _mm256_mul_pd(three, _mm256_mul_pd(u, _mm256_sub_pd(one, u)));
-                        _mm256_andnot_pd(sign, _mm256_mul_pd(w, _mm256_fmadd_pd(k, u, d1)))
-                    };
-                    let mut best = g(splat(0.5));
-                    let km = _mm256_sub_pd(k, d1);
-                    let disc = _mm256_sqrt_pd(_mm256_max_pd(
-                        _mm256_fmadd_pd(km, km, _mm256_mul_pd(three, _mm256_mul_pd(k, d1))),
-                        zero,
-                    ));
-                    let three_k = _mm256_mul_pd(three, k);
-                    let curved = _mm256_cmp_pd(_mm256_andnot_pd(sign, k), splat(1e-300), _CMP_GT_OQ);
-                    for u in [
-                        _mm256_div_pd(_mm256_add_pd(km, disc), three_k),
-                        _mm256_div_pd(_mm256_sub_pd(km, disc), three_k),
-                    ] {
-                        let inside = _mm256_and_pd(
-                            curved,
-                            _mm256_and_pd(
-                                _mm256_cmp_pd(u, zero, _CMP_GT_OQ),
-                                _mm256_cmp_pd(u, one, _CMP_LT_OQ),
-                            ),
-                        );
-                        best = _mm256_blendv_pd(best, _mm256_max_pd(best, g(u)), inside);
-                    }
-                    let exact = _mm256_cmp_pd(_mm256_mul_pd(best, best), _mm256_mul_pd(tol2, l2), _CMP_LE_OQ);
-                    pass = _mm256_or_pd(pass, _mm256_and_pd(valid, exact));
+                let passed = _mm256_movemask_pd(pass) as u64;
+                // The lanes that hold pieces (j + lane <= m).
+                let lanes = if m + 1 - j >= 4 {
+                    0xf
+                } else {
+                    (1u64 << (m + 1 - j)) - 1
+                };
+                let failed = !passed & lanes;
+                if failed != 0 {
+                    // Halve the failed pieces and test both halves.
+                    let tm = _mm256_mul_pd(half, _mm256_add_pd(ta, tb));
+                    let [pxm, pym, vxm, vym] = poly.at(tm);
+                    let first = test4(
+                        sub(tm, ta),
+                        sub(pxm, pxa),
+                        sub(pym, pya),
+                        vxa,
+                        vya,
+                        vxm,
+                        vym,
+                        tol2,
+                    );
+                    let second = test4(
+                        sub(tb, tm),
+                        sub(pxb, pxm),
+                        sub(pyb, pym),
+                        vxm,
+                        vym,
+                        vxb,
+                        vyb,
+                        tol2,
+                    );
+                    let both = _mm256_movemask_pd(_mm256_and_pd(first, second)) as u64;
+                    split |= (both & failed) << j;
+                    _mm256_storeu_pd(mid[0].as_mut_ptr().add(j), tm);
+                    _mm256_storeu_pd(mid[1].as_mut_ptr().add(j), pxm);
+                    _mm256_storeu_pd(mid[2].as_mut_ptr().add(j), pym);
                 }
-                mask |= (_mm256_movemask_pd(pass) as u64) << j;
+                mask |= passed << j;
             }
             j += 4;
         }
         // Only the pieces 1..=m.
         let keep = if m >= 63 { u64::MAX } else { (1u64 << (m + 1)) - 1 };
-        mask & keep & !1
+        (mask & keep & !1, split & keep & !1)
     }
 }
 
