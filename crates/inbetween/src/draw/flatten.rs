@@ -1970,7 +1970,8 @@ mod tests {
     }
 
     /// The AVX2 batch's test is a proof: it never accepts a piece whose exact deviation
-    /// exceeds the tolerance, and it accepts every piece the scalar cheap bound accepts.
+    /// exceeds the tolerance, it accepts every piece the scalar cheap bound accepts, and
+    /// the halves of the failed pieces it halves are within the tolerance.
     #[test]
     #[cfg(target_arch = "x86_64")]
     fn vector_test_never_accepts_a_piece_over_the_tolerance() {
@@ -1978,7 +1979,7 @@ mod tests {
             return;
         }
         let mut next = xorshift(0x5DEE_CE66_D1CE_4E5B);
-        let (mut accepted, mut by_cheap) = (0, 0);
+        let (mut accepted, mut by_cheap, mut halved) = (0, 0, 0);
         for _ in 0..400 {
             let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
             let c = CubicBez::new(p(), p(), p(), p());
@@ -2021,6 +2022,19 @@ mod tests {
                         "accepted {exact} over {tol} ({t0}..{t1})"
                     );
                 }
+                if b.split >> j & 1 == 1 {
+                    // Failed, then halved in the kernel: both halves are proven, and the
+                    // common vertex is on the curve.
+                    assert!(!ok);
+                    halved += 1;
+                    let tm = b.mid[0][j];
+                    assert!(t0 < tm && tm < t1);
+                    assert!((q.eval(tm) - DVec2::new(b.mid[1][j], b.mid[2][j])).length() <= 1e-9);
+                    for (a, z) in [(t0, tm), (tm, t1)] {
+                        let half = piece_deviation(&c, a, z);
+                        assert!(half <= tol * (1.0 + 1e-9), "half {a}..{z}: {half} over {tol}");
+                    }
+                }
                 // The scalar cheap bound on the same piece.
                 let (pa, pb) = (b.plane_point(j - 1), b.plane_point(j));
                 let cv = DVec2::new(pb.p[0] - pa.p[0], pb.p[1] - pa.p[1]);
@@ -2033,8 +2047,8 @@ mod tests {
             }
         }
         assert!(
-            accepted >= by_cheap && by_cheap > 0,
-            "{accepted} accepted, {by_cheap} by the cheap bound"
+            accepted >= by_cheap && by_cheap > 0 && halved > 0,
+            "{accepted} accepted, {by_cheap} by the cheap bound, {halved} halved"
         );
     }
 
