@@ -1,6 +1,7 @@
-//! Flattens 2,000 random cubics at a tolerance (default 0.01) for a number of rounds
-//! (default 1), printing the segments and the fastest round's segments per µs; for
-//! profilers such as callgrind or perf:
+//! Flattens 2,000 random cubics (or, with a third argument `glyphs`, the glyph outlines)
+//! at a tolerance (default 0.01) for a number of rounds (default 1), printing the
+//! segments and the fastest round's segments per µs; for profilers such as callgrind or
+//! perf:
 //! `valgrind --tool=callgrind target/release/examples/flatten_profile 0.1`.
 use glam::DVec2;
 use inbetween::draw::{Flatten, Polyline};
@@ -10,7 +11,13 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let tol: f64 = args.next().and_then(|a| a.parse().ok()).unwrap_or(0.01);
     let rounds: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(1);
-    let curves: Vec<CubicBez<DVec2>> = inbetween_bench::box_cubics(2_000, 42)
+    let glyphs = args.next().is_some_and(|a| a == "glyphs");
+    let source = if glyphs {
+        inbetween_bench::glyph_cubics()
+    } else {
+        inbetween_bench::box_cubics(2_000, 42)
+    };
+    let curves: Vec<CubicBez<DVec2>> = source
         .iter()
         .map(|p| CubicBez::new(p[0], p[1], p[2], p[3]))
         .collect();
