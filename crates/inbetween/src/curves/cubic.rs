@@ -76,9 +76,19 @@ impl<P: Vector> CubicBez<P> {
 
     /// The power-basis coefficients: `a = -P0+3P1-3P2+P3`, `b = 3P0-6P1+3P2`,
     /// `c = -3P0+3P1`, `d = P0`.
+    ///
+    /// The rows of the Bezier basis matrix `M_B` (see [`matrix::BEZIER`]) written out, in
+    /// the order of [`matrix::apply`], so the results are the same to the last bit.
+    #[inline]
     pub fn to_poly(&self) -> CubicPoly<P> {
-        let [a, b, c, d] = matrix::apply(&matrix::BEZIER, self.points());
-        CubicPoly { a, b, c, d }
+        let k = |w: f64| P::Scalar::from_f64(w);
+        let [p0, p1, p2, p3] = self.points();
+        CubicPoly {
+            a: -p0 + p1 * k(3.0) + p2 * k(-3.0) + p3,
+            b: p0 * k(3.0) + p1 * k(-6.0) + p2 * k(3.0),
+            c: p0 * k(-3.0) + p1 * k(3.0),
+            d: p0,
+        }
     }
 
     /// The Bezier form of a power-basis cubic: `P0 = d`, `P1 = d + c/3`,
@@ -309,6 +319,25 @@ impl<P: Vector> BoundingBox for CubicBez<P> {
 mod tests {
     use super::*;
     use glam::DVec2;
+
+    /// The written-out power form is the matrix product `M_B · P`, bit for bit.
+    #[test]
+    fn power_form_is_the_matrix_product() {
+        let mut state = 0x853C_49E6_748F_EA9Bu64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64 * 2000.0 - 1000.0
+        };
+        for _ in 0..1000 {
+            let mut p = || DVec2::new(next(), next());
+            let c = CubicBez::new(p(), p(), p(), p());
+            let q = c.to_poly();
+            let m = matrix::apply(&matrix::BEZIER, c.points());
+            assert_eq!([q.a, q.b, q.c, q.d], m);
+        }
+    }
 
     fn curve() -> CubicBez<DVec2> {
         CubicBez::new(
