@@ -89,6 +89,17 @@ pub fn flatten_to<C: Flatten>(
 /// The most cells a cubic's parameter range is cut into for its density.
 const MAX_CELLS: usize = 32;
 
+/// `1/n` for the cell counts (a load instead of a division).
+const CELL_WIDTH: [f64; MAX_CELLS + 1] = {
+    let mut width = [0.0; MAX_CELLS + 1];
+    let mut n = 1;
+    while n <= MAX_CELLS {
+        width[n] = 1.0 / n as f64;
+        n += 1;
+    }
+    width
+};
+
 /// The vertices aim at this share of the tolerance (deviation grows with the square of
 /// the spacing), leaving room for the density's approximation. Measured on the random
 /// cubics and the glyphs at 0.1: 0.9 gives 1.076× and 1.170× the optimum, 0.95 gives
@@ -185,9 +196,14 @@ fn flatten_cubic<P: Vector>(
         q.a * P::Scalar::from_f64(6.0),
     );
     let eight_tol = P::Scalar::from_f64(8.0) * tol;
-    let wang = ((a6 + b2).length().max(b2.length()) / eight_tol).sqrt();
-    let n = ((wang.to_f64() / 4.0).ceil() as usize).clamp(4, MAX_CELLS);
-    let width = 1.0 / n as f64;
+    // One cell per four of Wang's segments, n = ⌈√(max|Q''| / 8τ) / 4⌉ =
+    // ⌈(max|Q''|² / (128τ)²)^¼⌉, in f32 (only the cell count depends on it, and the
+    // chain of square roots and divisions it replaces is every curve's first wait).
+    let inv_128_tol = 1.0 / (128.0 * tol.to_f64());
+    let wang2 = (a6 + b2).length_squared().max(b2.length_squared()).to_f64();
+    let quarter = ((wang2 * inv_128_tol * inv_128_tol) as f32).sqrt().sqrt();
+    let n = (quarter.ceil() as usize).clamp(4, MAX_CELLS);
+    let width = CELL_WIDTH[n];
     let inv = 1.0 / (AIM * eight_tol.to_f64()).sqrt();
     // ρ at the cells' ends, in f64 (padded for the vector loop).
     let mut rho = [0.0f64; MAX_CELLS + 8];
