@@ -13,9 +13,13 @@
 //! count stays close to the asymptotic optimum.
 //!
 //! The placement only has to be good, not exact (every piece is tested), so on x86-64
-//! processors with AVX2 and FMA the density is computed in `f32` from reciprocal
-//! estimates, while the placement, points, derivatives and tests stay in `f64`, 32
-//! pieces at a time in structure-of-arrays form, four per vector.
+//! processors with AVX2 and FMA the density and the vertices of cells of up to 16
+//! vertices are computed in `f32` from the reciprocal and reciprocal-square-root
+//! estimates (a fixed number of vectors per cell, so no branch on each cell's count),
+//! while the points, derivatives and tests stay in `f64`, 32 pieces at a time in
+//! structure-of-arrays form, four per vector. A piece that fails is halved and both
+//! halves tested in the same vectors; only where a half fails does the scalar repair
+//! run.
 
 use crate::curve::{Curve, Differentiable};
 use crate::curves::{Bezier, CubicBez, CubicHermite, CubicPoly, Line, Polynomial, QuadBez};
@@ -140,7 +144,8 @@ impl<P: Vector> Flatten for CubicBez<P> {
     /// `cheap_bound_holds`), 32 pieces at a time in structure-of-arrays `f64` (AVX2 and
     /// FMA intrinsics for plane curves where the processor has them); pieces it cannot
     /// prove get the exact deviation (in closed form when the inner control points
-    /// project onto the chord, else bounded by their distance to it) and are cut into
+    /// project onto the chord, else bounded by their distance to it), and those that
+    /// exceed the tolerance are halved (plane curves, in the same vectors) or cut into
     /// `⌈√(deviation / 0.95τ)⌉` parts until they pass.
     fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
         #[cfg(target_arch = "x86_64")]
