@@ -333,6 +333,45 @@ struct Parts<P: Vector> {
     scale: P::Scalar,
 }
 
+/// The arrays of a batch and of the cell table, kept per thread so that a curve does
+/// not clear kilobytes of stack before it starts (about a tenth of the time of a short
+/// curve). Every slot a curve reads it has written first; nothing left from the previous
+/// curve is used (slot 0 of the parameters is reset to the curve's start).
+struct Scratch {
+    t: [f64; SLOTS],
+    x: [[f64; SLOTS]; 4],
+    v: [[f64; SLOTS]; 4],
+    ok: [bool; SLOTS],
+    mid: [[f64; SLOTS]; 3],
+    #[cfg(target_arch = "x86_64")]
+    table: avx2::CellTable,
+}
+
+impl Scratch {
+    /// The batch's arrays (for the tests, which build batches by hand).
+    #[cfg(test)]
+    fn arrays(&mut self) -> Arrays<'_> {
+        let Scratch { t, x, v, ok, mid, .. } = self;
+        Arrays { t, x, v, ok, mid }
+    }
+
+    const fn new() -> Self {
+        Scratch {
+            t: [0.0; SLOTS],
+            x: [[0.0; SLOTS]; 4],
+            v: [[0.0; SLOTS]; 4],
+            ok: [false; SLOTS],
+            mid: [[0.0; SLOTS]; 3],
+            #[cfg(target_arch = "x86_64")]
+            table: avx2::CellTable::new(),
+        }
+    }
+}
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<Scratch> = const { std::cell::RefCell::new(Scratch::new()) };
+}
+
 /// Places the vertices (vertex `i` where the integral of the density reaches `i·step`)
 /// and sends them through a batch of `D` components (`D = 0`: one by one).
 #[inline(always)]
@@ -342,6 +381,19 @@ fn place<P: Vector, const D: usize>(
     parts: Parts<P>,
     out: &mut Polyline<P>,
     simd: bool,
+) {
+    SCRATCH.with_borrow_mut(|scratch| place_with::<P, D>(this, plan, parts, out, simd, scratch));
+}
+
+/// [`place`] with the batch's arrays in `scratch`.
+#[inline(always)]
+fn place_with<P: Vector, const D: usize>(
+    this: &CubicBez<P>,
+    plan: &Plan<'_>,
+    parts: Parts<P>,
+    out: &mut Polyline<P>,
+    simd: bool,
+    scratch: &mut Scratch,
 ) {
     let Plan {
         n,
@@ -354,13 +406,21 @@ fn place<P: Vector, const D: usize>(
         inv_step,
     } = *plan;
     let _ = density;
-    let mut batch = Batch::<P, D>::new(this, parts, simd);
+    let Scratch {
+        t,
+        x,
+        v,
+        ok,
+        mid,
+        #[cfg(target_arch = "x86_64")]
+        table,
+    } = scratch;
+    let mut batch = Batch::<P, D>::new(this, parts, simd, Arrays { t, x, v, ok, mid });
     #[cfg(target_arch = "x86_64")]
     if simd {
-        let mut table = avx2::CellTable::default();
         // SAFETY: `simd` is set only where the processor has AVX2 and FMA; `n <=
         // MAX_CELLS` and both arrays have `MAX_CELLS + 8` slots.
-        let largest = unsafe { avx2::cell_table(rho, cumulative, n, w, inv_step, count, &mut table) };
+        let largest = unsafe { avx2::cell_table(rho, cumulative, n, w, inv_step, count, table) };
         // The same number of vectors for every cell of the curve (a branch-free loop);
         // cells with more vertices than `WIDE` go through `extend_cell`.
         let vectors = largest.clamp(1, WIDE).div_ceil(8);
@@ -369,7 +429,7 @@ fn place<P: Vector, const D: usize>(
             if take <= WIDE {
                 // SAFETY: as above; `len < CHUNK` between calls, so the vectors end
                 // by slot `CHUNK + WIDE < SLOTS`.
-                unsafe { avx2::place_row(&table, k, vectors, batch.len + 1, &mut batch.t) };
+                unsafe { avx2::place_row(table, k, vectors, batch.len + 1, batch.t) };
                 batch.len += take;
                 if batch.len >= CHUNK {
                     batch.process(None, out);
@@ -430,16 +490,25 @@ struct Cell {
 /// Pieces of a cubic waiting to be evaluated and tested, in structure-of-arrays form
 /// over its `D` components and in `f64` (exact for `f32` and `f64` inputs). Slot 0 holds
 /// the previous vertex.
-struct Batch<P: Vector, const D: usize> {
+/// The arrays a batch works in (see `Scratch`).
+struct Arrays<'s> {
+    t: &'s mut [f64; SLOTS],
+    x: &'s mut [[f64; SLOTS]; 4],
+    v: &'s mut [[f64; SLOTS]; 4],
+    ok: &'s mut [bool; SLOTS],
+    mid: &'s mut [[f64; SLOTS]; 3],
+}
+
+struct Batch<'s, P: Vector, const D: usize> {
     parts: Parts<P>,
     /// Power coefficients per component: `[a, b, c, d]`, and `Q'` as `[3a, 2b, c]`.
     coef: [[f64; 4]; D],
     first: [[f64; 3]; D],
     len: usize,
-    t: [f64; SLOTS],
-    x: [[f64; SLOTS]; D],
-    v: [[f64; SLOTS]; D],
-    ok: [bool; SLOTS],
+    t: &'s mut [f64; SLOTS],
+    x: &'s mut [[f64; SLOTS]; D],
+    v: &'s mut [[f64; SLOTS]; D],
+    ok: &'s mut [bool; SLOTS],
     /// The previous vertex, for values of more than four components.
     prev: P,
     /// The processor has AVX2 and FMA (the plane kernels use them).
@@ -449,26 +518,34 @@ struct Batch<P: Vector, const D: usize> {
     /// Bit `j` set: piece `j` failed and its halves passed (the vector kernel), their
     /// common vertex's parameter and point in `mid` at `j`.
     split: u64,
-    mid: [[f64; SLOTS]; 3],
+    mid: &'s mut [[f64; SLOTS]; 3],
 }
 
-impl<P: Vector, const D: usize> Batch<P, D> {
-    fn new(curve: &CubicBez<P>, parts: Parts<P>, simd: bool) -> Self {
+impl<'s, P: Vector, const D: usize> Batch<'s, P, D> {
+    fn new(curve: &CubicBez<P>, parts: Parts<P>, simd: bool, arrays: Arrays<'s>) -> Self {
+        let Arrays { t, x, v, ok, mid } = arrays;
+        // The batches are instantiated for 0 to 4 components.
+        let (x, v) = (
+            (&mut x[..D]).try_into().expect("at most four components"),
+            (&mut v[..D]).try_into().expect("at most four components"),
+        );
         let mut batch = Batch {
             coef: [[0.0; 4]; D],
             first: [[0.0; 3]; D],
             len: 0,
-            t: [0.0; SLOTS],
-            x: [[0.0; SLOTS]; D],
-            v: [[0.0; SLOTS]; D],
-            ok: [false; SLOTS],
+            t,
+            x,
+            v,
+            ok,
             prev: curve.p0,
             parts,
             simd,
             passed: 0,
             split: 0,
-            mid: [[0.0; SLOTS]; 3],
+            mid,
         };
+        // Slot 0 is the curve's start (the scratch holds the previous curve's end).
+        batch.t[0] = 0.0;
         let q = batch.parts.q;
         for d in 0..D {
             let f = |v: P| v.component(d).to_f64();
@@ -1145,8 +1222,9 @@ mod avx2 {
         pub(super) take: [i32; MAX_CELLS + 4],
     }
 
-    impl Default for CellTable {
-        fn default() -> Self {
+    impl CellTable {
+        /// A table of zeros (filled by `cell_table`).
+        pub(super) const fn new() -> Self {
             let zero = [0.0; MAX_CELLS + 4];
             CellTable {
                 r0: zero,
@@ -1157,9 +1235,7 @@ mod avx2 {
                 take: [0; MAX_CELLS + 4],
             }
         }
-    }
 
-    impl CellTable {
         /// Cell `k` for `extend_cell` (steps of one unit).
         pub(super) fn cell(&self, k: usize, width: f64) -> Cell {
             let take = self.take[k] as usize;
@@ -1912,7 +1988,8 @@ mod tests {
                         scale: 1.0,
                     }
                 };
-                let mut b = Batch::<DVec2, 2>::new(&c, parts, false);
+                let mut scratch = Scratch::new();
+                let mut b = Batch::<DVec2, 2>::new(&c, parts, false, scratch.arrays());
                 b.t[0] = t0;
                 b.t[1] = t1;
                 b.len = 1;
@@ -2015,7 +2092,8 @@ mod tests {
                 offset: 0.0,
                 scale: 1.0,
             };
-            let mut b = Batch::<DVec2, 2>::new(&c, parts, true);
+            let mut scratch = Scratch::new();
+            let mut b = Batch::<DVec2, 2>::new(&c, parts, true, scratch.arrays());
             // A random increasing sequence of 32 parameters from a random start.
             let mut t = next() * 0.5;
             b.t[0] = t;
