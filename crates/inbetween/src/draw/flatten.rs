@@ -572,9 +572,9 @@ impl<'s, P: Vector, const D: usize> Batch<'s, P, D> {
                 // `base + take <= CHUNK + 1`.
                 unsafe {
                     if cell.estimated {
-                        avx2::place_estimated(&cell, first, base, take, &mut self.t)
+                        avx2::place_estimated(&cell, first, base, take, self.t)
                     } else {
-                        avx2::place(&cell, first, base, take, &mut self.t)
+                        avx2::place(&cell, first, base, take, self.t)
                     }
                 };
                 self.len += take;
@@ -668,11 +668,11 @@ impl<'s, P: Vector, const D: usize> Batch<'s, P, D> {
                 avx2::evaluate_and_test(
                     &coef,
                     &first,
-                    &self.t,
+                    self.t,
                     m,
                     [&mut x[0], &mut rest[0]],
                     [&mut v[0], &mut vrest[0]],
-                    &mut self.mid,
+                    self.mid,
                     end,
                     tol2,
                 )
