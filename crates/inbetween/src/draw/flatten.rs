@@ -1221,6 +1221,8 @@ mod avx2 {
         pub(super) end: [f64; MAX_CELLS + 4],
         pub(super) g0: [f64; MAX_CELLS + 4],
         pub(super) take: [i32; MAX_CELLS + 4],
+        /// `ρ0`, `ρ0²`, twice the slope and `g0` in `f32`, as `place_row` uses them.
+        pub(super) single: [[f32; MAX_CELLS + 4]; 4],
     }
 
     impl CellTable {
@@ -1234,6 +1236,7 @@ mod avx2 {
                 end: zero,
                 g0: zero,
                 take: [0; MAX_CELLS + 4],
+                single: [[0.0; MAX_CELLS + 4]; 4],
             }
         }
 
@@ -1303,12 +1306,17 @@ mod avx2 {
                 let start = _mm256_mul_pd(index, w);
                 let put =
                     |a: &mut [f64; MAX_CELLS + 4], v: __m256d| _mm256_storeu_pd(a.as_mut_ptr().add(k), v);
+                let sigma2 = _mm256_mul_pd(_mm256_sub_pd(r1, r0), two_n);
+                let g0 = _mm256_sub_pd(_mm256_add_pd(l0, one), c0);
                 put(&mut table.r0, r0);
-                put(&mut table.sigma2, _mm256_mul_pd(_mm256_sub_pd(r1, r0), two_n));
+                put(&mut table.sigma2, sigma2);
                 put(&mut table.start, start);
                 put(&mut table.end, _mm256_add_pd(start, w));
-                put(&mut table.g0, _mm256_sub_pd(_mm256_add_pd(l0, one), c0));
+                put(&mut table.g0, g0);
                 _mm_storeu_si128(table.take.as_mut_ptr().add(k).cast(), _mm256_cvttpd_epi32(take));
+                for (row, value) in [r0, _mm256_mul_pd(r0, r0), sigma2, g0].into_iter().enumerate() {
+                    _mm_storeu_ps(table.single[row].as_mut_ptr().add(k), _mm256_cvtpd_ps(value));
+                }
             }
             index = _mm256_add_pd(index, splat(4.0));
             k += 4;
@@ -1343,15 +1351,14 @@ mod avx2 {
     ) {
         debug_assert!(k < MAX_CELLS && base + 8 * vectors <= SLOTS);
         let splat = |c: f32| _mm256_set1_ps(c);
-        let (r0, sigma2) = (splat(table.r0[k] as f32), splat(table.sigma2[k] as f32));
-        let (start, end) = (_mm256_set1_pd(table.start[k]), _mm256_set1_pd(table.end[k]));
-        let r0_squared = _mm256_mul_ps(r0, r0);
+        let [r0, r0_squared, sigma2, g0] = table.single.each_ref().map(|row| _mm256_broadcast_ss(&row[k]));
+        let (start, end) = (
+            _mm256_broadcast_sd(&table.start[k]),
+            _mm256_broadcast_sd(&table.end[k]),
+        );
         let (zero, half, three_halves, two) = (_mm256_setzero_ps(), splat(0.5), splat(1.5), splat(2.0));
         let floor = splat(1e-30);
-        let mut g = _mm256_add_ps(
-            splat(table.g0[k] as f32),
-            _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0),
-        );
+        let mut g = _mm256_add_ps(g0, _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0));
         for i in 0..vectors {
             let gc = _mm256_max_ps(g, zero);
             let disc = _mm256_max_ps(_mm256_fmadd_ps(sigma2, gc, r0_squared), floor);
