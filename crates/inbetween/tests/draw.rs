@@ -438,9 +438,10 @@ fn flattening_to_millions_of_vertices_keeps_them_in_order() {
         DVec2::new(700.0, -1000.0),
         DVec2::new(1000.0, 0.0),
     );
-    let tol = 1e-10;
+    // 3·10⁻¹³ of the coordinates: just above the flattener's floor (1024 ε).
+    let tol = 3e-10;
     let p = draw::flatten(&q, tol);
-    assert!(p.points.len() > 2_000_000, "{} vertices", p.points.len());
+    assert!(p.points.len() > 1_500_000, "{} vertices", p.points.len());
     assert!(
         p.params.windows(2).all(|w| w[0] < w[1]),
         "parameters out of order"
@@ -448,5 +449,94 @@ fn flattening_to_millions_of_vertices_keeps_them_in_order() {
     for k in (0..p.params.len() - 1).step_by(9973) {
         let d = draw::piece_deviation(&q, p.params[k], p.params[k + 1]);
         assert!(d <= tol * (1.0 + 1e-6) + 1e-12, "piece {k}: {d}");
+    }
+}
+
+/// The tolerance is relative to the curve: at every scale from 10⁻¹² to 10¹² (and for
+/// cusps, coincident and collinear control points) a relative tolerance down to 10⁻¹⁰
+/// is honoured, parameters stay in order, and a tolerance below what `f64` resolves at
+/// the coordinates (or zero, or NaN) is raised to a floor the result honours (to its
+/// rounding), instead
+/// of an absolute `ε` that failed tiny curves (a curve 10⁻¹¹ across asked for 10⁻²⁰
+/// used to get 2.2·10⁻¹⁶).
+#[test]
+fn flattener_tolerance_is_relative_to_the_curve() {
+    let mut next = common::uniform(0x1234_5678_9ABC_DEF1);
+    for i in 0..200 {
+        let scale = 10f64.powf(next() * 24.0 - 12.0);
+        let tol = scale * 10f64.powf(-(next() * 9.0) - 1.0);
+        let mut p = || DVec2::new(next(), next()) * scale;
+        let mut c = CubicBez::new(p(), p(), p(), p());
+        match i % 5 {
+            1 => c.p1 = c.p0,
+            2 => c.p2 = c.p1,
+            3 => (c.p1, c.p2) = (c.p0 + (c.p3 - c.p0) * 2.0, c.p0 - (c.p3 - c.p0)),
+            _ => {}
+        }
+        let out = draw::flatten(&c, tol);
+        assert!(
+            out.params.windows(2).all(|w| w[0] < w[1]),
+            "case {i}: parameters out of order"
+        );
+        if out.points.len() < 1000 {
+            let d = draw::deviation(&c, &out).distance;
+            assert!(
+                d <= tol * (1.0 + 1e-6),
+                "case {i}: {d:e} over {tol:e} at scale {scale:e}"
+            );
+        }
+    }
+    // Below the floor: 1024 ε of the largest coordinate.
+    let c = CubicBez::new(
+        DVec2::new(0.0, 0.0),
+        DVec2::new(0.3, 0.9),
+        DVec2::new(0.7, -0.9),
+        DVec2::new(1.0, 0.0),
+    );
+    let floor = 1024.0 * f64::EPSILON;
+    let at_floor = draw::flatten(&c, floor);
+    for tol in [0.0, 1e-300, f64::NAN] {
+        assert_eq!(draw::flatten(&c, tol).points, at_floor.points, "tolerance {tol}");
+    }
+    let p = &at_floor.params;
+    assert!(p.len() > 100_000 && p.windows(2).all(|w| w[0] < w[1]));
+    for k in (0..p.len() - 1).step_by(997) {
+        // Within the floor to its rounding (a part in a thousand).
+        let d = draw::piece_deviation(&c, p[k], p[k + 1]);
+        assert!(d <= floor * 1.01, "piece {k}: {d:e}");
+    }
+}
+
+/// `f32` curves: the vertices are computed in `f64` and rounded to `f32`, and the pieces
+/// are proven within the tolerance less that rounding, so the `f32` polyline (measured
+/// exactly, in `f64`) honours tolerances of a few units in `f32`'s last place.
+#[test]
+fn f32_vertices_honour_the_tolerance_after_rounding() {
+    let mut next = common::uniform(0x0DDB_1A5E_5BAD_5EED);
+    for _ in 0..40 {
+        let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
+        let c64 = CubicBez::new(p(), p(), p(), p());
+        let c32 = CubicBez::new(
+            c64.p0.as_vec2(),
+            c64.p1.as_vec2(),
+            c64.p2.as_vec2(),
+            c64.p3.as_vec2(),
+        );
+        // The curve the f32 control points define, in f64.
+        let exact = CubicBez::new(
+            c32.p0.as_dvec2(),
+            c32.p1.as_dvec2(),
+            c32.p2.as_dvec2(),
+            c32.p3.as_dvec2(),
+        );
+        for tol in [1e-3f32, 1e-2] {
+            let out = draw::flatten(&c32, tol);
+            let wide = Polyline {
+                points: out.points.iter().map(|p| p.as_dvec2()).collect(),
+                params: out.params.iter().map(|&t| t as f64).collect(),
+            };
+            let d = draw::deviation(&exact, &wide).distance;
+            assert!(d <= tol as f64 * (1.0 + 1e-6), "{d:e} over {tol:e}");
+        }
     }
 }

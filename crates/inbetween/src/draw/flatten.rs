@@ -46,6 +46,14 @@ pub trait Flatten: Curve {
 /// Flattens `curve` to a polyline whose maximum distance from the curve is at most
 /// `tolerance`.
 ///
+/// A tolerance too small to resolve at the curve's coordinates (for cubics, below
+/// `1024 ε` of `f64`, 2.3·10⁻¹³, times the largest control-point coordinate, plus twice
+/// the rounding of the vertices to `f32` for `f32` curves, about `1.4 ε` of `f32` in the
+/// plane) is raised to that floor, as are zero and NaN; the floor is relative, so a curve a nanometre
+/// across flattens to a tolerance of `10⁻²⁰` as a metre-sized one does to `10⁻¹¹`. For
+/// `f32` curves the pieces are proven in `f64` within the tolerance less that rounding,
+/// so the rounded vertices honour it too.
+///
 /// ```
 /// use inbetween::{CubicBez, draw};
 /// use glam::DVec2;
@@ -86,7 +94,11 @@ pub fn flatten_to<C: Flatten>(
     out.params.clear();
     out.points.push(curve.eval(a));
     out.params.push(a);
-    let tol = tolerance.abs().max(<C::Point as Vector>::Scalar::epsilon());
+    // Positive (zero and NaN become the smallest normal number); each flattener raises it
+    // to what its curve's coordinates can resolve.
+    let tol = tolerance
+        .abs()
+        .max(<C::Point as Vector>::Scalar::min_positive_value());
     curve.flatten_into(tol, a, b - a, out);
 }
 
@@ -186,6 +198,26 @@ fn flatten_cubic<P: Vector>(
     out: &mut Polyline<P>,
     simd: bool,
 ) {
+    // Within a few dozen ε (of f64, in which the flattener computes) times the largest
+    // coordinate the rounding of the points and of the tests is of the order of the
+    // tolerance: it cannot be proven there (and pieces would be cut without end), so the
+    // tolerance is raised to a floor of 1024 ε times it (2.3·10⁻¹³), where the rounding
+    // is a small part of it. Vertices of a narrower scalar type (f32) are
+    // rounded to it on output, each coordinate by at most half a unit in the last place
+    // (`ε/2` of it), so a vertex moves by up to `√D ε/2` times the largest coordinate and
+    // a segment with it: the pieces are proven within the tolerance less that, and the
+    // floor includes twice it.
+    let size = this.points().iter().fold(0.0f64, |m, p| {
+        (0..P::DIM).fold(m, |m, d| m.max(p.component(d).to_f64().abs()))
+    });
+    let narrow = P::Scalar::epsilon().to_f64();
+    let rounding = if narrow > f64::EPSILON {
+        (P::DIM as f64).sqrt() * 0.5 * narrow * size
+    } else {
+        0.0
+    };
+    let floor = 1024.0 * f64::EPSILON * size + 2.0 * rounding;
+    let tol = P::Scalar::from_f64(tol.to_f64().max(floor) - rounding);
     if flat_within(this, tol) {
         // One segment is enough (straight pieces of outlines, short curves).
         out.points.push(this.p3);
@@ -488,9 +520,6 @@ struct Cell {
     estimated: bool,
 }
 
-/// Pieces of a cubic waiting to be evaluated and tested, in structure-of-arrays form
-/// over its `D` components and in `f64` (exact for `f32` and `f64` inputs). Slot 0 holds
-/// the previous vertex.
 /// The arrays a batch works in (see `Scratch`).
 struct Arrays<'s> {
     t: &'s mut [f64; SLOTS],
@@ -500,6 +529,10 @@ struct Arrays<'s> {
     mid: &'s mut [[f64; SLOTS]; 3],
 }
 
+/// Pieces of a cubic waiting to be evaluated and tested, in structure-of-arrays form
+/// over its `D` components and in `f64` (the power form computed in `f64` from the control
+/// points, so exact for `f32` and `f64` inputs up to `f64` rounding). Slot 0 holds
+/// the previous vertex.
 struct Batch<'s, P: Vector, const D: usize> {
     parts: Parts<P>,
     /// Power coefficients per component: `[a, b, c, d]`, and `Q'` as `[3a, 2b, c]`.
@@ -547,13 +580,19 @@ impl<'s, P: Vector, const D: usize> Batch<'s, P, D> {
         };
         // Slot 0 is the curve's start (the scratch holds the previous curve's end).
         batch.t[0] = 0.0;
-        let q = batch.parts.q;
         for d in 0..D {
-            let f = |v: P| v.component(d).to_f64();
-            batch.coef[d] = [f(q.a), f(q.b), f(q.c), f(q.d)];
-            batch.first[d] = [f(batch.parts.a3), f(batch.parts.b2), f(q.c)];
-            batch.x[d][0] = f(curve.p0);
-            batch.v[d][0] = f(q.c);
+            // The power form in f64 from the control points (as `CubicBez::to_poly`, in
+            // the same order, so f64 curves get the same bits; for f32 curves the form
+            // in f32 would be off the curve by its rounding, about ε times the
+            // coefficients).
+            let [p0, p1, p2, p3] = curve.points().map(|p| p.component(d).to_f64());
+            let a = -p0 + p1 * 3.0 + p2 * -3.0 + p3;
+            let b = p0 * 3.0 + p1 * -6.0 + p2 * 3.0;
+            let c = p0 * -3.0 + p1 * 3.0;
+            batch.coef[d] = [a, b, c, p0];
+            batch.first[d] = [a * 3.0, b * 2.0, c];
+            batch.x[d][0] = p0;
+            batch.v[d][0] = c;
         }
         batch
     }
