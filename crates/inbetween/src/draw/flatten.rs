@@ -278,7 +278,8 @@ fn flatten_cubic<P: Vector>(
         cumulative[k + 1] = cumulative[k] + density[k] * width;
     }
     let total = cumulative[n];
-    let count = total.ceil().clamp(1.0, 1e7) as usize;
+    // At least one piece, also for a non-finite total (NaN control points).
+    let count = (total.ceil().clamp(1.0, 1e7) as usize).max(1);
     // Room for the pieces that fail their test and are cut (a few per hundred), so a
     // repair does not reallocate and copy the polyline.
     let room = count + count / 16 + 8;
@@ -2196,6 +2197,44 @@ mod tests {
             accepted >= by_cheap && by_cheap > 0 && halved > 0,
             "{accepted} accepted, {by_cheap} by the cheap bound, {halved} halved"
         );
+    }
+
+    /// Non-finite control points or tolerances give a polyline ending at the curve's end
+    /// (NaN vertices where the curve is NaN), without panicking, on both paths.
+    #[test]
+    fn non_finite_input_does_not_panic() {
+        let at = |x: f64, y: f64| DVec2::new(x, y);
+        let curves = [
+            CubicBez::new(at(0.0, 0.0), at(f64::NAN, 1.0), at(2.0, 0.0), at(3.0, 1.0)),
+            CubicBez::new(at(0.0, 0.0), at(f64::INFINITY, 1.0), at(2.0, 0.0), at(3.0, 1.0)),
+            CubicBez::new(at(0.0, 0.0), at(1.0, 1.0), at(2.0, -1.0), at(3.0, 0.0)),
+        ];
+        #[cfg(target_arch = "x86_64")]
+        let vector =
+            std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma");
+        #[cfg(not(target_arch = "x86_64"))]
+        let vector = false;
+        for c in &curves {
+            for tol in [0.1, f64::NAN, f64::INFINITY, 0.0] {
+                for simd in [false, vector] {
+                    let mut out = Polyline {
+                        points: vec![c.p0],
+                        params: vec![0.0],
+                    };
+                    if simd {
+                        #[cfg(target_arch = "x86_64")]
+                        // SAFETY: the processor has AVX2 and FMA (checked above).
+                        unsafe {
+                            flatten_cubic_avx2(c, tol, 0.0, 1.0, &mut out)
+                        };
+                    } else {
+                        flatten_cubic(c, tol, 0.0, 1.0, &mut out, false);
+                    }
+                    assert!(out.points.len() >= 2 && out.points.len() == out.params.len());
+                    assert_eq!(*out.params.last().unwrap(), 1.0);
+                }
+            }
+        }
     }
 
     /// The portable flattener (no AVX2) and the vector one both honour the tolerance on
