@@ -270,12 +270,11 @@ fn flatten_cubic<P: Vector>(
             *r = across2.max(zero).sqrt().sqrt().to_f64() * inv;
         }
     }
-    let mut density = [0.0f64; MAX_CELLS];
     // Padded for the vector loops that read one cell past the last.
     let mut cumulative = [0.0f64; MAX_CELLS + 8];
     for k in 0..n {
-        density[k] = (rho[k] + rho[k + 1]) * 0.5;
-        cumulative[k + 1] = cumulative[k] + density[k] * width;
+        // The integral of the linear density over the cell.
+        cumulative[k + 1] = cumulative[k] + (rho[k] + rho[k + 1]) * 0.5 * width;
     }
     let total = cumulative[n];
     // At least one piece, also for a non-finite total (NaN control points).
@@ -292,7 +291,6 @@ fn flatten_cubic<P: Vector>(
         width,
         rho: &rho,
         cumulative: &cumulative,
-        density: &density,
         count,
         step,
         inv_step,
@@ -350,7 +348,6 @@ struct Plan<'a> {
     width: f64,
     rho: &'a [f64; MAX_CELLS + 8],
     cumulative: &'a [f64; MAX_CELLS + 8],
-    density: &'a [f64],
     count: usize,
     step: f64,
     inv_step: f64,
@@ -434,12 +431,10 @@ fn place_with<P: Vector, const D: usize>(
         width: w,
         rho,
         cumulative,
-        density,
         count,
         step,
         inv_step,
     } = *plan;
-    let _ = density;
     let Scratch {
         t,
         x,
@@ -475,13 +470,13 @@ fn place_with<P: Vector, const D: usize>(
         batch.finish(this.p3, out);
         return;
     }
+    // The portable path: cell by cell, with exact square roots and divisions.
     // 2σ = 2 (ρ1 - ρ0) / w with w = 1/n.
     let two_n = 2.0 * n as f64;
     // Vertices 1..=placed are queued; the last one, at t = 1, is the curve's end.
     let mut placed = 0;
     for k in 0..n {
-        // Cells are visited whether or not they hold a vertex (no branch to mispredict
-        // on the few-vertex cells of coarse tolerances).
+        // (A cell without a vertex has `take = 0`: `extend_cell` then does nothing.)
         let last = ((cumulative[k + 1] * inv_step) as usize).min(count - 1);
         let take = last.saturating_sub(placed);
         // Within the cell the density is linear, ρ0 + σx, so the integral from the
@@ -496,7 +491,8 @@ fn place_with<P: Vector, const D: usize>(
                 end: start + w,
                 g0: step * (placed + 1) as f64 - cumulative[k],
                 step,
-                estimated: take <= ESTIMATED && r0.min(r1) >= 1e-15 && r0.max(r1) <= 1e15,
+                // Only the vector path uses the estimates.
+                estimated: false,
             },
             take,
             out,
