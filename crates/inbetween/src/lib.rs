@@ -44,6 +44,9 @@ pub mod spline;
 pub mod transform;
 pub mod vector;
 
+#[cfg(test)]
+mod testing;
+
 pub use curve::{BoundingBox, ControlPoints, Curve, Differentiable, Hodograph, ScalarOf, Split, Transform};
 pub use curves::{
     Bezier, Circle, CubicBez, CubicHermite, CubicPoly, DeCasteljau, FnCurve, Line, Polynomial, QuadBez, Sine,

@@ -323,13 +323,8 @@ mod tests {
     /// The written-out power form is the matrix product `M_B · P`, bit for bit.
     #[test]
     fn power_form_is_the_matrix_product() {
-        let mut state = 0x853C_49E6_748F_EA9Bu64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64 * 2000.0 - 1000.0
-        };
+        let mut uniform = crate::testing::uniform(0x853C_49E6_748F_EA9B);
+        let mut next = || uniform() * 2000.0 - 1000.0;
         for _ in 0..1000 {
             let mut p = || DVec2::new(next(), next());
             let c = CubicBez::new(p(), p(), p(), p());

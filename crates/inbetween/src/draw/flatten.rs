@@ -139,12 +139,6 @@ const FULL: usize = CHUNK + WIDE - 1;
 /// vector of four lanes to run past them.
 const SLOTS: usize = FULL + 5;
 
-/// Cells with at most this many vertices are placed with estimated square roots and
-/// reciprocals (refined by one Newton step, relative error below 10⁻⁶): their vertices
-/// are at least `1/(2·4097)` of the cell apart, far more than the error, so they stay in
-/// order. Larger cells use the exact operations.
-const ESTIMATED: usize = 4096;
-
 impl<P: Vector> Flatten for CubicBez<P> {
     /// The cubic flattener.
     ///
@@ -464,7 +458,7 @@ fn place_with<P: Vector, const D: usize>(
                     batch.process(None, out);
                 }
             } else {
-                batch.extend_cell(table.cell(k, w), take, out);
+                batch.extend_cell(table.cell(k), take, out);
             }
         }
         batch.finish(this.p3, out);
@@ -491,8 +485,6 @@ fn place_with<P: Vector, const D: usize>(
                 end: start + w,
                 g0: step * (placed + 1) as f64 - cumulative[k],
                 step,
-                // Only the vector path uses the estimates.
-                estimated: false,
             },
             take,
             out,
@@ -511,10 +503,6 @@ struct Cell {
     end: f64,
     g0: f64,
     step: f64,
-    /// The cell may be placed with estimated operations (see `ESTIMATED`): at most that
-    /// many vertices, and `ρ` within `[10⁻¹⁵, 10¹⁵]` at both ends (so `ρ²` is in
-    /// `f32`'s range).
-    estimated: bool,
 }
 
 /// The arrays a batch works in (see `Scratch`).
@@ -607,13 +595,7 @@ impl<'s, P: Vector, const D: usize> Batch<'s, P, D> {
             if self.simd {
                 // SAFETY: `simd` is set only where the processor has AVX2 and FMA, and
                 // `base + take <= CHUNK + 1`.
-                unsafe {
-                    if cell.estimated {
-                        avx2::place_estimated(&cell, first, base, take, self.t)
-                    } else {
-                        avx2::place(&cell, first, base, take, self.t)
-                    }
-                };
+                unsafe { avx2::place(&cell, first, base, take, self.t) };
                 self.len += take;
                 done += take;
                 if self.len == CHUNK {
@@ -1277,9 +1259,7 @@ mod avx2 {
         }
 
         /// Cell `k` for `extend_cell` (steps of one unit).
-        pub(super) fn cell(&self, k: usize, width: f64) -> Cell {
-            let take = self.take[k] as usize;
-            let (r0, r1) = (self.r0[k], self.r0[k] + self.sigma2[k] * width * 0.5);
+        pub(super) fn cell(&self, k: usize) -> Cell {
             Cell {
                 r0: self.r0[k],
                 sigma2: self.sigma2[k],
@@ -1287,7 +1267,6 @@ mod avx2 {
                 end: self.end[k],
                 g0: self.g0[k],
                 step: 1.0,
-                estimated: take <= super::ESTIMATED && r0.min(r1) >= 1e-15 && r0.max(r1) <= 1e15,
             }
         }
     }
@@ -1418,64 +1397,6 @@ mod avx2 {
                 _mm256_storeu_pd(at.add(4), _mm256_min_pd(_mm256_add_pd(start, hi), end));
             }
             g = _mm256_add_ps(g, splat(8.0));
-        }
-    }
-
-    /// [`place`] with estimated square roots and reciprocals (the `f32` estimates,
-    /// refined by one Newton step in `f64`: relative error below 10⁻⁶, and no use of the
-    /// divider, which `place` waits on). For cells with `cell.estimated` set, and
-    /// `take` rounded up to whole vectors of four (at least one vector is written).
-    ///
-    /// # Safety
-    /// The processor must have AVX2 and FMA; `base + 4·⌈take/4⌉ <= SLOTS`.
-    #[target_feature(enable = "avx2,fma")]
-    #[inline]
-    pub(super) unsafe fn place_estimated(
-        cell: &Cell,
-        first: f64,
-        base: usize,
-        take: usize,
-        t: &mut [f64; SLOTS],
-    ) {
-        debug_assert!(base + take.max(1).div_ceil(4) * 4 <= SLOTS);
-        let splat = |c: f64| _mm256_set1_pd(c);
-        let (r0, sigma2, start, end, step) = (
-            splat(cell.r0),
-            splat(cell.sigma2),
-            splat(cell.start),
-            splat(cell.end),
-            splat(cell.step),
-        );
-        let r0_squared = splat(cell.r0 * cell.r0);
-        let (zero, half, three_halves, two) = (_mm256_setzero_pd(), splat(0.5), splat(1.5), splat(2.0));
-        let mut index = _mm256_setr_pd(0.0, 1.0, 2.0, 3.0);
-        let four = splat(4.0);
-        let first = splat(first);
-        let mut i = 0;
-        loop {
-            let g = _mm256_max_pd(_mm256_fmadd_pd(step, index, first), zero);
-            // disc = (ρ0 + σx)², between the squares of the cell's end densities, so
-            // within f32's range; its square root as disc · rsqrt(disc).
-            let disc = _mm256_fmadd_pd(sigma2, g, r0_squared);
-            let r = _mm256_cvtps_pd(_mm_rsqrt_ps(_mm256_cvtpd_ps(disc)));
-            // Newton: r ← r (3/2 - disc r² / 2).
-            let r = _mm256_mul_pd(
-                r,
-                _mm256_fnmadd_pd(_mm256_mul_pd(half, disc), _mm256_mul_pd(r, r), three_halves),
-            );
-            let denom = _mm256_fmadd_pd(disc, r, r0);
-            let y = _mm256_cvtps_pd(_mm_rcp_ps(_mm256_cvtpd_ps(denom)));
-            // Newton: y ← y (2 - denom y).
-            let y = _mm256_mul_pd(y, _mm256_fnmadd_pd(denom, y, two));
-            let x = _mm256_mul_pd(_mm256_add_pd(g, g), y);
-            let v = _mm256_min_pd(_mm256_add_pd(start, x), end);
-            // SAFETY: base + i + 3 < SLOTS (the caller's bound).
-            unsafe { _mm256_storeu_pd(t.as_mut_ptr().add(base + i), v) };
-            index = _mm256_add_pd(index, four);
-            i += 4;
-            if i >= take {
-                break;
-            }
         }
     }
 
@@ -1954,7 +1875,7 @@ mod tests {
     /// most pieces whose deviation is comfortably inside.
     #[test]
     fn cheap_bound_never_accepts_a_piece_over_the_tolerance() {
-        let mut next = xorshift(0x2545_F491_4F6C_DD1Du64);
+        let mut next = crate::testing::uniform(0x2545_F491_4F6C_DD1Du64);
         let (mut accepted, mut comfortable) = (0, 0);
         for _ in 0..4000 {
             let mut p = || DVec3::new(next() * 1000.0, next() * 1000.0, next() * 1000.0);
@@ -2060,7 +1981,7 @@ mod tests {
     /// to spare (the same-side bound `(4S² + Δ²)/32S` is what makes it that tight).
     #[test]
     fn cheap_bound_is_sound_and_tight_at_the_limit() {
-        let mut next = xorshift(0x9E37_79B9_7F4A_7C15u64);
+        let mut next = crate::testing::uniform(0x9E37_79B9_7F4A_7C15u64);
         let (mut close, mut accepted) = (0, 0);
         for _ in 0..20_000 {
             let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
@@ -2101,26 +2022,16 @@ mod tests {
         )
     }
 
-    fn xorshift(seed: u64) -> impl FnMut() -> f64 {
-        let mut state = seed;
-        move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        }
-    }
-
     /// The AVX2 batch's test is a proof: it never accepts a piece whose exact deviation
     /// exceeds the tolerance, it accepts every piece the scalar cheap bound accepts, and
     /// the halves of the failed pieces it halves are within the tolerance.
     #[test]
     #[cfg(target_arch = "x86_64")]
     fn vector_test_never_accepts_a_piece_over_the_tolerance() {
-        if !(std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma")) {
+        if !vector_available() {
             return;
         }
-        let mut next = xorshift(0x5DEE_CE66_D1CE_4E5B);
+        let mut next = crate::testing::uniform(0x5DEE_CE66_D1CE_4E5B);
         let (mut accepted, mut by_cheap, mut halved) = (0, 0, 0);
         for _ in 0..400 {
             let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
@@ -2195,6 +2106,34 @@ mod tests {
         );
     }
 
+    /// Whether the AVX2 flattener can run on this processor.
+    fn vector_available() -> bool {
+        #[cfg(target_arch = "x86_64")]
+        return std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma");
+        #[cfg(not(target_arch = "x86_64"))]
+        false
+    }
+
+    /// Flattens `c` on the portable path, or (`simd`, where `vector_available`) the
+    /// AVX2 one.
+    fn flatten_with(c: &CubicBez<DVec2>, tol: f64, simd: bool) -> Polyline<DVec2> {
+        let mut out = Polyline {
+            points: vec![c.p0],
+            params: vec![0.0],
+        };
+        if simd {
+            assert!(vector_available());
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: the processor has AVX2 and FMA (checked just above).
+            unsafe {
+                flatten_cubic_avx2(c, tol, 0.0, 1.0, &mut out)
+            };
+        } else {
+            flatten_cubic(c, tol, 0.0, 1.0, &mut out, false);
+        }
+        out
+    }
+
     /// Non-finite control points or tolerances give a polyline ending at the curve's end
     /// (NaN vertices where the curve is NaN), without panicking, on both paths.
     #[test]
@@ -2205,27 +2144,11 @@ mod tests {
             CubicBez::new(at(0.0, 0.0), at(f64::INFINITY, 1.0), at(2.0, 0.0), at(3.0, 1.0)),
             CubicBez::new(at(0.0, 0.0), at(1.0, 1.0), at(2.0, -1.0), at(3.0, 0.0)),
         ];
-        #[cfg(target_arch = "x86_64")]
-        let vector =
-            std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma");
-        #[cfg(not(target_arch = "x86_64"))]
-        let vector = false;
+        let vector = vector_available();
         for c in &curves {
             for tol in [0.1, f64::NAN, f64::INFINITY, 0.0] {
                 for simd in [false, vector] {
-                    let mut out = Polyline {
-                        points: vec![c.p0],
-                        params: vec![0.0],
-                    };
-                    if simd {
-                        #[cfg(target_arch = "x86_64")]
-                        // SAFETY: the processor has AVX2 and FMA (checked above).
-                        unsafe {
-                            flatten_cubic_avx2(c, tol, 0.0, 1.0, &mut out)
-                        };
-                    } else {
-                        flatten_cubic(c, tol, 0.0, 1.0, &mut out, false);
-                    }
+                    let out = flatten_with(c, tol, simd);
                     assert!(out.points.len() >= 2 && out.points.len() == out.params.len());
                     assert_eq!(*out.params.last().unwrap(), 1.0);
                 }
@@ -2237,7 +2160,7 @@ mod tests {
     /// hard curves (loops, cusps, near-straight, 1e6 scale) and agree closely in count.
     #[test]
     fn portable_and_vector_flatteners_both_honour_the_tolerance() {
-        let mut next = xorshift(0x2545_F491_4F6C_DD1D);
+        let mut next = crate::testing::uniform(0x2545_F491_4F6C_DD1D);
         let mut curves: Vec<CubicBez<DVec2>> = (0..40)
             .map(|_| {
                 let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
@@ -2269,29 +2192,10 @@ mod tests {
             at(3e6, -1e6),
             at(4e6, 1e6),
         ));
-        #[cfg(target_arch = "x86_64")]
-        let vector =
-            std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma");
-        #[cfg(not(target_arch = "x86_64"))]
-        let vector = false;
+        let vector = vector_available();
         for c in &curves {
             for tol in [0.1, 0.01] {
-                let run = |simd: bool| {
-                    let mut out = Polyline {
-                        points: vec![c.p0],
-                        params: vec![0.0],
-                    };
-                    if simd {
-                        #[cfg(target_arch = "x86_64")]
-                        // SAFETY: the processor has AVX2 and FMA (checked above).
-                        unsafe {
-                            flatten_cubic_avx2(c, tol, 0.0, 1.0, &mut out)
-                        };
-                    } else {
-                        flatten_cubic(c, tol, 0.0, 1.0, &mut out, false);
-                    }
-                    out
-                };
+                let run = |simd: bool| flatten_with(c, tol, simd);
                 let portable = run(false);
                 let dev = crate::draw::deviation(c, &portable).distance;
                 assert!(dev <= tol * (1.0 + 1e-9), "portable: {dev} over {tol}");

@@ -45,14 +45,8 @@ pub fn scale_of<P: Vector<Scalar = f64>>(points: &[P]) -> f64 {
         .max(f64::MIN_POSITIVE)
 }
 
-/// A deterministic xorshift generator of uniform `f64` in `[0, 1)` from `seed` (non-zero),
-/// for tests that want many reproducible random curves without proptest's shrinking.
-pub fn uniform(seed: u64) -> impl FnMut() -> f64 {
-    let mut state = seed;
-    move || {
-        state ^= state << 13;
-        state ^= state >> 7;
-        state ^= state << 17;
-        (state >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
+// The seeded generator the unit tests use too (one definition in the library's source).
+#[path = "../../src/testing.rs"]
+mod testing;
+#[allow(unused_imports)] // not every test binary draws random curves
+pub use testing::uniform;
