@@ -678,23 +678,11 @@ impl<'s, P: Vector, const D: usize> Batch<'s, P, D> {
         if D == 2 && self.simd {
             let end = end.map(|e| [e.component(0).to_f64(), e.component(1).to_f64()]);
             let coef = [self.coef[0], self.coef[1.min(D - 1)]];
-            let first = [self.first[0], self.first[1.min(D - 1)]];
             let tol2 = self.parts.tol.to_f64() * self.parts.tol.to_f64();
             let (x, rest) = self.x.split_at_mut(1);
-            let (v, vrest) = self.v.split_at_mut(1);
             // SAFETY: `simd` is set only where the processor has AVX2 and FMA.
             let (mask, split) = unsafe {
-                avx2::evaluate_and_test(
-                    &coef,
-                    &first,
-                    self.t,
-                    m,
-                    [&mut x[0], &mut rest[0]],
-                    [&mut v[0], &mut vrest[0]],
-                    self.mid,
-                    end,
-                    tol2,
-                )
+                avx2::evaluate_and_test(&coef, self.t, m, [&mut x[0], &mut rest[0]], self.mid, end, tol2)
             };
             self.passed = mask;
             self.split = split;
@@ -708,7 +696,10 @@ impl<'s, P: Vector, const D: usize> Batch<'s, P, D> {
             for j in 1..m + 1 {
                 let tj = t[j];
                 x[j] = ((a * tj + b) * tj + c) * tj + e;
-                v[j] = (d3 * tj + d2) * tj + d1;
+                if D != 2 {
+                    // (The plane test needs only the points.)
+                    v[j] = (d3 * tj + d2) * tj + d1;
+                }
             }
             if let Some(end) = end {
                 x[m] = end.component(d).to_f64();
@@ -720,20 +711,15 @@ impl<'s, P: Vector, const D: usize> Batch<'s, P, D> {
         if D == 2 {
             // The plane: the cross product directly (the common case, written out so it
             // vectorises).
-            let (px, py, vx, vy) = (&x[0], &x[1], &v[0], &v[1.min(D - 1)]);
+            let (px, py) = (&x[0], &x[1]);
+            let y = 1.min(D - 1);
+            let (a, b) = (
+                [self.coef[0][0], self.coef[y][0]],
+                [self.coef[0][1], self.coef[y][1]],
+            );
             for j in 1..m + 1 {
-                let h = t[j] - t[j - 1];
-                let (cx, cy) = (px[j] - px[j - 1], py[j] - py[j - 1]);
-                let l2 = cx * cx + cy * cy;
-                let e0 = h * (cx * vx[j - 1] + cy * vy[j - 1]);
-                let e1 = h * (cx * vx[j] + cy * vy[j]);
-                let sigma0 = cx * vy[j - 1] - cy * vx[j - 1];
-                let sigma1 = cx * vy[j] - cy * vx[j];
-                let (x0, x1) = (h * sigma0.abs(), h * sigma1.abs());
-                // Inner control points on opposite sides of the chord (an inflection)
-                // when the crosses have the same sign (the second point is P3 - h/3 Q').
-                let opposite = sigma0 * sigma1 > 0.0;
-                ok[j] = cheap_bound_holds(l2, e0, e1, x0, x1, opposite, tol2);
+                let ch = [px[j] - px[j - 1], py[j] - py[j - 1]];
+                ok[j] = chord_bound_holds(t[j - 1], t[j], ch, a, b, tol2);
                 passed += ok[j] as usize;
             }
         } else {
@@ -808,10 +794,14 @@ impl<'s, P: Vector, const D: usize> Batch<'s, P, D> {
     #[inline]
     fn plane_point(&self, j: usize) -> PlanePoint {
         let y = 1.min(D - 1);
+        // Q' from its power form, as the portable evaluation computes it (the vector
+        // kernel evaluates only the points).
+        let t = self.t[j];
+        let slope = |[a, b, c]: [f64; 3]| (a * t + b) * t + c;
         PlanePoint {
-            t: self.t[j],
+            t,
             p: [self.x[0][j], self.x[y][j]],
-            v: [self.v[0][j], self.v[y][j]],
+            v: [slope(self.first[0]), slope(self.first[y])],
         }
     }
 
@@ -1076,6 +1066,65 @@ fn cheap_bound_holds(l2: f64, e0: f64, e1: f64, x0: f64, x1: f64, opposite: bool
     let by_shape = !opposite & (shape >= 1e-140) & (shape * shape <= 1024.0 * sum * sum * (tol2 * l2));
     (l2 > 0.0) & on_chord & ((m * m <= tol2 * l2) | by_shape)
 }
+
+/// The chord-error bound: a rigorous test, from the power form alone, that the plane
+/// piece `t0..t1` of the cubic `Q = a t³ + b t² + c t + d` is within `tol` of its chord
+/// `ch = Q(t1) - Q(t0)` (`h = t1 - t0`, `tm = (t0 + t1)/2`; `tol2 = tol²`). The vector
+/// kernel's test, the same arithmetic four pieces at a time.
+///
+/// `Q` less its chord is a cubic that vanishes at `t0` and `t1` with the leading
+/// coefficients of `Q`, so `Q(t) - L(t) = (t - t0)(t - t1) W(t)` exactly, with
+/// `W(t) = b + a(t0 + t1) + a t`. Write `t = tm + s`: `W = Wm + a s` with
+/// `Wm = b + 3a tm = Q''(tm)/2`, and `(t - t0)(t1 - t) = h²/4 - s²`. Across the chord the
+/// error is therefore at most `(h²/4 - s²)(|Wm × ĉ| + |s||a × ĉ|)`, whose largest value
+/// is at most `h²/4 |Wm × ĉ| + h³/(12√3) |a × ĉ|` (the second term's largest, at
+/// `|s| = h/(2√3)`). Along the chord the point `Q(t) - Q(t0)` projects to
+/// `(t - t0)(|ch|/h - (t1 - t)(W·ĉ))`, inside `[0, |ch|]` for every `t` when
+/// `h² (|Wm·ch| + h/2 |a·ch|) < |ch|²`; then the distance to the segment is the distance
+/// to its line and the piece passes when `(h² (¼|Wm × ch| + h/(12√3) |a × ch|))² <
+/// τ²|ch|²`. Nothing is divided or square-rooted, and the bound is exact for a parabola
+/// (`a = 0`) and otherwise over it by at most the cubic term. Where it fails, the
+/// largest distance itself decides: `max |g(s)|` with `g(s) = (q - s²)(α + βs)` times
+/// `|ch|`, `q = h²/4`, `α = Wm × ch`, `β = a × ch`, at `s = 0` and at the roots of `g'`
+/// inside the piece, `s1 = r/3β` with `r = -(α + sgn(α)√(α² + 3β²q))` and `s2 = -qβ/r`
+/// (their product is `-q/3`; stable as `β` vanishes). Both comparisons are strict and
+/// `τ²|ch|²` must be a normal number well above underflow, so a vanished chord, an
+/// underflow or a NaN fails (and goes to the exact test of the control points).
+#[inline(always)]
+fn chord_bound_holds(t0: f64, t1: f64, ch: [f64; 2], a: [f64; 2], b: [f64; 2], tol2: f64) -> bool {
+    let (h, tm) = (t1 - t0, 0.5 * (t0 + t1));
+    let w = [b[0] + 3.0 * a[0] * tm, b[1] + 3.0 * a[1] * tm];
+    let l2 = ch[0] * ch[0] + ch[1] * ch[1];
+    let cross = |v: [f64; 2]| v[0] * ch[1] - v[1] * ch[0];
+    let dot = |v: [f64; 2]| (v[0] * ch[0] + v[1] * ch[1]).abs();
+    let h2 = h * h;
+    let (alpha, beta) = (cross(w), cross(a));
+    let off = h2 * (0.25 * alpha.abs() + h * CUBIC_TERM * beta.abs());
+    let along = h2 * (dot(w) + 0.5 * h * dot(a));
+    let rhs = tol2 * l2;
+    let valid = (along < l2) & (rhs >= BOUND_FLOOR);
+    if !valid || off * off < rhs {
+        return valid;
+    }
+    let q = 0.25 * h2;
+    let r = -(alpha + (alpha * alpha + 3.0 * beta * beta * q).sqrt().copysign(alpha));
+    let g = |s: f64| {
+        if s * s < q {
+            ((q - s * s) * (alpha + beta * s)).abs()
+        } else {
+            0.0
+        }
+    };
+    let best = (q * alpha).abs().max(g(r / (3.0 * beta))).max(g(-q * beta / r));
+    best * best < rhs
+}
+
+/// `1/(12√3)`, the largest of `(1/4 - s²)|s|` over `|s| ≤ 1/2` (see `chord_bound_holds`).
+const CUBIC_TERM: f64 = 0.048_112_522_432_468_816;
+
+/// The least `τ²|ch|²` the chord-error bound decides (far above `f64`'s underflow, so
+/// both sides of its comparison are computed to full precision).
+const BOUND_FLOOR: f64 = 1e-280;
 
 /// A piece of a cubic with its end points and end derivatives (carried from piece to
 /// piece so each point is evaluated once).
@@ -1400,198 +1449,147 @@ mod avx2 {
         }
     }
 
-    /// The cubic's power form and first derivative as vectors of four equal lanes.
+    /// The cubic's power form as vectors of four equal lanes, with `3a` for the
+    /// chord-error bound.
     #[derive(Clone, Copy)]
     pub(super) struct Poly4 {
         point: [[__m256d; 4]; 2],
-        tangent: [[__m256d; 3]; 2],
+        a3: [__m256d; 2],
     }
 
     impl Poly4 {
-        /// From the power coefficients `[a, b, c, d]` and `Q' = [3a, 2b, c]` per component.
+        /// From the power coefficients `[a, b, c, d]` per component.
         #[target_feature(enable = "avx2,fma")]
         #[inline]
-        pub(super) fn new(coef: &[[f64; 4]; 2], first: &[[f64; 3]; 2]) -> Self {
+        pub(super) fn new(coef: &[[f64; 4]; 2]) -> Self {
             let s = |c: f64| _mm256_set1_pd(c);
-            let ([a, b], [f, g]) = (coef, first);
+            let [a, b] = coef;
             Poly4 {
                 point: [
                     [s(a[0]), s(a[1]), s(a[2]), s(a[3])],
                     [s(b[0]), s(b[1]), s(b[2]), s(b[3])],
                 ],
-                tangent: [[s(f[0]), s(f[1]), s(f[2])], [s(g[0]), s(g[1]), s(g[2])]],
+                a3: [s(3.0 * a[0]), s(3.0 * b[0])],
             }
         }
 
-        /// `Q` and `Q'` at `t` (Horner): `(x, y, x', y')`.
+        /// `Q` at `t` (Horner): `(x, y)`.
         #[target_feature(enable = "avx2,fma")]
         #[inline]
-        fn at(&self, t: __m256d) -> [__m256d; 4] {
+        fn at(&self, t: __m256d) -> [__m256d; 2] {
             let point = |[a, b, c, d]: [__m256d; 4]| {
                 _mm256_fmadd_pd(_mm256_fmadd_pd(_mm256_fmadd_pd(a, t, b), t, c), t, d)
             };
-            let tangent = |[a, b, c]: [__m256d; 3]| _mm256_fmadd_pd(_mm256_fmadd_pd(a, t, b), t, c);
-            [
-                point(self.point[0]),
-                point(self.point[1]),
-                tangent(self.tangent[0]),
-                tangent(self.tangent[1]),
-            ]
+            [point(self.point[0]), point(self.point[1])]
         }
-    }
 
-    /// Tests four plane pieces of parameter lengths `h`, chords `(cxv, cyv)` and `Q'` at
-    /// their ends `(vx0, vy0)`, `(vx1, vy1)`: `cheap_bound_holds` (with its tighter
-    /// same-side bound), then, for pieces on their chords that it cannot prove, the exact
-    /// offset in closed form. Returns the lanes that pass (all bits set).
-    #[target_feature(enable = "avx2,fma")]
-    #[inline]
-    #[allow(clippy::too_many_arguments)]
-    fn test4(
-        h: __m256d,
-        cxv: __m256d,
-        cyv: __m256d,
-        vx0: __m256d,
-        vy0: __m256d,
-        vx1: __m256d,
-        vy1: __m256d,
-        tol2: __m256d,
-    ) -> __m256d {
-        let splat = |c: f64| _mm256_set1_pd(c);
-        let zero = _mm256_setzero_pd();
-        let three = splat(3.0);
-        let quarter = splat(0.25);
-        let ratio = splat(4.0 / 27.0);
-        let sign = splat(-0.0);
-        let l2 = _mm256_fmadd_pd(cxv, cxv, _mm256_mul_pd(cyv, cyv));
-        let e0 = _mm256_mul_pd(h, _mm256_fmadd_pd(cxv, vx0, _mm256_mul_pd(cyv, vy0)));
-        let e1 = _mm256_mul_pd(h, _mm256_fmadd_pd(cxv, vx1, _mm256_mul_pd(cyv, vy1)));
-        let s0 = _mm256_fmsub_pd(cxv, vy0, _mm256_mul_pd(cyv, vx0));
-        let s1 = _mm256_fmsub_pd(cxv, vy1, _mm256_mul_pd(cyv, vx1));
-        let a0 = _mm256_mul_pd(h, _mm256_andnot_pd(sign, s0));
-        let a1 = _mm256_mul_pd(h, _mm256_andnot_pd(sign, s1));
-        // Inner control points on opposite sides of the chord when the crosses
-        // have the same sign.
-        let opposite = _mm256_cmp_pd(_mm256_mul_pd(s0, s1), zero, _CMP_GT_OQ);
-        let three_l2 = _mm256_mul_pd(three, l2);
-        let on_chord = _mm256_and_pd(
-            _mm256_and_pd(
-                _mm256_cmp_pd(e0, zero, _CMP_GE_OQ),
-                _mm256_cmp_pd(e0, three_l2, _CMP_LE_OQ),
-            ),
-            _mm256_and_pd(
-                _mm256_cmp_pd(e1, zero, _CMP_GE_OQ),
-                _mm256_cmp_pd(e1, three_l2, _CMP_LE_OQ),
-            ),
-        );
-        let larger = _mm256_max_pd(a0, a1);
-        let by_max = _mm256_mul_pd(quarter, larger);
-        let by_sum = _mm256_mul_pd(ratio, _mm256_add_pd(a0, a1));
-        let same_side = _mm256_min_pd(by_max, by_sum);
-        let bound = _mm256_blendv_pd(same_side, _mm256_mul_pd(ratio, larger), opposite);
-        let tol2_l2 = _mm256_mul_pd(tol2, l2);
-        let within = _mm256_cmp_pd(_mm256_mul_pd(bound, bound), tol2_l2, _CMP_LE_OQ);
-        // The tighter same-side bound of `cheap_bound_holds`:
-        // (4S² + Δ²)² ≤ 1024 S² τ² |c|².
-        let sum = _mm256_add_pd(a0, a1);
-        let delta = _mm256_sub_pd(a1, a0);
-        let sum2 = _mm256_mul_pd(sum, sum);
-        let shape = _mm256_fmadd_pd(splat(4.0), sum2, _mm256_mul_pd(delta, delta));
-        let by_shape = _mm256_andnot_pd(
-            opposite,
-            _mm256_and_pd(
-                _mm256_cmp_pd(shape, splat(1e-140), _CMP_GE_OQ),
-                _mm256_cmp_pd(
-                    _mm256_mul_pd(shape, shape),
-                    _mm256_mul_pd(_mm256_mul_pd(splat(1024.0), sum2), tol2_l2),
-                    _CMP_LE_OQ,
+        /// `chord_bound_holds` for four pieces from `ta` to `tb` with chords
+        /// `(cx, cy)`: all bits set in the lanes that pass.
+        #[target_feature(enable = "avx2,fma")]
+        #[inline]
+        fn chord4(&self, ta: __m256d, tb: __m256d, cx: __m256d, cy: __m256d, tol2: __m256d) -> __m256d {
+            let splat = |c: f64| _mm256_set1_pd(c);
+            let sign = splat(-0.0);
+            let abs = |v: __m256d| _mm256_andnot_pd(sign, v);
+            let [[ax, bx, ..], [ay, by, ..]] = self.point;
+            let h = _mm256_sub_pd(tb, ta);
+            let tm = _mm256_mul_pd(splat(0.5), _mm256_add_pd(ta, tb));
+            // W = Q''(tm)/2 = b + 3a tm.
+            let wx = _mm256_fmadd_pd(self.a3[0], tm, bx);
+            let wy = _mm256_fmadd_pd(self.a3[1], tm, by);
+            let l2 = _mm256_fmadd_pd(cx, cx, _mm256_mul_pd(cy, cy));
+            let cross = |vx, vy| abs(_mm256_fmsub_pd(vx, cy, _mm256_mul_pd(vy, cx)));
+            let dot = |vx, vy| abs(_mm256_fmadd_pd(vx, cx, _mm256_mul_pd(vy, cy)));
+            let h2 = _mm256_mul_pd(h, h);
+            let off = _mm256_mul_pd(
+                h2,
+                _mm256_fmadd_pd(
+                    _mm256_mul_pd(h, splat(super::CUBIC_TERM)),
+                    cross(ax, ay),
+                    _mm256_mul_pd(splat(0.25), cross(wx, wy)),
                 ),
-            ),
-        );
-        let within = _mm256_or_pd(within, by_shape);
-        let valid = _mm256_and_pd(_mm256_cmp_pd(l2, zero, _CMP_GT_OQ), on_chord);
-        let mut pass = _mm256_and_pd(valid, within);
-        if _mm256_movemask_pd(pass) != _mm256_movemask_pd(valid) {
-            // Some pieces on their chords failed the cheap bound: the exact
-            // offset in closed form for this vector (as `plane_offset`),
-            // m = max |g(u)| over u = 1/2 and the roots of g' in (0, 1), with
-            // g(u) = 3u(1-u)(d1 + k u), d1 = h/3 s0, d2 = -h/3 s1, k = d2 - d1.
-            let third = _mm256_mul_pd(h, splat(1.0 / 3.0));
-            let d1 = _mm256_mul_pd(third, s0);
-            let d2 = _mm256_sub_pd(zero, _mm256_mul_pd(third, s1));
-            let k = _mm256_sub_pd(d2, d1);
-            let one = splat(1.0);
-            let g = |u: __m256d| {
-                let w = _mm256_mul_pd(three, _mm256_mul_pd(u, _mm256_sub_pd(one, u)));
-                _mm256_andnot_pd(sign, _mm256_mul_pd(w, _mm256_fmadd_pd(k, u, d1)))
-            };
-            let mut best = g(splat(0.5));
-            let km = _mm256_sub_pd(k, d1);
-            let disc = _mm256_sqrt_pd(_mm256_max_pd(
-                _mm256_fmadd_pd(km, km, _mm256_mul_pd(three, _mm256_mul_pd(k, d1))),
-                zero,
-            ));
-            let three_k = _mm256_mul_pd(three, k);
-            let curved = _mm256_cmp_pd(_mm256_andnot_pd(sign, k), splat(1e-300), _CMP_GT_OQ);
-            for u in [
-                _mm256_div_pd(_mm256_add_pd(km, disc), three_k),
-                _mm256_div_pd(_mm256_sub_pd(km, disc), three_k),
-            ] {
-                let inside = _mm256_and_pd(
-                    curved,
-                    _mm256_and_pd(
-                        _mm256_cmp_pd(u, zero, _CMP_GT_OQ),
-                        _mm256_cmp_pd(u, one, _CMP_LT_OQ),
-                    ),
-                );
-                best = _mm256_blendv_pd(best, _mm256_max_pd(best, g(u)), inside);
+            );
+            let along = _mm256_mul_pd(
+                h2,
+                _mm256_fmadd_pd(_mm256_mul_pd(splat(0.5), h), dot(ax, ay), dot(wx, wy)),
+            );
+            let rhs = _mm256_mul_pd(tol2, l2);
+            let valid = _mm256_and_pd(
+                _mm256_cmp_pd(along, l2, _CMP_LT_OQ),
+                _mm256_cmp_pd(rhs, splat(super::BOUND_FLOOR), _CMP_GE_OQ),
+            );
+            let pass = _mm256_and_pd(valid, _mm256_cmp_pd(_mm256_mul_pd(off, off), rhs, _CMP_LT_OQ));
+            if _mm256_movemask_pd(pass) == _mm256_movemask_pd(valid) {
+                return pass;
             }
-            let exact = _mm256_cmp_pd(_mm256_mul_pd(best, best), _mm256_mul_pd(tol2, l2), _CMP_LE_OQ);
-            pass = _mm256_or_pd(pass, _mm256_and_pd(valid, exact));
+            // Some pieces on their chords failed the bound: the largest of
+            // |g(s)| = |(q - s²)(α + βs)| exactly (q = h²/4, α = Wm × ch, β = a × ch),
+            // at s = 0 and at the roots of g' = -(3βs² + 2αs - βq) inside (-h/2, h/2):
+            // s1 = r/3β with r = -(α + sgn(α)√(α² + 3β²q)), and s2 = -qβ/r (their
+            // product is -q/3), stable as β vanishes.
+            let (alpha, beta) = (
+                _mm256_fmsub_pd(wx, cy, _mm256_mul_pd(wy, cx)),
+                _mm256_fmsub_pd(ax, cy, _mm256_mul_pd(ay, cx)),
+            );
+            let q = _mm256_mul_pd(splat(0.25), h2);
+            let disc = _mm256_fmadd_pd(
+                _mm256_mul_pd(splat(3.0), _mm256_mul_pd(beta, beta)),
+                q,
+                _mm256_mul_pd(alpha, alpha),
+            );
+            let root = _mm256_or_pd(_mm256_sqrt_pd(disc), _mm256_and_pd(sign, alpha));
+            let r = _mm256_sub_pd(_mm256_setzero_pd(), _mm256_add_pd(alpha, root));
+            let s1 = _mm256_div_pd(r, _mm256_mul_pd(splat(3.0), beta));
+            let s2 = _mm256_div_pd(_mm256_sub_pd(_mm256_setzero_pd(), _mm256_mul_pd(q, beta)), r);
+            let g = |s: __m256d| {
+                let value = abs(_mm256_mul_pd(
+                    _mm256_fnmadd_pd(s, s, q),
+                    _mm256_fmadd_pd(beta, s, alpha),
+                ));
+                // Only roots inside the piece (a NaN or infinite root is not).
+                let inside = _mm256_cmp_pd(_mm256_mul_pd(s, s), q, _CMP_LT_OQ);
+                _mm256_and_pd(value, inside)
+            };
+            let best = _mm256_max_pd(_mm256_max_pd(abs(_mm256_mul_pd(q, alpha)), g(s1)), g(s2));
+            let exact = _mm256_cmp_pd(_mm256_mul_pd(best, best), rhs, _CMP_LT_OQ);
+            _mm256_or_pd(pass, _mm256_and_pd(valid, exact))
         }
-        pass
     }
 
-    /// Evaluates `Q` and `Q'` at `t[1..=m]` into `x` and `v` (per component; the point at
-    /// `m` replaced by `end` where given) and tests the pieces `t[j-1]..t[j]` by
-    /// `test4`, returning the mask of those that pass (bit `j`) and the mask of those
-    /// that failed but whose two halves pass, with the halves' common vertex (parameter
-    /// and point) in `mid` at `j`. A piece placed at `0.95 τ` that fails is rarely more
-    /// than 10 % over `τ`, so halving it (one more segment, as cutting it into
-    /// `⌈√(deviation / 0.95τ)⌉` parts would give) almost always repairs it here, in the
-    /// same vectors.
+    /// Evaluates `Q` at `t[1..=m]` into `x` (per component; the point at `m` replaced by
+    /// `end` where given) and tests the pieces `t[j-1]..t[j]` by the chord-error bound
+    /// (`chord_bound_holds`), returning the mask of those that pass (bit `j`) and the
+    /// mask of those that failed but whose two halves pass, with the halves' common
+    /// vertex (parameter and point) in `mid` at `j`. A piece placed at `0.95 τ` that
+    /// fails is rarely more than 10 % over `τ`, so halving it (one more segment, as
+    /// cutting it into `⌈√(deviation / 0.95τ)⌉` parts would give) almost always repairs
+    /// it here, in the same vectors.
     ///
     /// # Safety
     /// The processor must have AVX2 and FMA; `m <= FULL`.
     #[target_feature(enable = "avx2,fma")]
     #[inline]
-    #[allow(clippy::too_many_arguments)]
     pub(super) unsafe fn evaluate_and_test(
         coef: &[[f64; 4]; 2],
-        first: &[[f64; 3]; 2],
         t: &[f64; SLOTS],
         m: usize,
         x: [&mut [f64; SLOTS]; 2],
-        v: [&mut [f64; SLOTS]; 2],
         mid: &mut [[f64; SLOTS]; 3],
         end: Option<[f64; 2]>,
         tol2: f64,
     ) -> (u64, u64) {
         let m = m.min(FULL);
-        let poly = Poly4::new(coef, first);
+        let poly = Poly4::new(coef);
         let [x0, x1] = x;
-        let [v0, v1] = v;
         // Evaluation: slots 1..=m, four at a time (the last vector may run into the
         // padding, which is never read as a result).
         let mut j = 1;
         while j <= m {
             // SAFETY: j + 3 <= m + 3 <= FULL + 3 < SLOTS.
             unsafe {
-                let [px, py, qx, qy] = poly.at(_mm256_loadu_pd(t.as_ptr().add(j)));
+                let [px, py] = poly.at(_mm256_loadu_pd(t.as_ptr().add(j)));
                 _mm256_storeu_pd(x0.as_mut_ptr().add(j), px);
                 _mm256_storeu_pd(x1.as_mut_ptr().add(j), py);
-                _mm256_storeu_pd(v0.as_mut_ptr().add(j), qx);
-                _mm256_storeu_pd(v1.as_mut_ptr().add(j), qy);
             }
             j += 4;
         }
@@ -1609,18 +1607,8 @@ mod avx2 {
                 let at = |a: &[f64; SLOTS], k: usize| _mm256_loadu_pd(a.as_ptr().add(k));
                 let (ta, tb) = (at(t, j - 1), at(t, j));
                 let (pxa, pya, pxb, pyb) = (at(x0, j - 1), at(x1, j - 1), at(x0, j), at(x1, j));
-                let (vxa, vya, vxb, vyb) = (at(v0, j - 1), at(v1, j - 1), at(v0, j), at(v1, j));
                 let sub = _mm256_sub_pd;
-                let pass = test4(
-                    sub(tb, ta),
-                    sub(pxb, pxa),
-                    sub(pyb, pya),
-                    vxa,
-                    vya,
-                    vxb,
-                    vyb,
-                    tol2,
-                );
+                let pass = poly.chord4(ta, tb, sub(pxb, pxa), sub(pyb, pya), tol2);
                 let passed = _mm256_movemask_pd(pass) as u64;
                 // The lanes that hold pieces (j + lane <= m).
                 let lanes = if m + 1 - j >= 4 {
@@ -1632,27 +1620,9 @@ mod avx2 {
                 if failed != 0 {
                     // Halve the failed pieces and test both halves.
                     let tm = _mm256_mul_pd(half, _mm256_add_pd(ta, tb));
-                    let [pxm, pym, vxm, vym] = poly.at(tm);
-                    let first = test4(
-                        sub(tm, ta),
-                        sub(pxm, pxa),
-                        sub(pym, pya),
-                        vxa,
-                        vya,
-                        vxm,
-                        vym,
-                        tol2,
-                    );
-                    let second = test4(
-                        sub(tb, tm),
-                        sub(pxb, pxm),
-                        sub(pyb, pym),
-                        vxm,
-                        vym,
-                        vxb,
-                        vyb,
-                        tol2,
-                    );
+                    let [pxm, pym] = poly.at(tm);
+                    let first = poly.chord4(ta, tm, sub(pxm, pxa), sub(pym, pya), tol2);
+                    let second = poly.chord4(tm, tb, sub(pxb, pxm), sub(pyb, pym), tol2);
                     let both = _mm256_movemask_pd(_mm256_and_pd(first, second)) as u64;
                     split |= (both & failed) << j;
                     _mm256_storeu_pd(mid[0].as_mut_ptr().add(j), tm);
@@ -2009,6 +1979,69 @@ mod tests {
         );
     }
 
+    /// The chord-error bound is exact where it decides: on short random pieces (as the
+    /// flattener makes them) and on long ones, it never accepts a piece over its
+    /// tolerance, and it accepts nearly every short piece at a part in 10⁹ over its
+    /// exact deviation (long ones may fail the projection condition and go to the
+    /// control-point test). On elevated
+    /// quadratics (`a` = 0 up to rounding) the first, division-free bound is exact.
+    #[test]
+    fn chord_bound_is_sound_and_exact() {
+        let mut next = crate::testing::uniform(0x1234_5678_9ABC_DEF1);
+        let (mut tight, mut pieces, mut parabolas, mut parabolas_cheap) = (0, 0, 0, 0);
+        for round in 0..20_000 {
+            let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
+            let quadratic = round % 4 == 3;
+            let c = if quadratic {
+                crate::QuadBez::new(p(), p(), p()).elevate()
+            } else {
+                CubicBez::new(p(), p(), p(), p())
+            };
+            let t0 = next() * 0.95;
+            let t1 = if round % 2 == 0 {
+                t0 + 0.002 + next() * 0.04
+            } else {
+                (t0 + next() * 0.5).min(1.0)
+            };
+            let q = c.to_poly();
+            let ch = q.eval(t1) - q.eval(t0);
+            let (a, b) = (q.a.to_array(), q.b.to_array());
+            let exact = piece_deviation(&c, t0, t1);
+            if !(exact > 1e-9) {
+                continue;
+            }
+            for factor in [0.99, 0.999_999, 1.0 + 1e-9, 1.03] {
+                let tol = exact * factor;
+                let ok = chord_bound_holds(t0, t1, ch.to_array(), a, b, tol * tol);
+                assert!(
+                    !ok || factor > 1.0,
+                    "accepted {exact} at {factor} of it ({t0}..{t1})"
+                );
+                if factor == 1.0 + 1e-9 && round % 2 == 0 {
+                    pieces += 1;
+                    tight += ok as usize;
+                }
+            }
+            if quadratic {
+                // The division-free bound alone, at a part in 10⁹.
+                let tol = exact * (1.0 + 1e-9);
+                let h = t1 - t0;
+                let w = q.b + q.a * (3.0 * 0.5 * (t0 + t1));
+                let off = h * h * (0.25 * w.perp_dot(ch).abs() + h * CUBIC_TERM * q.a.perp_dot(ch).abs());
+                parabolas += 1;
+                parabolas_cheap += (off * off < tol * tol * ch.length_squared()) as usize;
+            }
+        }
+        assert!(
+            tight * 1000 >= pieces * 995,
+            "{tight} of {pieces} short pieces accepted at 1 + 10⁻⁹"
+        );
+        assert!(
+            parabolas_cheap * 100 >= parabolas * 97,
+            "{parabolas_cheap} of {parabolas} parabola pieces by the first bound"
+        );
+    }
+
     fn plane_cheap(c: DVec2, h: f64, v0: DVec2, v1: DVec2, tol: f64) -> bool {
         let (s0, s1) = (c.perp_dot(v0), c.perp_dot(v1));
         cheap_bound_holds(
@@ -2023,8 +2056,9 @@ mod tests {
     }
 
     /// The AVX2 batch's test is a proof: it never accepts a piece whose exact deviation
-    /// exceeds the tolerance, it accepts every piece the scalar cheap bound accepts, and
-    /// the halves of the failed pieces it halves are within the tolerance.
+    /// exceeds the tolerance, it agrees with the scalar chord-error bound, it accepts the
+    /// pieces the control-point bound accepts, and the halves of the failed pieces it
+    /// halves are within the tolerance.
     #[test]
     #[cfg(target_arch = "x86_64")]
     fn vector_test_never_accepts_a_piece_over_the_tolerance() {
@@ -2032,7 +2066,7 @@ mod tests {
             return;
         }
         let mut next = crate::testing::uniform(0x5DEE_CE66_D1CE_4E5B);
-        let (mut accepted, mut by_cheap, mut halved) = (0, 0, 0);
+        let (mut accepted, mut by_cheap, mut halved, mut differ, mut cheap_rejected) = (0, 0, 0, 0, 0);
         for _ in 0..400 {
             let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
             let c = CubicBez::new(p(), p(), p(), p());
@@ -2089,20 +2123,29 @@ mod tests {
                         assert!(half <= tol * (1.0 + 1e-9), "half {a}..{z}: {half} over {tol}");
                     }
                 }
-                // The scalar cheap bound on the same piece.
+                // The scalar chord-error bound on the same piece (the kernel's twin, up to
+                // the rounding of its fused multiply-adds) and the control-point bound.
                 let (pa, pb) = (b.plane_point(j - 1), b.plane_point(j));
                 let cv = DVec2::new(pb.p[0] - pa.p[0], pb.p[1] - pa.p[1]);
+                let scalar =
+                    chord_bound_holds(t0, t1, cv.to_array(), q.a.to_array(), q.b.to_array(), tol * tol);
+                differ += (scalar != ok) as usize;
                 let (va, vb) = (DVec2::from(pa.v), DVec2::from(pb.v));
-                let cheap = plane_cheap(cv, t1 - t0, va, vb, tol);
-                if cheap {
+                if plane_cheap(cv, t1 - t0, va, vb, tol) {
                     by_cheap += 1;
-                    assert!(ok, "the vector test rejected a piece the cheap bound accepts");
+                    cheap_rejected += !ok as usize;
                 }
             }
         }
         assert!(
-            accepted >= by_cheap && by_cheap > 0 && halved > 0,
-            "{accepted} accepted, {by_cheap} by the cheap bound, {halved} halved"
+            accepted >= by_cheap && by_cheap > 0 && halved > 0 && differ * 1000 <= 400 * CHUNK,
+            "{accepted} accepted, {by_cheap} by the cheap bound, {halved} halved, {differ} differ from the scalar bound"
+        );
+        // Where the control-point bound proves a piece, the chord-error bound (exact on
+        // its chord) does too, but for the rare piece it leaves to the exact test.
+        assert!(
+            cheap_rejected * 1000 <= by_cheap,
+            "{cheap_rejected} of {by_cheap}"
         );
     }
 
