@@ -227,6 +227,27 @@ fn flatten_cubic<P: Vector>(
         q.b * two,
         q.a * P::Scalar::from_f64(6.0),
     );
+    #[cfg(target_arch = "x86_64")]
+    if P::DIM == 2 && simd {
+        let f = |v: P| [v.component(0).to_f64(), v.component(1).to_f64()];
+        // SAFETY: `simd` is set only where the processor has AVX2 and FMA.
+        if let Some(parabola) = unsafe { avx2::Parabola::new(f(q.a), f(q.b), f(q.c), tol.to_f64()) } {
+            if parabola_in_one_pass(this, &parabola, tol, offset, scale, out) {
+                return;
+            }
+            let parts = Parts {
+                q,
+                a3,
+                b2,
+                a6,
+                tol,
+                offset,
+                scale,
+            };
+            place_parabola(this, &parabola, parts, out);
+            return;
+        }
+    }
     let eight_tol = P::Scalar::from_f64(8.0) * tol;
     // One cell per four of Wang's segments, n = ⌈√(max|Q''| / 8τ) / 4⌉ =
     // ⌈(max|Q''|² / (128τ)²)^¼⌉, in f32 (only the cell count depends on it, and the
@@ -494,6 +515,105 @@ fn place_with<P: Vector, const D: usize>(
     batch.finish(this.p3, out);
 }
 
+/// A (nearly) quadratic plane cubic of at most `CHUNK` pieces in one pass, without the
+/// batch's bookkeeping: its vertices placed by `parabola`, evaluated and tested by the
+/// vector kernel, and appended if every piece passes (returning `true`); otherwise
+/// nothing is appended and the caller runs the batch, which repairs the pieces that
+/// fail. (The one-pass path is most outline pieces at tolerances of 0.1 to 0.01.)
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn parabola_in_one_pass<P: Vector>(
+    this: &CubicBez<P>,
+    parabola: &avx2::Parabola,
+    tol: P::Scalar,
+    offset: P::Scalar,
+    scale: P::Scalar,
+    out: &mut Polyline<P>,
+) -> bool {
+    let count = parabola.count;
+    if count > CHUNK {
+        return false;
+    }
+    SCRATCH.with_borrow_mut(|scratch| {
+        let Scratch { t, x, mid, .. } = scratch;
+        let coef = [0, 1].map(|d| power_form(this.points().map(|p| p.component(d).to_f64())));
+        t[0] = 0.0;
+        // SAFETY: the plane batch runs only where the processor has AVX2 and FMA; the
+        // vectors end by slot `CHUNK + 3 < SLOTS`.
+        unsafe { parabola.place(1, count - 1, 1, t) };
+        t[count] = 1.0;
+        let (first, rest) = x.split_at_mut(1);
+        let (xs, ys) = (&mut first[0], &mut rest[0]);
+        xs[0] = coef[0][3];
+        ys[0] = coef[1][3];
+        let end = [this.p3.component(0).to_f64(), this.p3.component(1).to_f64()];
+        let tol2 = tol.to_f64() * tol.to_f64();
+        // SAFETY: as above; `count <= CHUNK <= FULL`.
+        let (passed, _) = unsafe { avx2::evaluate_and_test(&coef, t, count, [xs, ys], mid, Some(end), tol2) };
+        if passed != ((1u64 << (count + 1)) - 1) & !1 {
+            return false;
+        }
+        let (xs, ys) = (&x[0], &x[1]);
+        out.points.extend((1..count + 1).map(|j| {
+            P::ZERO
+                .with_component(0, P::Scalar::from_f64(xs[j]))
+                .with_component(1, P::Scalar::from_f64(ys[j]))
+        }));
+        out.params.extend(
+            t[1..count + 1]
+                .iter()
+                .map(|&t| offset + scale * P::Scalar::from_f64(t)),
+        );
+        true
+    })
+}
+
+/// The power coefficients `[a, b, c, d]` of one component of a cubic from its control
+/// points (as `CubicBez::to_poly`, in the same order, so `f64` curves get the same bits).
+#[inline(always)]
+fn power_form([p0, p1, p2, p3]: [f64; 4]) -> [f64; 4] {
+    [
+        -p0 + p1 * 3.0 + p2 * -3.0 + p3,
+        p0 * 3.0 + p1 * -6.0 + p2 * 3.0,
+        p0 * -3.0 + p1 * 3.0,
+        p0,
+    ]
+}
+
+/// Places the vertices of a (nearly) quadratic plane cubic at equal steps of the
+/// parabola's integral (see `avx2::Parabola`) and sends them through the plane batch.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn place_parabola<P: Vector>(
+    this: &CubicBez<P>,
+    parabola: &avx2::Parabola,
+    parts: Parts<P>,
+    out: &mut Polyline<P>,
+) {
+    let count = parabola.count;
+    let room = count + count / 16 + 8;
+    out.points.reserve(room);
+    out.params.reserve(room);
+    SCRATCH.with_borrow_mut(|scratch| {
+        let Scratch { t, x, v, ok, mid, .. } = scratch;
+        let mut batch = Batch::<P, 2>::new(this, parts, true, Arrays { t, x, v, ok, mid });
+        // Vertices 1..count; the last, at t = 1, is the curve's end.
+        let mut placed = 1;
+        while placed < count {
+            let take = (CHUNK - batch.len).min(count - placed);
+            // SAFETY: the plane batch runs only where the processor has AVX2 and FMA;
+            // `len + take <= CHUNK`, so the vectors end by slot `CHUNK + 4 < SLOTS`.
+            unsafe { parabola.place(placed, take, batch.len + 1, batch.t) };
+            batch.len += take;
+            placed += take;
+            if batch.len >= CHUNK {
+                batch.process(None, out);
+            }
+        }
+        batch.finish(this.p3, out);
+    });
+}
+
 /// A cell of the density: linear from `r0` with twice its slope `sigma2`, over
 /// `[start, end]`, and the integral targets `g0 + m·step` measured from its start.
 struct Cell {
@@ -570,10 +690,7 @@ impl<'s, P: Vector, const D: usize> Batch<'s, P, D> {
             // the same order, so f64 curves get the same bits; for f32 curves the form
             // in f32 would be off the curve by its rounding, about ε times the
             // coefficients).
-            let [p0, p1, p2, p3] = curve.points().map(|p| p.component(d).to_f64());
-            let a = -p0 + p1 * 3.0 + p2 * -3.0 + p3;
-            let b = p0 * 3.0 + p1 * -6.0 + p2 * 3.0;
-            let c = p0 * -3.0 + p1 * 3.0;
+            let [a, b, c, p0] = power_form(curve.points().map(|p| p.component(d).to_f64()));
             batch.coef[d] = [a, b, c, p0];
             batch.first[d] = [a * 3.0, b * 2.0, c];
             batch.x[d][0] = p0;
@@ -1449,6 +1566,132 @@ mod avx2 {
         }
     }
 
+    /// The vertex placement of a cubic that is a parabola to within a part in a thousand
+    /// of its second derivative (`|3a| ≤ |b|/1024`, every TrueType outline piece), from
+    /// the parabola `Q' = 2b t + c`, in closed form: no cells.
+    ///
+    /// With `Q'' = 2b` constant, `K = Q'' × Q'` is constant and `|Q'(t)|² = |2b|²(t - t*)² +
+    /// K²/|2b|²` with `t* = -(2b·c)/|2b|²`. The density `√(|Q''⊥|/8τ) = √(|K|/(8τ|Q'|))`
+    /// integrates, with `u = |2b|²(t - t*)/(2|K|)`, to `S·I(u)`, where
+    /// `I(u) = ∫₀ᵘ (1 + 4s²)^(-1/4) ds` and `S = |K| |2b|^(-3/2) / √(2τ)`. `I` has no
+    /// elementary form; its inverse is within 0.2 % of `J(y) = y(1 - β + √(β² + y²/4))`
+    /// with `β = 0.39` (R. Levien's approximation, "Flattening quadratic Béziers", 2019),
+    /// and the vertices are placed at equal steps of `J⁻¹`, the ends found by one Newton
+    /// step on `J` from Levien's approximation of `I`. The step in the true integral then
+    /// varies by at most 0.25 % (measured against a 30-digit quadrature), so the pieces
+    /// aim at `0.98 τ`. Every piece is still tested on the cubic itself.
+    pub(super) struct Parabola {
+        /// `t*` and `2|K|/|2b|²` (so `t = t* + k u`).
+        apex: f64,
+        k: f64,
+        /// `J⁻¹` at the ends, and its step per vertex.
+        y0: f64,
+        step: f64,
+        /// Pieces of the curve.
+        pub(super) count: usize,
+    }
+
+    /// Levien's constant in `J` (see [`Parabola`]).
+    const BETA: f64 = 0.39;
+
+    /// The share of the tolerance a parabola's pieces aim at (see [`Parabola`]).
+    const PARABOLA_AIM: f64 = 0.98;
+
+    impl Parabola {
+        /// The placement for the cubic `a t³ + b t² + c t + d` (per component) at
+        /// tolerance `tol`, or `None` if it is not nearly a parabola, if it is straight
+        /// (`K = 0`: a line traced back and forth, which the cells handle) or if its
+        /// apex is so far outside `[0, 1]` that `t = t* + k u` would lose digits.
+        ///
+        /// # Safety
+        /// The processor must have AVX2 and FMA.
+        #[target_feature(enable = "avx2,fma")]
+        #[inline]
+        pub(super) fn new(a: [f64; 2], b: [f64; 2], c: [f64; 2], tol: f64) -> Option<Self> {
+            let b2 = [2.0 * b[0], 2.0 * b[1]];
+            let a2 = b2[0] * b2[0] + b2[1] * b2[1];
+            let cubic = 9.0 * (a[0] * a[0] + a[1] * a[1]);
+            let kappa = (b2[0] * c[1] - b2[1] * c[0]).abs();
+            let dot = b2[0] * c[0] + b2[1] * c[1];
+            // |t*| = |dot|/a2 ≤ 10⁶ and |K| not negligible against |2b||c|.
+            if !(cubic * 1_048_576.0 <= 0.25 * a2
+                && kappa > 1e-9 * a2.sqrt() * (c[0].abs() + c[1].abs())
+                && dot.abs() <= 1e6 * a2
+                && a2 < 1e300)
+            {
+                return None;
+            }
+            let apex = -dot / a2;
+            let inv_2k = 0.5 / kappa;
+            // u at t = 0 and t = 1, in two lanes.
+            let u = _mm_mul_pd(_mm_setr_pd(dot, a2 + dot), _mm_set1_pd(inv_2k));
+            let y = Self::inverse_j(u);
+            let (y0, y1) = (_mm_cvtsd_f64(y), _mm_cvtsd_f64(_mm_unpackhi_pd(y, y)));
+            let scale = kappa / (a2 * a2.sqrt()).sqrt() / (2.0 * PARABOLA_AIM * tol).sqrt();
+            let total = scale * (y1 - y0);
+            if !(total >= 0.0 && total < 1e7) {
+                return None;
+            }
+            let count = (total.ceil() as usize).max(1);
+            Some(Parabola {
+                apex,
+                k: 2.0 * kappa / a2,
+                y0,
+                step: (y1 - y0) / count as f64,
+                count,
+            })
+        }
+
+        /// `J⁻¹(u)` for two values: Levien's `I(u) ≈ u / (1 - δ + (δ⁴ + u²/4)^¼)`
+        /// (`δ = 0.67`, within 3 %), then one Newton step on `J(y) = u`.
+        #[target_feature(enable = "avx2,fma")]
+        #[inline]
+        fn inverse_j(u: __m128d) -> __m128d {
+            let s = |c: f64| _mm_set1_pd(c);
+            let quarter_u2 = _mm_mul_pd(s(0.25), _mm_mul_pd(u, u));
+            let d4 = 0.67f64 * 0.67 * 0.67 * 0.67;
+            let root4 = _mm_sqrt_pd(_mm_sqrt_pd(_mm_add_pd(s(d4), quarter_u2)));
+            let y = _mm_div_pd(u, _mm_add_pd(s(1.0 - 0.67), root4));
+            // J(y) = y (1 - β + r), r = √(β² + y²/4); J'(y) = 1 - β + r + y²/(4r).
+            let quarter_y2 = _mm_mul_pd(s(0.25), _mm_mul_pd(y, y));
+            let r = _mm_sqrt_pd(_mm_add_pd(s(BETA * BETA), quarter_y2));
+            let base = _mm_add_pd(s(1.0 - BETA), r);
+            let j = _mm_mul_pd(y, base);
+            let slope = _mm_add_pd(base, _mm_div_pd(quarter_y2, r));
+            _mm_sub_pd(y, _mm_div_pd(_mm_sub_pd(j, u), slope))
+        }
+
+        /// Writes the parameters of vertices `first..first + take` into
+        /// `t[base..base + take]`, four at a time (the last vector may write up to three
+        /// slots past them, which are written again before they are read):
+        /// `t = t* + k J(y0 + i·step)`, kept within `[0, 1]`.
+        ///
+        /// # Safety
+        /// The processor must have AVX2 and FMA; `base + take + 3 <= SLOTS`.
+        #[target_feature(enable = "avx2,fma")]
+        #[inline]
+        pub(super) unsafe fn place(&self, first: usize, take: usize, base: usize, t: &mut [f64; SLOTS]) {
+            debug_assert!(base + take + 3 <= SLOTS);
+            let s = _mm256_set1_pd;
+            let (apex, k, step) = (s(self.apex), s(self.k), s(self.step));
+            let y0 = s(self.y0 + self.step * first as f64);
+            let (beta2, base_j) = (s(BETA * BETA), s(1.0 - BETA));
+            let (zero, one) = (_mm256_setzero_pd(), s(1.0));
+            let mut index = _mm256_setr_pd(0.0, 1.0, 2.0, 3.0);
+            let mut i = 0;
+            while i < take {
+                let y = _mm256_fmadd_pd(step, index, y0);
+                let r = _mm256_sqrt_pd(_mm256_fmadd_pd(_mm256_mul_pd(y, y), s(0.25), beta2));
+                let u = _mm256_mul_pd(y, _mm256_add_pd(base_j, r));
+                let v = _mm256_min_pd(_mm256_max_pd(_mm256_fmadd_pd(k, u, apex), zero), one);
+                // SAFETY: base + i + 3 < SLOTS (the caller's bound).
+                unsafe { _mm256_storeu_pd(t.as_mut_ptr().add(base + i), v) };
+                index = _mm256_add_pd(index, s(4.0));
+                i += 4;
+            }
+        }
+    }
+
     /// The cubic's power form as vectors of four equal lanes, with `3a` for the
     /// chord-error bound.
     #[derive(Clone, Copy)]
@@ -1484,10 +1727,44 @@ mod avx2 {
         }
 
         /// `chord_bound_holds` for four pieces from `ta` to `tb` with chords
-        /// `(cx, cy)`: all bits set in the lanes that pass.
+        /// `(cx, cy)`: all bits set in the lanes that pass (the exact refinement only
+        /// where the bound fails in one of `lanes`).
         #[target_feature(enable = "avx2,fma")]
         #[inline]
-        fn chord4(&self, ta: __m256d, tb: __m256d, cx: __m256d, cy: __m256d, tol2: __m256d) -> __m256d {
+        fn chord4(
+            &self,
+            ta: __m256d,
+            tb: __m256d,
+            cx: __m256d,
+            cy: __m256d,
+            tol2: __m256d,
+            lanes: u64,
+        ) -> __m256d {
+            self.test4(ta, tb, cx, cy, tol2, lanes, true)
+        }
+
+        /// The division-free bound alone (no refinement), for the first pass.
+        #[target_feature(enable = "avx2,fma")]
+        #[inline]
+        fn bound4(&self, ta: __m256d, tb: __m256d, cx: __m256d, cy: __m256d, tol2: __m256d) -> __m256d {
+            self.test4(ta, tb, cx, cy, tol2, 0, false)
+        }
+
+        /// `chord4` and `bound4` (`refine`: the exact largest distance where the bound
+        /// fails in one of `lanes`).
+        #[target_feature(enable = "avx2,fma")]
+        #[inline]
+        #[allow(clippy::too_many_arguments)]
+        fn test4(
+            &self,
+            ta: __m256d,
+            tb: __m256d,
+            cx: __m256d,
+            cy: __m256d,
+            tol2: __m256d,
+            lanes: u64,
+            refine: bool,
+        ) -> __m256d {
             let splat = |c: f64| _mm256_set1_pd(c);
             let sign = splat(-0.0);
             let abs = |v: __m256d| _mm256_andnot_pd(sign, v);
@@ -1519,7 +1796,13 @@ mod avx2 {
                 _mm256_cmp_pd(rhs, splat(super::BOUND_FLOOR), _CMP_GE_OQ),
             );
             let pass = _mm256_and_pd(valid, _mm256_cmp_pd(_mm256_mul_pd(off, off), rhs, _CMP_LT_OQ));
-            if _mm256_movemask_pd(pass) == _mm256_movemask_pd(valid) {
+            if !refine {
+                return pass;
+            }
+            // Only the lanes that hold pieces (`lanes`, a 4-bit mask) may need the
+            // refinement (the others hold values left from earlier curves).
+            let undecided = (_mm256_movemask_pd(valid) & !_mm256_movemask_pd(pass)) as u64 & lanes;
+            if undecided == 0 {
                 return pass;
             }
             // Some pieces on their chords failed the bound: the largest of
@@ -1581,60 +1864,78 @@ mod avx2 {
         let m = m.min(FULL);
         let poly = Poly4::new(coef);
         let [x0, x1] = x;
-        // Evaluation: slots 1..=m, four at a time (the last vector may run into the
-        // padding, which is never read as a result).
-        let mut j = 1;
-        while j <= m {
-            // SAFETY: j + 3 <= m + 3 <= FULL + 3 < SLOTS.
-            unsafe {
-                let [px, py] = poly.at(_mm256_loadu_pd(t.as_ptr().add(j)));
-                _mm256_storeu_pd(x0.as_mut_ptr().add(j), px);
-                _mm256_storeu_pd(x1.as_mut_ptr().add(j), py);
-            }
-            j += 4;
-        }
-        if let Some([ex, ey]) = end {
-            x0[m] = ex;
-            x1[m] = ey;
-        }
         let tol2 = _mm256_set1_pd(tol2);
-        let half = _mm256_set1_pd(0.5);
-        let (mut mask, mut split) = (0u64, 0u64);
+        let sub = _mm256_sub_pd;
+        // Each vector's previous vertices are its own lanes moved up by one, with lane 3
+        // of the vector before in lane 0 (so nothing just stored is loaded again).
+        let rotate = |v: __m256d| _mm256_permute4x64_pd(v, 0b10_01_00_11);
+        let mut before = [t[0], x0[0], x1[0]].map(|v| _mm256_set1_pd(v));
+        let index = _mm256_setr_pd(0.0, 1.0, 2.0, 3.0);
+        let mut mask = 0u64;
         let mut j = 1;
         while j <= m {
-            // SAFETY: j - 1 >= 0 and j + 3 < SLOTS, as above.
+            // SAFETY: j + 3 <= m + 3 <= FULL + 3 < SLOTS (the last vector may run into
+            // the padding, which is never read as a result).
             unsafe {
-                let at = |a: &[f64; SLOTS], k: usize| _mm256_loadu_pd(a.as_ptr().add(k));
-                let (ta, tb) = (at(t, j - 1), at(t, j));
-                let (pxa, pya, pxb, pyb) = (at(x0, j - 1), at(x1, j - 1), at(x0, j), at(x1, j));
-                let sub = _mm256_sub_pd;
-                let pass = poly.chord4(ta, tb, sub(pxb, pxa), sub(pyb, pya), tol2);
-                let passed = _mm256_movemask_pd(pass) as u64;
+                let tb = _mm256_loadu_pd(t.as_ptr().add(j));
+                let [mut pxb, mut pyb] = poly.at(tb);
+                if let Some([ex, ey]) = end
+                    && j + 3 >= m
+                {
+                    // The curve's end exactly, in the lane of slot m.
+                    let last = _mm256_cmp_pd(index, _mm256_set1_pd((m - j) as f64), _CMP_EQ_OQ);
+                    pxb = _mm256_blendv_pd(pxb, _mm256_set1_pd(ex), last);
+                    pyb = _mm256_blendv_pd(pyb, _mm256_set1_pd(ey), last);
+                }
+                _mm256_storeu_pd(x0.as_mut_ptr().add(j), pxb);
+                _mm256_storeu_pd(x1.as_mut_ptr().add(j), pyb);
+                let now = [tb, pxb, pyb].map(rotate);
+                let [ta, pxa, pya] = [0, 1, 2].map(|k| _mm256_blend_pd(now[k], before[k], 0b0001));
+                before = now;
                 // The lanes that hold pieces (j + lane <= m).
                 let lanes = if m + 1 - j >= 4 {
                     0xf
                 } else {
                     (1u64 << (m + 1 - j)) - 1
                 };
-                let failed = !passed & lanes;
-                if failed != 0 {
+                let pass = poly.bound4(ta, tb, sub(pxb, pxa), sub(pyb, pya), tol2);
+                mask |= (_mm256_movemask_pd(pass) as u64 & lanes) << j;
+            }
+            j += 4;
+        }
+        // The pieces the bound could not prove: the exact largest distance, then halving,
+        // four from each failed piece on (rare, so the arrays are read back).
+        let keep = if m >= 63 { u64::MAX } else { (1u64 << (m + 1)) - 1 };
+        let mut failed = !mask & keep & !1;
+        let mut split = 0u64;
+        let half = _mm256_set1_pd(0.5);
+        while failed != 0 {
+            let j = failed.trailing_zeros() as usize;
+            let lanes = (failed >> j) & 0xf;
+            // SAFETY: 1 <= j <= m, so j - 1 >= 0 and j + 3 < SLOTS.
+            unsafe {
+                let at = |a: &[f64; SLOTS], k: usize| _mm256_loadu_pd(a.as_ptr().add(k));
+                let (ta, tb) = (at(t, j - 1), at(t, j));
+                let (pxa, pya, pxb, pyb) = (at(x0, j - 1), at(x1, j - 1), at(x0, j), at(x1, j));
+                let pass = poly.chord4(ta, tb, sub(pxb, pxa), sub(pyb, pya), tol2, lanes);
+                let passed = _mm256_movemask_pd(pass) as u64 & lanes;
+                mask |= passed << j;
+                let still = lanes & !passed;
+                if still != 0 {
                     // Halve the failed pieces and test both halves.
                     let tm = _mm256_mul_pd(half, _mm256_add_pd(ta, tb));
                     let [pxm, pym] = poly.at(tm);
-                    let first = poly.chord4(ta, tm, sub(pxm, pxa), sub(pym, pya), tol2);
-                    let second = poly.chord4(tm, tb, sub(pxb, pxm), sub(pyb, pym), tol2);
+                    let first = poly.chord4(ta, tm, sub(pxm, pxa), sub(pym, pya), tol2, still);
+                    let second = poly.chord4(tm, tb, sub(pxb, pxm), sub(pyb, pym), tol2, still);
                     let both = _mm256_movemask_pd(_mm256_and_pd(first, second)) as u64;
-                    split |= (both & failed) << j;
+                    split |= (both & still) << j;
                     _mm256_storeu_pd(mid[0].as_mut_ptr().add(j), tm);
                     _mm256_storeu_pd(mid[1].as_mut_ptr().add(j), pxm);
                     _mm256_storeu_pd(mid[2].as_mut_ptr().add(j), pym);
                 }
-                mask |= passed << j;
             }
-            j += 4;
+            failed &= !(0xf << j);
         }
-        // Only the pieces 1..=m.
-        let keep = if m >= 63 { u64::MAX } else { (1u64 << (m + 1)) - 1 };
         (mask & keep & !1, split & keep & !1)
     }
 }
