@@ -227,24 +227,23 @@ fn flatten_cubic<P: Vector>(
         q.b * two,
         q.a * P::Scalar::from_f64(6.0),
     );
+    let parts = Parts {
+        q,
+        a3,
+        b2,
+        a6,
+        tol,
+        offset,
+        scale,
+    };
     #[cfg(target_arch = "x86_64")]
     if P::DIM == 2 && simd {
         let f = |v: P| [v.component(0).to_f64(), v.component(1).to_f64()];
         // SAFETY: `simd` is set only where the processor has AVX2 and FMA.
         if let Some(parabola) = unsafe { avx2::Parabola::new(f(q.a), f(q.b), f(q.c), tol.to_f64()) } {
-            if parabola_in_one_pass(this, &parabola, tol, offset, scale, out) {
-                return;
+            if !parabola_in_one_pass(this, &parabola, tol, offset, scale, out) {
+                place_parabola(this, &parabola, parts, out);
             }
-            let parts = Parts {
-                q,
-                a3,
-                b2,
-                a6,
-                tol,
-                offset,
-                scale,
-            };
-            place_parabola(this, &parabola, parts, out);
             return;
         }
     }
@@ -309,15 +308,6 @@ fn flatten_cubic<P: Vector>(
         count,
         step,
         inv_step,
-    };
-    let parts = Parts {
-        q,
-        a3,
-        b2,
-        a6,
-        tol,
-        offset,
-        scale,
     };
     match P::DIM {
         1 => place::<P, 1>(this, &plan, parts, out, simd),
@@ -1629,7 +1619,7 @@ mod avx2 {
             let (y0, y1) = (_mm_cvtsd_f64(y), _mm_cvtsd_f64(_mm_unpackhi_pd(y, y)));
             let scale = kappa / (a2 * a2.sqrt()).sqrt() / (2.0 * PARABOLA_AIM * tol).sqrt();
             let total = scale * (y1 - y0);
-            if !(total >= 0.0 && total < 1e7) {
+            if !(0.0..1e7).contains(&total) {
                 return None;
             }
             let count = (total.ceil() as usize).max(1);
