@@ -7,7 +7,8 @@ use glam::{DVec2, DVec3};
 use inbetween::draw::{self, Polyline};
 use inbetween::prelude::*;
 
-/// Deterministic test curves: random ones in a 1000-unit box plus the hard cases.
+/// Deterministic test curves: random cubics and quadratics in a 1000-unit box plus the
+/// hard cases.
 fn curves() -> Vec<(String, CubicBez<DVec2>)> {
     let mut next = common::uniform(0x2545_F491_4F6C_DD1Du64);
     let mut out: Vec<(String, CubicBez<DVec2>)> = (0..60)
@@ -16,8 +17,35 @@ fn curves() -> Vec<(String, CubicBez<DVec2>)> {
             (format!("random {i}"), CubicBez::new(p(), p(), p(), p()))
         })
         .collect();
+    // Elevated quadratics, as TrueType outlines give them (the flattener places their
+    // vertices in closed form).
+    out.extend((0..20).map(|i| {
+        let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
+        (format!("quadratic {i}"), QuadBez::new(p(), p(), p()).elevate())
+    }));
     let v = |x: f64, y: f64| DVec2::new(x, y);
+    let quad = |a: DVec2, b: DVec2, c: DVec2| QuadBez::new(a, b, c).elevate();
     out.extend([
+        (
+            "sharp parabola".to_string(),
+            quad(v(0.0, 0.0), v(500.0, 1000.0), v(1000.0, 0.0)),
+        ),
+        (
+            "needle parabola".to_string(),
+            quad(v(0.0, 0.0), v(1000.0, 1.0), v(0.0, 2.0)),
+        ),
+        (
+            "flat parabola".to_string(),
+            quad(v(0.0, 0.0), v(500.0, 1e-3), v(1000.0, 0.0)),
+        ),
+        (
+            "folded parabola".to_string(),
+            quad(v(0.0, 0.0), v(1000.0, 0.0), v(200.0, 0.0)),
+        ),
+        (
+            "parabola at 1e6".to_string(),
+            quad(v(1e6, 1e6), v(1e6 + 300.0, 1e6 + 900.0), v(1e6 + 1000.0, 1e6)),
+        ),
         (
             "cusp".to_string(),
             CubicBez::new(v(0.0, 0.0), v(1000.0, 1000.0), v(0.0, 1000.0), v(1000.0, 0.0)),
@@ -471,12 +499,13 @@ fn flattener_tolerance_is_relative_to_the_curve() {
             1 => c.p1 = c.p0,
             2 => c.p2 = c.p1,
             3 => (c.p1, c.p2) = (c.p0 + (c.p3 - c.p0) * 2.0, c.p0 - (c.p3 - c.p0)),
+            4 => c = QuadBez::new(c.p0, c.p1, c.p3).elevate(),
             _ => {}
         }
         let out = draw::flatten(&c, tol);
         assert!(
             out.params.windows(2).all(|w| w[0] < w[1]),
-            "case {i}: parameters out of order"
+            "case {i}: parameters out of order at scale {scale:e}, tolerance {tol:e}: {c:?}"
         );
         if out.points.len() < 1000 {
             let d = draw::deviation(&c, &out).distance;
@@ -514,8 +543,13 @@ fn flattener_tolerance_is_relative_to_the_curve() {
 fn f32_vertices_honour_the_tolerance_after_rounding() {
     let mut next = common::uniform(0x0DDB_1A5E_5BAD_5EED);
     for _ in 0..40 {
+        let cubic = next() < 0.5;
         let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
-        let c64 = CubicBez::new(p(), p(), p(), p());
+        let c64 = if cubic {
+            CubicBez::new(p(), p(), p(), p())
+        } else {
+            QuadBez::new(p(), p(), p()).elevate()
+        };
         let c32 = CubicBez::new(
             c64.p0.as_vec2(),
             c64.p1.as_vec2(),

@@ -1571,7 +1571,8 @@ mod avx2 {
     /// varies by at most 0.25 % (measured against a 30-digit quadrature), so the pieces
     /// aim at `0.98 τ`. Every piece is still tested on the cubic itself.
     pub(super) struct Parabola {
-        /// `t*` and `2|K|/|2b|²` (so `t = t* + k u`).
+        /// `t*` and `2|K|/|2b|²` (so `t = t* + k u`), mapped so that the ends fall on
+        /// exactly 0 and 1.
         apex: f64,
         k: f64,
         /// `J⁻¹` at the ends, and its step per vertex.
@@ -1623,13 +1624,40 @@ mod avx2 {
                 return None;
             }
             let count = (total.ceil() as usize).max(1);
+            // The ends as the vertices compute them, `t* + k J(y)`, and the map that
+            // takes them to exactly 0 and 1 (so the first and last vertices keep their
+            // order next to the ends however fine the steps; the Newton step leaves `J(y)`
+            // within 4·10⁻⁴ of `u`, and the map moves the vertices by no more).
+            let k = 2.0 * kappa / a2;
+            let ends = _mm_fmadd_pd(_mm_set1_pd(k), Self::j(y), _mm_set1_pd(apex));
+            let (lo, hi) = (_mm_cvtsd_f64(ends), _mm_cvtsd_f64(_mm_unpackhi_pd(ends, ends)));
+            let inv = 1.0 / (hi - lo);
+            if !(inv > 0.0 && inv < 1e300) {
+                return None;
+            }
             Some(Parabola {
-                apex,
-                k: 2.0 * kappa / a2,
+                apex: (apex - lo) * inv,
+                k: k * inv,
                 y0,
                 step: (y1 - y0) / count as f64,
                 count,
             })
+        }
+
+        /// `J` for the tests.
+        #[cfg(test)]
+        pub(super) fn j_for_test(y: __m128d) -> __m128d {
+            // SAFETY: the caller has checked for AVX2 and FMA.
+            unsafe { Self::j(y) }
+        }
+
+        /// `J(y) = y (1 - β + √(β² + y²/4))` for two values.
+        #[target_feature(enable = "avx2,fma")]
+        #[inline]
+        fn j(y: __m128d) -> __m128d {
+            let s = |c: f64| _mm_set1_pd(c);
+            let r = _mm_sqrt_pd(_mm_fmadd_pd(_mm_mul_pd(y, y), s(0.25), s(BETA * BETA)));
+            _mm_mul_pd(y, _mm_add_pd(s(1.0 - BETA), r))
         }
 
         /// `J⁻¹(u)` for two values: Levien's `I(u) ≈ u / (1 - δ + (δ⁴ + u²/4)^¼)`
@@ -2130,6 +2158,8 @@ mod tests {
     use crate::curve::Hodograph;
     use crate::draw::piece_deviation;
     use glam::{DVec2, DVec3};
+    #[cfg(target_arch = "x86_64")]
+    use std::arch::x86_64::{_mm_cvtsd_f64, _mm_set1_pd};
 
     /// The cheap test is a proof: on random pieces of random cubics (2-D and 3-D), it
     /// never accepts a piece whose exact deviation exceeds the tolerance, and it accepts
@@ -2438,6 +2468,106 @@ mod tests {
             cheap_rejected * 1000 <= by_cheap,
             "{cheap_rejected} of {by_cheap}"
         );
+    }
+
+    /// Levien's `J` is within 0.2 % of the inverse of `I(u) = ∫₀ᵘ (1 + 4s²)^(-1/4) ds`
+    /// (computed here by Simpson's rule to about 10⁻⁹), and its local step in `I` within
+    /// 0.3 %, over six decades of `u`; the parabola placement's claims rest on both.
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn levien_inverse_is_within_its_stated_error() {
+        if !vector_available() {
+            return;
+        }
+        let integral = |u: f64| {
+            let n = 20_000;
+            let h = u / n as f64;
+            let f = |s: f64| (1.0 + 4.0 * s * s).powf(-0.25);
+            let inner: f64 = (1..n)
+                .map(|i| f(i as f64 * h) * if i % 2 == 1 { 4.0 } else { 2.0 })
+                .sum();
+            (f(0.0) + inner + f(u)) * h / 3.0
+        };
+        // SAFETY: the processor has AVX2 and FMA (checked above).
+        let j = |y: f64| unsafe { _mm_cvtsd_f64(avx2::Parabola::j_for_test(_mm_set1_pd(y))) };
+        let (mut worst, mut worst_step) = (0.0f64, 0.0f64);
+        for k in 0..=60 {
+            let u = 10f64.powf(-3.0 + k as f64 * 0.1);
+            let y = integral(u);
+            worst = worst.max((j(y) / u - 1.0).abs());
+            // dI(J(y))/dy = I'(J(y)) J'(y), by a central difference of J.
+            let e = 1e-6 * y;
+            let slope = (j(y + e) - j(y - e)) / (2.0 * e);
+            let x = j(y);
+            worst_step = worst_step.max(((1.0 + 4.0 * x * x).powf(-0.25) * slope - 1.0).abs());
+        }
+        assert!(worst < 0.002, "J off the inverse by {worst}");
+        assert!(worst_step < 0.003, "J's step off by {worst_step}");
+    }
+
+    /// Elevated quadratics take the closed-form placement (true cubics and straight folds
+    /// do not); their pieces come out balanced (every piece's exact deviation within 10 %
+    /// of the others'), all within the tolerance, at the asymptotic count for the aim,
+    /// and the pieces are rarely cut (only where a needle-sharp apex sends a piece to the
+    /// control-point test).
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn parabola_placement_balances_the_pieces() {
+        if !vector_available() {
+            return;
+        }
+        let parabola = |c: &CubicBez<DVec2>, tol: f64| {
+            let q = c.to_poly();
+            // SAFETY: the processor has AVX2 and FMA (checked above).
+            unsafe { avx2::Parabola::new(q.a.to_array(), q.b.to_array(), q.c.to_array(), tol) }
+        };
+        let at = |x: f64, y: f64| DVec2::new(x, y);
+        assert!(
+            parabola(
+                &CubicBez::new(at(0.0, 0.0), at(0.0, 1.0), at(1.0, 1.0), at(1.0, 0.0)),
+                0.01
+            )
+            .is_none()
+        );
+        let fold = crate::QuadBez::new(at(0.0, 0.0), at(1000.0, 0.0), at(200.0, 0.0)).elevate();
+        assert!(parabola(&fold, 0.01).is_none());
+        let mut next = crate::testing::uniform(0xC0FF_EE00_1234_5678);
+        let (mut balanced, mut cut) = (0, 0);
+        for _ in 0..200 {
+            let mut p = || at(next() * 1000.0, next() * 1000.0);
+            let c = crate::QuadBez::new(p(), p(), p()).elevate();
+            for tol in [0.1, 0.01] {
+                let plan = parabola(&c, tol).expect("an elevated quadratic is a parabola");
+                let out = flatten_with(&c, tol, true);
+                if out.segments() != plan.count {
+                    // A piece whose curve runs past its chord's ends (by a needle-sharp
+                    // apex) goes to the control-point test, which may cut it.
+                    cut += 1;
+                    continue;
+                }
+                let optimum = crate::draw::optimal_segments(&c, tol);
+                assert!(
+                    plan.count as f64 <= (optimum / 0.98f64.sqrt() * 1.003).ceil(),
+                    "{} pieces for an optimum of {optimum}",
+                    plan.count
+                );
+                let deviations: Vec<f64> = out
+                    .params
+                    .windows(2)
+                    .map(|w| piece_deviation(&c, w[0], w[1]))
+                    .collect();
+                let (low, high) = deviations
+                    .iter()
+                    .fold((f64::INFINITY, 0.0f64), |(l, h), &d| (l.min(d), h.max(d)));
+                assert!(high <= tol, "{high} over {tol}");
+                if deviations.len() >= 8 {
+                    assert!(low >= 0.9 * high, "pieces from {low} to {high}");
+                    balanced += 1;
+                }
+            }
+        }
+        assert!(balanced > 100, "{balanced} curves of 8 pieces or more");
+        assert!(cut * 100 <= 400 * 3, "{cut} of 400 cut");
     }
 
     /// Whether the AVX2 flattener can run on this processor.
