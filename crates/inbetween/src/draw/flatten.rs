@@ -543,19 +543,51 @@ fn parabola_in_one_pass<P: Vector>(
         if passed != ((1u64 << (count + 1)) - 1) & !1 {
             return false;
         }
-        let (xs, ys) = (&x[0], &x[1]);
-        out.points.extend((1..count + 1).map(|j| {
-            P::ZERO
-                .with_component(0, P::Scalar::from_f64(xs[j]))
-                .with_component(1, P::Scalar::from_f64(ys[j]))
-        }));
-        out.params.extend(
-            t[1..count + 1]
-                .iter()
-                .map(|&t| offset + scale * P::Scalar::from_f64(t)),
+        let range = 1..count + 1;
+        append_plane(
+            out,
+            &t[range.clone()],
+            &x[0][range.clone()],
+            &x[1][range],
+            offset,
+            scale,
         );
         true
     })
+}
+
+/// Appends the plane vertices `(xs[i], ys[i])` at parameters `ts[i]` (mapped to
+/// `offset + scale·t`), written straight into the polyline's spare room (the slices have
+/// one length).
+#[inline(always)]
+fn append_plane<P: Vector>(
+    out: &mut Polyline<P>,
+    ts: &[f64],
+    xs: &[f64],
+    ys: &[f64],
+    offset: P::Scalar,
+    scale: P::Scalar,
+) {
+    let n = ts.len().min(xs.len()).min(ys.len());
+    out.points.reserve(n);
+    out.params.reserve(n);
+    let points = &mut out.points.spare_capacity_mut()[..n];
+    for ((slot, &x), &y) in points.iter_mut().zip(xs).zip(ys) {
+        slot.write(
+            P::ZERO
+                .with_component(0, P::Scalar::from_f64(x))
+                .with_component(1, P::Scalar::from_f64(y)),
+        );
+    }
+    let params = &mut out.params.spare_capacity_mut()[..n];
+    for (slot, &t) in params.iter_mut().zip(ts) {
+        slot.write(offset + scale * P::Scalar::from_f64(t));
+    }
+    // SAFETY: the first `n` spare slots of both vectors were written just above.
+    unsafe {
+        out.points.set_len(out.points.len() + n);
+        out.params.set_len(out.params.len() + n);
+    }
 }
 
 /// The power coefficients `[a, b, c, d]` of one component of a cubic from its control
@@ -880,6 +912,18 @@ impl<'s, P: Vector, const D: usize> Batch<'s, P, D> {
     #[inline(always)]
     fn emit_run(&self, from: usize, to: usize, out: &mut Polyline<P>) {
         let (offset, scale) = (self.parts.offset, self.parts.scale);
+        if D == 2 {
+            let y = 1.min(D - 1);
+            let range = from..to.max(from);
+            return append_plane(
+                out,
+                &self.t[range.clone()],
+                &self.x[0][range.clone()],
+                &self.x[y][range],
+                offset,
+                scale,
+            );
+        }
         out.points.extend((from..to).map(|j| self.point(j)));
         out.params.extend(
             self.t[from..to]
