@@ -1660,6 +1660,10 @@ mod avx2 {
             let inv_2k = 0.5 / kappa;
             // u at t = 0 and t = 1, in two lanes.
             let u = _mm_mul_pd(_mm_setr_pd(dot, a2 + dot), _mm_set1_pd(inv_2k));
+            let wide = _mm_cmp_pd(_mm_andnot_pd(_mm_set1_pd(-0.0), u), _mm_set1_pd(1e12), _CMP_LE_OQ);
+            if _mm_movemask_pd(wide) != 0b11 {
+                return None;
+            }
             let y = Self::inverse_j(u);
             let (y0, y1) = (_mm_cvtsd_f64(y), _mm_cvtsd_f64(_mm_unpackhi_pd(y, y)));
             let scale = kappa / (a2 * a2.sqrt()).sqrt() / (2.0 * PARABOLA_AIM * tol).sqrt();
@@ -1705,22 +1709,26 @@ mod avx2 {
         }
 
         /// `J⁻¹(u)` for two values: Levien's `I(u) ≈ u / (1 - δ + (δ⁴ + u²/4)^¼)`
-        /// (`δ = 0.67`, within 3 %), then one Newton step on `J(y) = u`.
+        /// (`δ = 0.67`, within 3 %) in `f32` from the reciprocal and reciprocal-square-root
+        /// estimates (a start, so their 10⁻³ do not matter), then one Newton step on
+        /// `J(y) = u` in `f64`, `y ← y - (J(y) - u) r / ((1 - β + r) r + y²/4)` with
+        /// `r = √(β² + y²/4)` (one division). `|u| ≤ 10¹²`.
         #[target_feature(enable = "avx2,fma")]
         #[inline]
         fn inverse_j(u: __m128d) -> __m128d {
             let s = |c: f64| _mm_set1_pd(c);
-            let quarter_u2 = _mm_mul_pd(s(0.25), _mm_mul_pd(u, u));
-            let d4 = 0.67f64 * 0.67 * 0.67 * 0.67;
-            let root4 = _mm_sqrt_pd(_mm_sqrt_pd(_mm_add_pd(s(d4), quarter_u2)));
-            let y = _mm_div_pd(u, _mm_add_pd(s(1.0 - 0.67), root4));
-            // J(y) = y (1 - β + r), r = √(β² + y²/4); J'(y) = 1 - β + r + y²/(4r).
+            let f = |c: f32| _mm_set1_ps(c);
+            const DELTA: f32 = 0.67;
+            let u32 = _mm_cvtpd_ps(u);
+            let q = _mm_fmadd_ps(_mm_mul_ps(u32, u32), f(0.25), f(DELTA * DELTA * DELTA * DELTA));
+            let den = _mm_add_ps(f(1.0 - DELTA), _mm_rsqrt_ps(_mm_rsqrt_ps(q)));
+            let y = _mm_cvtps_pd(_mm_mul_ps(u32, _mm_rcp_ps(den)));
             let quarter_y2 = _mm_mul_pd(s(0.25), _mm_mul_pd(y, y));
             let r = _mm_sqrt_pd(_mm_add_pd(s(BETA * BETA), quarter_y2));
             let base = _mm_add_pd(s(1.0 - BETA), r);
             let j = _mm_mul_pd(y, base);
-            let slope = _mm_add_pd(base, _mm_div_pd(quarter_y2, r));
-            _mm_sub_pd(y, _mm_div_pd(_mm_sub_pd(j, u), slope))
+            let step = _mm_div_pd(_mm_mul_pd(_mm_sub_pd(j, u), r), _mm_fmadd_pd(base, r, quarter_y2));
+            _mm_sub_pd(y, step)
         }
 
         /// Writes the parameters of vertices `first..first + take` into
