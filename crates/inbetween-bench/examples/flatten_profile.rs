@@ -1,7 +1,8 @@
-//! Flattens 2,000 random cubics (or, with a third argument `glyphs`, the glyph outlines)
-//! at a tolerance (default 0.01) for a number of rounds (default 1), printing the
-//! segments and the fastest round's segments per µs; for profilers such as callgrind or
-//! perf:
+//! Flattens 2,000 random cubics (or, with a third argument `glyphs`, the glyph outlines;
+//! `glyph-lines` or `glyph-curves` for their straight or curved pieces alone) at a
+//! tolerance (default 0.01) for a number of rounds (default 1), printing the segments,
+//! the fastest round's segments per µs and its time per curve; for profilers such as
+//! callgrind or perf:
 //! `valgrind --tool=callgrind target/release/examples/flatten_profile 0.1`.
 use glam::DVec2;
 use inbetween::draw::{Flatten, Polyline};
@@ -11,11 +12,19 @@ fn main() {
     let mut args = std::env::args().skip(1);
     let tol: f64 = args.next().and_then(|a| a.parse().ok()).unwrap_or(0.01);
     let rounds: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(1);
-    let glyphs = args.next().is_some_and(|a| a == "glyphs");
-    let source = if glyphs {
-        inbetween_bench::glyph_cubics()
-    } else {
-        inbetween_bench::box_cubics(2_000, 42)
+    let which = args.next().unwrap_or_default();
+    let straight = |p: &[DVec2; 4]| {
+        let chord = p[3] - p[0];
+        (p[1] - p[0]).perp_dot(chord) == 0.0 && (p[2] - p[0]).perp_dot(chord) == 0.0
+    };
+    let source: Vec<[DVec2; 4]> = match which.as_str() {
+        "glyphs" => inbetween_bench::glyph_cubics(),
+        "glyph-lines" => inbetween_bench::glyph_cubics().into_iter().filter(straight).collect(),
+        "glyph-curves" => inbetween_bench::glyph_cubics()
+            .into_iter()
+            .filter(|p| !straight(p))
+            .collect(),
+        _ => inbetween_bench::box_cubics(2_000, 42),
     };
     let curves: Vec<CubicBez<DVec2>> = source
         .iter()
@@ -41,8 +50,9 @@ fn main() {
         best = best.min(start.elapsed().as_secs_f64());
     }
     println!(
-        "{n} segments, fastest round {:.3} ms, {:.1} segments/µs",
+        "{n} segments, fastest round {:.3} ms, {:.1} segments/µs, {:.1} ns a curve",
         best * 1e3,
-        n as f64 / best / 1e6
+        n as f64 / best / 1e6,
+        best * 1e9 / curves.len() as f64
     );
 }

@@ -526,7 +526,7 @@ fn parabola_in_one_pass<P: Vector>(
     }
     SCRATCH.with_borrow_mut(|scratch| {
         let Scratch { t, x, mid, .. } = scratch;
-        let coef = [0, 1].map(|d| power_form(this.points().map(|p| p.component(d).to_f64())));
+        let coef = [power_form(this, 0), power_form(this, 1)];
         t[0] = 0.0;
         // SAFETY: the plane batch runs only where the processor has AVX2 and FMA; the
         // vectors end by slot `CHUNK + 3 < SLOTS`.
@@ -590,10 +590,15 @@ fn append_plane<P: Vector>(
     }
 }
 
-/// The power coefficients `[a, b, c, d]` of one component of a cubic from its control
-/// points (as `CubicBez::to_poly`, in the same order, so `f64` curves get the same bits).
+/// The power coefficients `[a, b, c, d]` of component `d` of a cubic, in `f64`, from its
+/// control points (as `CubicBez::to_poly`, in the same order, so `f64` curves get the
+/// same bits).
 #[inline(always)]
-fn power_form([p0, p1, p2, p3]: [f64; 4]) -> [f64; 4] {
+fn power_form<P: Vector>(curve: &CubicBez<P>, d: usize) -> [f64; 4] {
+    // (Written out: an array `map` here was an out-of-line call whose result waited on
+    // the store buffer, a tenth of a glyph piece's time.)
+    let f = |p: P| p.component(d).to_f64();
+    let (p0, p1, p2, p3) = (f(curve.p0), f(curve.p1), f(curve.p2), f(curve.p3));
     [
         -p0 + p1 * 3.0 + p2 * -3.0 + p3,
         p0 * 3.0 + p1 * -6.0 + p2 * 3.0,
@@ -712,7 +717,7 @@ impl<'s, P: Vector, const D: usize> Batch<'s, P, D> {
             // the same order, so f64 curves get the same bits; for f32 curves the form
             // in f32 would be off the curve by its rounding, about ε times the
             // coefficients).
-            let [a, b, c, p0] = power_form(curve.points().map(|p| p.component(d).to_f64()));
+            let [a, b, c, p0] = power_form(curve, d);
             batch.coef[d] = [a, b, c, p0];
             batch.first[d] = [a * 3.0, b * 2.0, c];
             batch.x[d][0] = p0;
