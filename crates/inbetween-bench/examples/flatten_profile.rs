@@ -1,7 +1,8 @@
 //! Flattens 2,000 random cubics (or, with a third argument `glyphs`, the glyph outlines;
 //! `glyph-lines` or `glyph-curves` for their straight or curved pieces alone) at a
 //! tolerance (default 0.01) for a number of rounds (default 1), printing the segments,
-//! the fastest round's segments per µs and its time per curve; for profilers such as
+//! the fastest round's segments per µs and its time per curve (a fourth argument `path`:
+//! the curves in one call of `draw::flatten_path_to`, as one run); for profilers such as
 //! callgrind or perf:
 //! `valgrind --tool=callgrind target/release/examples/flatten_profile 0.1`.
 use glam::DVec2;
@@ -13,13 +14,17 @@ fn main() {
     let tol: f64 = args.next().and_then(|a| a.parse().ok()).unwrap_or(0.01);
     let rounds: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(1);
     let which = args.next().unwrap_or_default();
+    let path = args.next().is_some_and(|a| a == "path");
     let straight = |p: &[DVec2; 4]| {
         let chord = p[3] - p[0];
         (p[1] - p[0]).perp_dot(chord) == 0.0 && (p[2] - p[0]).perp_dot(chord) == 0.0
     };
     let source: Vec<[DVec2; 4]> = match which.as_str() {
         "glyphs" => inbetween_bench::glyph_cubics(),
-        "glyph-lines" => inbetween_bench::glyph_cubics().into_iter().filter(straight).collect(),
+        "glyph-lines" => inbetween_bench::glyph_cubics()
+            .into_iter()
+            .filter(straight)
+            .collect(),
         "glyph-curves" => inbetween_bench::glyph_cubics()
             .into_iter()
             .filter(|p| !straight(p))
@@ -39,6 +44,12 @@ fn main() {
     for _ in 0..rounds {
         n = 0;
         let start = Instant::now();
+        if path {
+            inbetween::draw::flatten_path_to(&curves, tol, &mut out);
+            n = out.points.len() - 1;
+            best = best.min(start.elapsed().as_secs_f64());
+            continue;
+        }
         for c in &curves {
             out.points.clear();
             out.params.clear();

@@ -574,3 +574,53 @@ fn f32_vertices_honour_the_tolerance_after_rounding() {
         }
     }
 }
+
+/// A path flattens to the same vertices as its curves one by one (the run only plans
+/// each cubic one curve ahead), with segment `i`'s parameters shifted by `i`; on random
+/// connected paths of cubics and elevated quadratics, in `f64` and `f32`.
+#[test]
+fn a_path_flattens_as_its_curves_do() {
+    let mut next = common::uniform(0xFACE_B00C_1234_5678);
+    for round in 0..40 {
+        let mut at = DVec2::new(next() * 1000.0, next() * 1000.0);
+        let path: Vec<CubicBez<DVec2>> = (0..12)
+            .map(|k| {
+                let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
+                let start = at;
+                let c = if (round + k) % 3 == 0 {
+                    QuadBez::new(start, p(), p()).elevate()
+                } else if (round + k) % 3 == 1 {
+                    let end = start + DVec2::new(next() * 50.0, next() * 50.0);
+                    CubicBez::new(start, start.lerp(end, 1.0 / 3.0), start.lerp(end, 2.0 / 3.0), end)
+                } else {
+                    CubicBez::new(start, p(), p(), p())
+                };
+                at = c.p3;
+                c
+            })
+            .collect();
+        for tol in [0.1, 0.003] {
+            let whole = draw::flatten_path(&path, tol);
+            let mut points = vec![path[0].p0];
+            let mut params = vec![0.0];
+            for (i, c) in path.iter().enumerate() {
+                let own = draw::flatten(c, tol);
+                points.extend_from_slice(&own.points[1..]);
+                params.extend(own.params[1..].iter().map(|u| u + i as f64));
+            }
+            assert_eq!(whole.points, points, "round {round} at {tol}");
+            assert_eq!(whole.params, params, "round {round} at {tol}");
+            let narrow: Vec<CubicBez<glam::Vec2>> = path
+                .iter()
+                .map(|c| CubicBez::new(c.p0.as_vec2(), c.p1.as_vec2(), c.p2.as_vec2(), c.p3.as_vec2()))
+                .collect();
+            let whole32 = draw::flatten_path(&narrow, tol as f32);
+            let count32: usize = narrow
+                .iter()
+                .map(|c| draw::flatten(c, tol as f32).segments())
+                .sum();
+            assert_eq!(whole32.segments(), count32);
+        }
+    }
+    assert!(draw::flatten_path::<CubicBez<DVec2>>(&[], 0.1).points.is_empty());
+}

@@ -41,6 +41,27 @@ pub trait Flatten: Curve {
         scale: <Self::Point as Vector>::Scalar,
         out: &mut Polyline<Self::Point>,
     );
+
+    /// [`flatten_into`](Flatten::flatten_into) on each of `segments` in turn, segment
+    /// `i` mapped by `map(i) = (offset, scale)` (the curves of a path or a spline, each
+    /// starting where the one before ends). Curves that can work ahead override it: the
+    /// cubic flattener plans the next curve (its floor, flat test and parabola
+    /// placement) while it draws this one, so their long chains of square roots and
+    /// divisions overlap.
+    fn flatten_run_into<F>(
+        segments: &[Self],
+        tolerance: <Self::Point as Vector>::Scalar,
+        map: F,
+        out: &mut Polyline<Self::Point>,
+    ) where
+        Self: Sized,
+        F: Fn(usize) -> (<Self::Point as Vector>::Scalar, <Self::Point as Vector>::Scalar),
+    {
+        for (i, segment) in segments.iter().enumerate() {
+            let (offset, scale) = map(i);
+            segment.flatten_into(tolerance, offset, scale, out);
+        }
+    }
 }
 
 /// Flattens `curve` to a polyline whose maximum distance from the curve is at most
@@ -100,6 +121,72 @@ pub fn flatten_to<C: Flatten>(
         .abs()
         .max(<C::Point as Vector>::Scalar::min_positive_value());
     curve.flatten_into(tol, a, b - a, out);
+}
+
+/// Flattens a path, the curves `segments` end to end (each starting where the one before
+/// ends, as the pieces of an outline), to one polyline within `tolerance` of every
+/// curve; segment `i`'s parameter `u` becomes `i + u` in `params`. The same vertices as
+/// flattening each curve with [`flatten`] and joining the polylines, but cubics are
+/// planned one ahead (see [`Flatten::flatten_run_into`]), which is faster for short
+/// curves such as glyph outlines. An empty slice gives an empty polyline.
+///
+/// ```
+/// use inbetween::{CubicBez, draw};
+/// use glam::DVec2;
+/// let at = DVec2::new;
+/// let path = [
+///     CubicBez::new(at(0.0, 0.0), at(0.0, 50.0), at(50.0, 100.0), at(100.0, 100.0)),
+///     CubicBez::new(at(100.0, 100.0), at(150.0, 100.0), at(200.0, 50.0), at(200.0, 0.0)),
+/// ];
+/// let p = draw::flatten_path(&path, 0.1);
+/// assert_eq!(p.points.last(), Some(&at(200.0, 0.0)));
+/// assert_eq!(p.params.last(), Some(&2.0));
+/// for (i, c) in path.iter().enumerate() {
+///     // The vertices of segment i, its parameters shifted back to [0, 1].
+///     let own: Vec<usize> = (0..p.params.len()).filter(|&k| p.params[k] >= i as f64 && p.params[k] <= (i + 1) as f64).collect();
+///     let piece = draw::Polyline {
+///         points: own.iter().map(|&k| p.points[k]).collect(),
+///         params: own.iter().map(|&k| p.params[k] - i as f64).collect(),
+///     };
+///     assert!(draw::deviation(c, &piece).distance <= 0.1);
+/// }
+/// ```
+pub fn flatten_path<C: Flatten>(
+    segments: &[C],
+    tolerance: <C::Point as Vector>::Scalar,
+) -> Polyline<C::Point> {
+    let mut out = Polyline {
+        points: Vec::new(),
+        params: Vec::new(),
+    };
+    flatten_path_to(segments, tolerance, &mut out);
+    out
+}
+
+/// [`flatten_path`] into an existing polyline, replacing its contents and reusing its
+/// allocations.
+pub fn flatten_path_to<C: Flatten>(
+    segments: &[C],
+    tolerance: <C::Point as Vector>::Scalar,
+    out: &mut Polyline<C::Point>,
+) {
+    out.points.clear();
+    out.params.clear();
+    let Some(first) = segments.first() else {
+        return;
+    };
+    out.points.push(first.eval(first.domain().0));
+    out.params.push(<C::Point as Vector>::Scalar::ZERO);
+    let tol = tolerance
+        .abs()
+        .max(<C::Point as Vector>::Scalar::min_positive_value());
+    let one = <C::Point as Vector>::Scalar::ONE;
+    C::flatten_run_into(
+        segments,
+        tol,
+        |i| (<C::Point as Vector>::Scalar::from_usize(i), one),
+        out,
+    );
 }
 
 /// The most cells a cubic's parameter range is cut into for its density.
@@ -165,6 +252,58 @@ impl<P: Vector> Flatten for CubicBez<P> {
         }
         flatten_cubic(self, tol, offset, scale, out, false);
     }
+
+    /// The cubics in turn, each planned (`plan_cubic`) while the one before is drawn.
+    fn flatten_run_into<F>(segments: &[Self], tol: P::Scalar, map: F, out: &mut Polyline<P>)
+    where
+        F: Fn(usize) -> (P::Scalar, P::Scalar),
+    {
+        #[cfg(target_arch = "x86_64")]
+        {
+            if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
+                // SAFETY: the CPU supports AVX2 and FMA, checked just above.
+                unsafe { flatten_cubic_run_avx2(segments, tol, &map, out) };
+                return;
+            }
+        }
+        flatten_cubic_run(segments, tol, &map, out, false);
+    }
+}
+
+/// [`flatten_cubic_run`] compiled for AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn flatten_cubic_run_avx2<P: Vector, F: Fn(usize) -> (P::Scalar, P::Scalar)>(
+    segments: &[CubicBez<P>],
+    tol: P::Scalar,
+    map: &F,
+    out: &mut Polyline<P>,
+) {
+    flatten_cubic_run(segments, tol, map, out, true);
+}
+
+/// A run of cubics, the next one planned before this one is drawn (its plan does not
+/// depend on the output, so the processor works on both at once).
+#[inline(always)]
+fn flatten_cubic_run<P: Vector, F: Fn(usize) -> (P::Scalar, P::Scalar)>(
+    segments: &[CubicBez<P>],
+    tol: P::Scalar,
+    map: &F,
+    out: &mut Polyline<P>,
+    simd: bool,
+) {
+    let Some(first) = segments.first() else {
+        return;
+    };
+    let mut ahead = plan_cubic(first, tol, simd);
+    for (i, segment) in segments.iter().enumerate() {
+        let front = ahead;
+        if let Some(next) = segments.get(i + 1) {
+            ahead = plan_cubic(next, tol, simd);
+        }
+        let (offset, scale) = map(i);
+        draw_cubic(segment, front, offset, scale, out, simd);
+    }
 }
 
 /// [`flatten_cubic`] compiled for AVX2 and FMA (four `f64` lanes in the evaluation and
@@ -192,6 +331,28 @@ fn flatten_cubic<P: Vector>(
     out: &mut Polyline<P>,
     simd: bool,
 ) {
+    let front = plan_cubic(this, tol, simd);
+    draw_cubic(this, front, offset, scale, out, simd);
+}
+
+/// What a cubic's flattening decides before its first vertex (`plan_cubic`), so that a
+/// run of curves can plan the next while it draws this one.
+#[derive(Clone, Copy)]
+enum Front<P: Vector> {
+    /// Within the tolerance of its chord: one segment.
+    Flat,
+    /// Nearly a parabola: vertices in closed form (plane curves with AVX2 and FMA), at
+    /// the tolerance raised to its floor.
+    #[cfg(target_arch = "x86_64")]
+    Parabola(avx2::Parabola, [[f64; 4]; 2], P::Scalar),
+    /// The density cells, at the tolerance raised to its floor.
+    Cells(P::Scalar),
+}
+
+/// The first half of the cubic flattener: the tolerance raised to what the curve's
+/// coordinates resolve, the flat test, and the parabola's placement where it applies.
+#[inline(always)]
+fn plan_cubic<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool) -> Front<P> {
     // Within a few dozen ε (of f64, in which the flattener computes) times the largest
     // coordinate the rounding of the points and of the tests is of the order of the
     // tolerance: it cannot be proven there (and pieces would be cut without end), so the
@@ -213,40 +374,49 @@ fn flatten_cubic<P: Vector>(
     let floor = 1024.0 * f64::EPSILON * size + 2.0 * rounding;
     let tol = P::Scalar::from_f64(tol.to_f64().max(floor) - rounding);
     if flat_within(this, tol) {
-        // One segment is enough (straight pieces of outlines, short curves).
-        out.points.push(this.p3);
-        out.params.push(offset + scale);
-        return;
+        return Front::Flat;
     }
-    let zero = P::Scalar::ZERO;
-    let two = P::Scalar::from_f64(2.0);
-    // Power form: Q' = A t² + B t + C, Q'' = 2A t + B.
-    let q = this.to_poly();
-    let (a3, b2, a6) = (
-        q.a * P::Scalar::from_f64(3.0),
-        q.b * two,
-        q.a * P::Scalar::from_f64(6.0),
-    );
-    let parts = Parts {
-        q,
-        a3,
-        b2,
-        a6,
-        tol,
-        offset,
-        scale,
-    };
     #[cfg(target_arch = "x86_64")]
     if P::DIM == 2 && simd {
-        let f = |v: P| [v.component(0).to_f64(), v.component(1).to_f64()];
+        let coef = [power_form(this, 0), power_form(this, 1)];
+        let f = |k: usize| [coef[0][k], coef[1][k]];
         // SAFETY: `simd` is set only where the processor has AVX2 and FMA.
-        if let Some(parabola) = unsafe { avx2::Parabola::new(f(q.a), f(q.b), f(q.c), tol.to_f64()) } {
-            if !parabola_in_one_pass(this, &parabola, tol, offset, scale, out) {
-                place_parabola(this, &parabola, parts, out);
+        if let Some(parabola) = unsafe { avx2::Parabola::new(f(0), f(1), f(2), tol.to_f64()) } {
+            return Front::Parabola(parabola, coef, tol);
+        }
+    }
+    Front::Cells(tol)
+}
+
+/// The second half of the cubic flattener: the vertices as `front` planned them.
+#[inline(always)]
+fn draw_cubic<P: Vector>(
+    this: &CubicBez<P>,
+    front: Front<P>,
+    offset: P::Scalar,
+    scale: P::Scalar,
+    out: &mut Polyline<P>,
+    simd: bool,
+) {
+    let tol = match front {
+        Front::Flat => {
+            // One segment is enough (straight pieces of outlines, short curves).
+            out.points.push(this.p3);
+            out.params.push(offset + scale);
+            return;
+        }
+        #[cfg(target_arch = "x86_64")]
+        Front::Parabola(parabola, coef, tol) => {
+            if !parabola_in_one_pass(this, &parabola, &coef, tol, offset, scale, out) {
+                place_parabola(this, &parabola, cubic_parts(this, tol, offset, scale), out);
             }
             return;
         }
-    }
+        Front::Cells(tol) => tol,
+    };
+    let zero = P::Scalar::ZERO;
+    let parts = cubic_parts(this, tol, offset, scale);
+    let Parts { q, a3, b2, a6, .. } = parts;
     let eight_tol = P::Scalar::from_f64(8.0) * tol;
     // One cell per four of Wang's segments, n = ⌈√(max|Q''| / 8τ) / 4⌉ =
     // ⌈(max|Q''|² / (128τ)²)^¼⌉, in f32 (only the cell count depends on it, and the
@@ -315,6 +485,27 @@ fn flatten_cubic<P: Vector>(
         3 => place::<P, 3>(this, &plan, parts, out, simd),
         4 => place::<P, 4>(this, &plan, parts, out, simd),
         _ => place::<P, 0>(this, &plan, parts, out, simd),
+    }
+}
+
+/// The cubic's power form and derivative coefficients for the batch.
+#[inline(always)]
+fn cubic_parts<P: Vector>(
+    this: &CubicBez<P>,
+    tol: P::Scalar,
+    offset: P::Scalar,
+    scale: P::Scalar,
+) -> Parts<P> {
+    // Power form: Q' = A t² + B t + C, Q'' = 2A t + B.
+    let q = this.to_poly();
+    Parts {
+        q,
+        a3: q.a * P::Scalar::from_f64(3.0),
+        b2: q.b * P::Scalar::from_f64(2.0),
+        a6: q.a * P::Scalar::from_f64(6.0),
+        tol,
+        offset,
+        scale,
     }
 }
 
@@ -515,6 +706,7 @@ fn place_with<P: Vector, const D: usize>(
 fn parabola_in_one_pass<P: Vector>(
     this: &CubicBez<P>,
     parabola: &avx2::Parabola,
+    coef: &[[f64; 4]; 2],
     tol: P::Scalar,
     offset: P::Scalar,
     scale: P::Scalar,
@@ -526,7 +718,6 @@ fn parabola_in_one_pass<P: Vector>(
     }
     SCRATCH.with_borrow_mut(|scratch| {
         let Scratch { t, x, mid, .. } = scratch;
-        let coef = [power_form(this, 0), power_form(this, 1)];
         t[0] = 0.0;
         // SAFETY: the plane batch runs only where the processor has AVX2 and FMA; the
         // vectors end by slot `CHUNK + 3 < SLOTS`.
@@ -539,7 +730,7 @@ fn parabola_in_one_pass<P: Vector>(
         let end = [this.p3.component(0).to_f64(), this.p3.component(1).to_f64()];
         let tol2 = tol.to_f64() * tol.to_f64();
         // SAFETY: as above; `count <= CHUNK <= FULL`.
-        let (passed, _) = unsafe { avx2::evaluate_and_test(&coef, t, count, [xs, ys], mid, Some(end), tol2) };
+        let (passed, _) = unsafe { avx2::evaluate_and_test(coef, t, count, [xs, ys], mid, Some(end), tol2) };
         if passed != ((1u64 << (count + 1)) - 1) & !1 {
             return false;
         }
@@ -1619,6 +1810,7 @@ mod avx2 {
     /// step on `J` from Levien's approximation of `I`. The step in the true integral then
     /// varies by at most 0.25 % (measured against a 30-digit quadrature), so the pieces
     /// aim at `0.98 τ`. Every piece is still tested on the cubic itself.
+    #[derive(Clone, Copy)]
     pub(super) struct Parabola {
         /// `t*` and `2|K|/|2b|²` (so `t = t* + k u`), mapped so that the ends fall on
         /// exactly 0 and 1.
@@ -2134,7 +2326,8 @@ impl<P: Vector> Flatten for Polynomial<P> {
 }
 
 impl<C: Flatten> Flatten for Spline<C> {
-    /// Each segment in turn, parameters mapped to the spline's knots.
+    /// Its segments as a run (`Flatten::flatten_run_into`), parameters mapped to the
+    /// spline's knots.
     fn flatten_into(
         &self,
         tol: <C::Point as Vector>::Scalar,
@@ -2143,12 +2336,15 @@ impl<C: Flatten> Flatten for Spline<C> {
         out: &mut Polyline<C::Point>,
     ) {
         let (a, b) = self.domain();
-        for (i, seg) in self.segments().iter().enumerate() {
-            let (k0, k1) = (self.knots()[i], self.knots()[i + 1]);
-            // Global knot k maps to offset + scale (k - a)/(b - a).
-            let map = |k: <C::Point as Vector>::Scalar| offset + scale * (k - a) / (b - a);
-            seg.flatten_into(tol, map(k0), map(k1) - map(k0), out);
-        }
+        let knots = self.knots();
+        // Global knot k maps to offset + scale (k - a)/(b - a).
+        let at = |k: <C::Point as Vector>::Scalar| offset + scale * (k - a) / (b - a);
+        C::flatten_run_into(
+            self.segments(),
+            tol,
+            |i| (at(knots[i]), at(knots[i + 1]) - at(knots[i])),
+            out,
+        );
     }
 }
 

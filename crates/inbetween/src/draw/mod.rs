@@ -13,7 +13,9 @@ mod deviation;
 mod flatten;
 
 pub use deviation::{Deviation, deviation, piece_deviation};
-pub use flatten::{Flatten, SAMPLED_MAX_DEPTH, flatten, flatten_sampled, flatten_to};
+pub use flatten::{
+    Flatten, SAMPLED_MAX_DEPTH, flatten, flatten_path, flatten_path_to, flatten_sampled, flatten_to,
+};
 
 use crate::batch;
 use crate::curve::{Curve, ScalarOf};
