@@ -83,10 +83,7 @@ pub trait Flatten: Curve {
 /// assert!(draw::deviation(&q, &p).distance <= 0.1);
 /// ```
 pub fn flatten<C: Flatten>(curve: &C, tolerance: <C::Point as Vector>::Scalar) -> Polyline<C::Point> {
-    let mut out = Polyline {
-        points: Vec::new(),
-        params: Vec::new(),
-    };
+    let mut out = Polyline::default();
     flatten_to(curve, tolerance, &mut out);
     out
 }
@@ -155,10 +152,7 @@ pub fn flatten_path<C: Flatten>(
     segments: &[C],
     tolerance: <C::Point as Vector>::Scalar,
 ) -> Polyline<C::Point> {
-    let mut out = Polyline {
-        points: Vec::new(),
-        params: Vec::new(),
-    };
+    let mut out = Polyline::default();
     flatten_path_to(segments, tolerance, &mut out);
     out
 }

@@ -33,6 +33,16 @@ pub struct Polyline<P: Vector> {
     pub params: Vec<P::Scalar>,
 }
 
+impl<P: Vector> Default for Polyline<P> {
+    /// An empty polyline (no vertices).
+    fn default() -> Self {
+        Polyline {
+            points: Vec::new(),
+            params: Vec::new(),
+        }
+    }
+}
+
 impl<P: Vector> Polyline<P> {
     /// Number of line segments.
     pub fn segments(&self) -> usize {
