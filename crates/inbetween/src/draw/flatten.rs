@@ -289,14 +289,19 @@ fn flatten_cubic_run<P: Vector, F: Fn(usize) -> (P::Scalar, P::Scalar)>(
     let Some(first) = segments.first() else {
         return;
     };
-    let mut ahead = plan_cubic(first, tol, simd);
+    // Two sets of cells, this curve's and the next one's, in turn.
+    let mut buffers = [Cells::new(), Cells::new()];
+    let (one, other) = buffers.split_at_mut(1);
+    let (mut cells, mut cells_ahead) = (&mut one[0], &mut other[0]);
+    let mut ahead = plan_cubic(first, tol, simd, cells_ahead);
     for (i, segment) in segments.iter().enumerate() {
         let front = ahead;
+        std::mem::swap(&mut cells, &mut cells_ahead);
         if let Some(next) = segments.get(i + 1) {
-            ahead = plan_cubic(next, tol, simd);
+            ahead = plan_cubic(next, tol, simd, cells_ahead);
         }
         let (offset, scale) = map(i);
-        draw_cubic(segment, front, offset, scale, out, simd);
+        draw_cubic(segment, front, cells, offset, scale, out, simd);
     }
 }
 
@@ -325,8 +330,14 @@ fn flatten_cubic<P: Vector>(
     out: &mut Polyline<P>,
     simd: bool,
 ) {
-    let front = plan_cubic(this, tol, simd);
-    draw_cubic(this, front, offset, scale, out, simd);
+    match plan_front(this, tol, simd) {
+        Front::Cells(tol) => {
+            let mut cells = Cells::new();
+            plan_cells(this, tol, simd, &mut cells);
+            draw_cubic(this, Front::Cells(tol), &cells, offset, scale, out, simd);
+        }
+        front => draw_cubic(this, front, &NO_CELLS, offset, scale, out, simd),
+    }
 }
 
 /// What a cubic's flattening decides before its first vertex (`plan_cubic`), so that a
@@ -346,7 +357,17 @@ enum Front<P: Vector> {
 /// The first half of the cubic flattener: the tolerance raised to what the curve's
 /// coordinates resolve, the flat test, and the parabola's placement where it applies.
 #[inline(always)]
-fn plan_cubic<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool) -> Front<P> {
+fn plan_cubic<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool, cells: &mut Cells) -> Front<P> {
+    let front = plan_front(this, tol, simd);
+    if let Front::Cells(tol) = front {
+        plan_cells(this, tol, simd, cells);
+    }
+    front
+}
+
+/// `plan_cubic` short of the cells.
+#[inline(always)]
+fn plan_front<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool) -> Front<P> {
     // Within a few dozen ε (of f64, in which the flattener computes) times the largest
     // coordinate the rounding of the points and of the tests is of the order of the
     // tolerance: it cannot be proven there (and pieces would be cut without end), so the
@@ -387,6 +408,7 @@ fn plan_cubic<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool) -> Fron
 fn draw_cubic<P: Vector>(
     this: &CubicBez<P>,
     front: Front<P>,
+    cells: &Cells,
     offset: P::Scalar,
     scale: P::Scalar,
     out: &mut Polyline<P>,
@@ -408,9 +430,75 @@ fn draw_cubic<P: Vector>(
         }
         Front::Cells(tol) => tol,
     };
-    let zero = P::Scalar::ZERO;
     let parts = cubic_parts(this, tol, offset, scale);
-    let Parts { q, a3, b2, a6, .. } = parts;
+    let Cells {
+        n,
+        width,
+        ref rho,
+        ref cumulative,
+        total,
+    } = *cells;
+    // At least one piece, also for a non-finite total (NaN control points).
+    let count = (total.ceil().clamp(1.0, 1e7) as usize).max(1);
+    // Room for the pieces that fail their test and are cut (a few per hundred), so a
+    // repair does not reallocate and copy the polyline.
+    let room = count + count / 16 + 8;
+    out.points.reserve(room);
+    out.params.reserve(room);
+    let step = total / count as f64;
+    let inv_step = if total > 0.0 { count as f64 / total } else { 0.0 };
+    let plan = Plan {
+        n,
+        width,
+        rho,
+        cumulative,
+        count,
+        step,
+        inv_step,
+    };
+    match P::DIM {
+        1 => place::<P, 1>(this, &plan, parts, out, simd),
+        2 => place::<P, 2>(this, &plan, parts, out, simd),
+        3 => place::<P, 3>(this, &plan, parts, out, simd),
+        4 => place::<P, 4>(this, &plan, parts, out, simd),
+        _ => place::<P, 0>(this, &plan, parts, out, simd),
+    }
+}
+
+/// A cubic's density cells (`plan_cells`), kept by the caller so that a run of curves
+/// can plan the next while it draws this one.
+struct Cells {
+    n: usize,
+    width: f64,
+    /// `ρ` at the cells' ends, padded for the vector loops.
+    rho: [f64; MAX_CELLS + 8],
+    /// Its integral at the cells' ends, padded for the vector loops.
+    cumulative: [f64; MAX_CELLS + 8],
+    total: f64,
+}
+
+/// The cells of a curve that has none (flat, or a parabola).
+static NO_CELLS: Cells = Cells::new();
+
+impl Cells {
+    /// Empty cells (filled by `plan_cells`).
+    const fn new() -> Self {
+        Cells {
+            n: 0,
+            width: 0.0,
+            rho: [0.0; MAX_CELLS + 8],
+            cumulative: [0.0; MAX_CELLS + 8],
+            total: 0.0,
+        }
+    }
+}
+
+/// The density cells of a cubic that is neither flat nor a parabola: their count (one
+/// per four of Wang's segments), `ρ` at their ends and its integral.
+#[inline(always)]
+fn plan_cells<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool, cells: &mut Cells) {
+    let zero = P::Scalar::ZERO;
+    let Parts { q, a3, b2, a6, .. } = cubic_parts(this, tol, P::Scalar::ZERO, P::Scalar::ONE);
     let eight_tol = P::Scalar::from_f64(8.0) * tol;
     // One cell per four of Wang's segments, n = ⌈√(max|Q''| / 8τ) / 4⌉ =
     // ⌈(max|Q''|² / (128τ)²)^¼⌉, in f32 (only the cell count depends on it, and the
@@ -422,14 +510,14 @@ fn draw_cubic<P: Vector>(
     let width = CELL_WIDTH[n];
     let inv = 1.0 / (AIM * eight_tol.to_f64()).sqrt();
     // ρ at the cells' ends, in f64 (padded for the vector loop).
-    let mut rho = [0.0f64; MAX_CELLS + 8];
+    let rho = &mut cells.rho;
     let done = {
         #[cfg(target_arch = "x86_64")]
         {
             if P::DIM == 2 && simd {
                 let f = |v: P| [v.component(0).to_f64(), v.component(1).to_f64()];
                 // SAFETY: `simd` is set only where the processor has AVX2 and FMA.
-                unsafe { avx2::density([f(a3), f(b2), f(q.c)], n, width, inv, &mut rho) };
+                unsafe { avx2::density([f(a3), f(b2), f(q.c)], n, width, inv, rho) };
                 true
             } else {
                 false
@@ -448,38 +536,16 @@ fn draw_cubic<P: Vector>(
             *r = across2.max(zero).sqrt().sqrt().to_f64() * inv;
         }
     }
-    // Padded for the vector loops that read one cell past the last.
-    let mut cumulative = [0.0f64; MAX_CELLS + 8];
+    // Padded for the vector loops that read one cell past the last (the padding holds
+    // values from an earlier curve, which they mask).
+    let cumulative = &mut cells.cumulative;
+    cumulative[0] = 0.0;
     for k in 0..n {
         // The integral of the linear density over the cell.
         cumulative[k + 1] = cumulative[k] + (rho[k] + rho[k + 1]) * 0.5 * width;
     }
-    let total = cumulative[n];
-    // At least one piece, also for a non-finite total (NaN control points).
-    let count = (total.ceil().clamp(1.0, 1e7) as usize).max(1);
-    // Room for the pieces that fail their test and are cut (a few per hundred), so a
-    // repair does not reallocate and copy the polyline.
-    let room = count + count / 16 + 8;
-    out.points.reserve(room);
-    out.params.reserve(room);
-    let step = total / count as f64;
-    let inv_step = if total > 0.0 { count as f64 / total } else { 0.0 };
-    let plan = Plan {
-        n,
-        width,
-        rho: &rho,
-        cumulative: &cumulative,
-        count,
-        step,
-        inv_step,
-    };
-    match P::DIM {
-        1 => place::<P, 1>(this, &plan, parts, out, simd),
-        2 => place::<P, 2>(this, &plan, parts, out, simd),
-        3 => place::<P, 3>(this, &plan, parts, out, simd),
-        4 => place::<P, 4>(this, &plan, parts, out, simd),
-        _ => place::<P, 0>(this, &plan, parts, out, simd),
-    }
+    cells.total = cumulative[n];
+    (cells.n, cells.width) = (n, width);
 }
 
 /// The cubic's power form and derivative coefficients for the batch.
