@@ -34,6 +34,10 @@ fn flatten_set(c: &mut Criterion, name: &str, raw: Vec<[DVec2; 4]>) {
             b
         })
         .collect();
+    let mut whole = kurbo::BezPath::new();
+    for p in &paths {
+        whole.extend(p.iter());
+    }
     let lyon: Vec<lyon_geom::CubicBezierSegment<f64>> = raw
         .iter()
         .map(|p| {
@@ -53,10 +57,7 @@ fn flatten_set(c: &mut Criterion, name: &str, raw: Vec<[DVec2; 4]>) {
         g.throughput(Throughput::Elements(ours_segments as u64));
         g.bench_function(BenchmarkId::new("inbetween flatten_to", ours_segments), |b| {
             // One polyline reused across curves, as the peers stream to a callback.
-            let mut out = draw::Polyline {
-                points: Vec::new(),
-                params: Vec::new(),
-            };
+            let mut out = draw::Polyline::default();
             b.iter(|| {
                 let mut n = 0;
                 for q in &ours {
@@ -66,6 +67,19 @@ fn flatten_set(c: &mut Criterion, name: &str, raw: Vec<[DVec2; 4]>) {
                 black_box(n)
             })
         });
+        g.bench_function(
+            BenchmarkId::new("inbetween flatten_path_to", ours_segments),
+            |b| {
+                // All the curves in one call, as one run (the vertices of each curve are the
+                // same as `flatten_to`'s; the random curves are not joined end to end, which
+                // the flattener does not need).
+                let mut out = draw::Polyline::default();
+                b.iter(|| {
+                    draw::flatten_path_to(&ours, tol, &mut out);
+                    black_box(out.points.len())
+                })
+            },
+        );
         g.bench_function(BenchmarkId::new("inbetween flatten", ours_segments), |b| {
             b.iter(|| {
                 black_box(
@@ -83,6 +97,18 @@ fn flatten_set(c: &mut Criterion, name: &str, raw: Vec<[DVec2; 4]>) {
             n - paths.len()
         });
         g.throughput(Throughput::Elements(kurbo_segments as u64));
+        g.bench_function(BenchmarkId::new("kurbo flatten one path", kurbo_segments), |b| {
+            // The curves as the subpaths of one path, in one call.
+            b.iter(|| {
+                let mut n = 0usize;
+                kurbo::flatten(whole.iter(), tol, |el| {
+                    if let kurbo::PathEl::LineTo(q) = el {
+                        n += black_box(q.x) as usize & 1;
+                    }
+                });
+                n
+            })
+        });
         g.bench_function(BenchmarkId::new("kurbo flatten", kurbo_segments), |b| {
             b.iter(|| {
                 let mut n = 0usize;

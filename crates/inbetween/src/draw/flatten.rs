@@ -3,23 +3,35 @@
 //! For a cubic the distance between a short piece of parameter length `h` and its chord
 //! is about `h² |Q''⊥| / 8`, where `Q''⊥` is the part of `Q''` across the curve, so the
 //! fewest segments that honour a tolerance `τ` follow the density
-//! `g(t) = √(|Q''⊥(t)| / 8τ)` (in arc length, `√(|κ| / 8τ) ds`). The flattener samples
-//! `g` at the ends of a few cells, takes it as linear within each, places `⌈∫g⌉`
-//! vertices at equal steps of the integral (aiming at `0.95 τ` to leave room for the
-//! approximation), then proves every piece within `τ`: first with a cheap bound from the
-//! piece's control points (no square root), then, for the pieces it cannot prove, with
-//! the exact deviation in closed form, and cuts any piece that really exceeds `τ` into
-//! parts that are tested the same way. The tolerance is therefore guaranteed, and the
-//! count stays close to the asymptotic optimum.
+//! `g(t) = √(|Q''⊥(t)| / 8τ)` (in arc length, `√(|κ| / 8τ) ds`). The flattener places
+//! `⌈∫g⌉` vertices at equal steps of the integral, aiming a little inside `τ` to leave
+//! room for the approximation, then proves every piece within `τ` and cuts any piece
+//! that really exceeds it into parts that are tested the same way. The tolerance is
+//! therefore guaranteed, and the count stays close to the asymptotic optimum.
 //!
-//! The placement only has to be good, not exact (every piece is tested), so on x86-64
-//! processors with AVX2 and FMA the density and the vertices of cells of up to 16
-//! vertices are computed in `f32` from the reciprocal and reciprocal-square-root
-//! estimates (a fixed number of vectors per cell, so no branch on each cell's count),
-//! while the points, derivatives and tests stay in `f64`, 48 pieces at a time in
-//! structure-of-arrays form, four per vector. A piece that fails is halved and both
-//! halves tested in the same vectors; only where a half fails does the scalar repair
-//! run.
+//! * **Placement.** For a parabola (every piece of a TrueType outline is one) the
+//!   integral has a closed form up to one special function, inverted by R. Levien's
+//!   approximation (`avx2::Parabola`): no cells. Other cubics sample `g` at the ends of
+//!   4 to 32 cells, take it as linear within each and invert the piecewise-quadratic
+//!   integral, aiming at `0.95 τ`.
+//! * **Proof.** In the plane, `Q - chord = (t - t0)(t - t1) W(t)` with `W` linear, which
+//!   bounds a piece's distance to its chord from the power form alone, without a
+//!   division or a root and exactly for a parabola (`chord_bound_holds`); the pieces it
+//!   cannot prove get the largest distance itself (the roots of a quadratic), and pieces
+//!   whose curve runs past the chord's ends (cusps, needle-sharp turns) the exact test of
+//!   their control points. Values of more components use a bound from the pieces'
+//!   control points (`cheap_bound_holds`).
+//! * **Vectors.** The placement only has to be good, not exact, so on x86-64 processors
+//!   with AVX2 and FMA the density and the vertices of cells of up to 16 vertices are
+//!   computed in `f32` from the reciprocal and reciprocal-square-root estimates (a fixed
+//!   number of vectors per cell, so no branch on each cell's count), while the points
+//!   and the tests stay in `f64`, 48 pieces at a time, four per vector. A piece that
+//!   fails is halved and both halves tested in the same vectors; only where a half
+//!   fails does the scalar repair run.
+//! * **Runs.** A path or a spline is flattened as a run (`flatten_path`,
+//!   `Flatten::flatten_run_into`): each cubic is planned (its floor, flat test,
+//!   parabola or cells) before the one before it is drawn, so the chains of roots and
+//!   divisions of short curves overlap.
 
 use crate::curve::{Curve, Differentiable};
 use crate::curves::{Bezier, CubicBez, CubicHermite, CubicPoly, Line, Polynomial, QuadBez};
@@ -224,17 +236,20 @@ impl<P: Vector> Flatten for CubicBez<P> {
     /// The cubic flattener.
     ///
     /// The fewest segments follow the density `ρ(t) = √(|Q''⊥| / 8τ)` (the part of
-    /// `Q''` across the tangent). `ρ` is sampled at the ends of up to 32 cells (one per
-    /// four segments of Wang's uniform count `√(max|Q''| / 8τ)`), taken as linear
-    /// within each cell, and the vertices placed at equal steps of its integral (the
-    /// inverse of a quadratic within a cell), aiming at `0.95 τ`. Every piece is then
-    /// tested with a cheap rigorous bound from its control points (see
-    /// `cheap_bound_holds`), 48 pieces at a time in structure-of-arrays `f64` (AVX2 and
-    /// FMA intrinsics for plane curves where the processor has them); pieces it cannot
-    /// prove get the exact deviation (in closed form when the inner control points
-    /// project onto the chord, else bounded by their distance to it), and those that
-    /// exceed the tolerance are halved (plane curves, in the same vectors) or cut into
-    /// `⌈√(deviation / 0.95τ)⌉` parts until they pass.
+    /// `Q''` across the tangent). A parabola (`|3a| ≤ |b|/1024` in the power form) has
+    /// its vertices in closed form at equal steps of `∫ρ` (see `avx2::Parabola`),
+    /// aiming at `0.98 τ`, where the processor has AVX2 and FMA; otherwise `ρ` is sampled
+    /// at the ends of up to 32 cells (one per four segments of Wang's uniform count
+    /// `√(max|Q''| / 8τ)`), taken as linear within each cell, and the vertices placed at
+    /// equal steps of its integral (the inverse of a quadratic within a cell), aiming at
+    /// `0.95 τ`. Every piece is then proven within the tolerance, 48 pieces at a time in
+    /// structure-of-arrays `f64` (AVX2 and FMA intrinsics for plane curves where the
+    /// processor has them): in the plane by the chord-error bound of
+    /// `chord_bound_holds` and, where it cannot decide, the largest distance in closed
+    /// form; for more components by the control-point bound of `cheap_bound_holds`.
+    /// Pieces neither proves get the exact deviation of their control points, and
+    /// those that exceed the tolerance are halved (plane curves, in the same vectors)
+    /// or cut into `⌈√(deviation / 0.95τ)⌉` parts until they pass.
     fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
         #[cfg(target_arch = "x86_64")]
         {

@@ -218,13 +218,10 @@ pub(super) fn glyphs_figure() -> Entry {
         let offset = DVec2::new(0.0, -130.0 * row as f64);
         let mut segments = 0;
         for contour in glyphs.iter().flatten() {
-            let mut pts: Vec<DVec2> = Vec::new();
-            for piece in &contour.pieces {
-                let poly = draw::flatten(piece, tol);
-                segments += poly.segments();
-                let skip = usize::from(!pts.is_empty());
-                pts.extend(poly.points.iter().skip(skip).map(|&p| p + offset));
-            }
+            // The contour's pieces end to end, as one path.
+            let poly = draw::flatten_path(&contour.pieces, tol);
+            segments += poly.segments();
+            let pts: Vec<DVec2> = poly.points.iter().map(|&p| p + offset).collect();
             fig.push(Item::Polyline {
                 points: pts.clone(),
                 stroke: Stroke::solid(palette::CURVE, 1.2),
