@@ -933,12 +933,15 @@ struct Arrays<'s> {
 /// the previous vertex.
 struct Batch<'s, P: Vector, const D: usize> {
     parts: Parts<P>,
-    /// Power coefficients per component: `[a, b, c, d]`, and `Q'` as `[3a, 2b, c]`.
+    /// Power coefficients per component: `[a, b, c, d]`, and `Q'` as `[3a, 2b, c]`
+    /// (for the control-point bound and the exact test).
     coef: [[f64; 4]; D],
     first: [[f64; 3]; D],
     len: usize,
     t: &'s mut [f64; SLOTS],
     x: &'s mut [[f64; SLOTS]; D],
+    /// `Q'` at the vertices (for values that are not plane; the plane tests need only
+    /// the points).
     v: &'s mut [[f64; SLOTS]; D],
     ok: &'s mut [bool; SLOTS],
     /// The previous vertex, for values of more than four components.
@@ -1078,9 +1081,11 @@ impl<'s, P: Vector, const D: usize> Batch<'s, P, D> {
         self.len = 0;
     }
 
-    /// Evaluates the queued vertices `1..=m` (Horner for the points and for `Q'`; the
-    /// last point replaced by `end` where given) and tests every piece with the cheap
-    /// bound, returning how many passed. Plain loops over arrays, so they vectorise.
+    /// Evaluates the queued vertices `1..=m` (Horner for the points, and for `Q'` where
+    /// the test needs it; the last point replaced by `end` where given) and tests every
+    /// piece, returning how many passed: plane pieces by the chord-error bound (the
+    /// AVX2 kernel, or `chord_bound_holds`), others by the control-point bound. Plain
+    /// loops over arrays, so they vectorise.
     #[inline(always)]
     fn evaluate_and_test(&mut self, m: usize, end: Option<P>) -> usize {
         let m = m.min(FULL);
@@ -1154,7 +1159,7 @@ impl<'s, P: Vector, const D: usize> Batch<'s, P, D> {
         passed
     }
 
-    /// Sends piece `j`, which failed the cheap bound, through the exact test.
+    /// Sends piece `j`, which its bound could not prove, through the exact test.
     #[cold]
     #[inline(never)]
     fn emit_failed(&self, j: usize, out: &mut Polyline<P>) {
@@ -1227,7 +1232,7 @@ impl<'s, P: Vector, const D: usize> Batch<'s, P, D> {
         }
     }
 
-    /// The exact test for a plane piece from `a` to `b` that failed the cheap bound, and
+    /// The exact test for a plane piece from `a` to `b` that its bound could not prove, and
     /// its repair: the piece is emitted if its deviation (in closed form when its inner
     /// control points project onto the chord, else bounded by their distance to the
     /// chord segment) is within the tolerance, otherwise cut into
