@@ -11,7 +11,7 @@
 //!
 //! * **Placement.** For a parabola (every piece of a TrueType outline is one) the
 //!   integral has a closed form up to one special function, inverted by R. Levien's
-//!   approximation (`avx2::Parabola`): no cells. Other cubics sample `g` at the ends of
+//!   approximation (`Parabola`): no cells. Other cubics sample `g` at the ends of
 //!   4 to 32 cells, take it as linear within each and invert the piecewise-quadratic
 //!   integral, aiming at `0.95 τ`.
 //! * **Proof.** In the plane, `Q - chord = (t - t0)(t - t1) W(t)` with `W` linear, which
@@ -237,8 +237,8 @@ impl<P: Vector> Flatten for CubicBez<P> {
     ///
     /// The fewest segments follow the density `ρ(t) = √(|Q''⊥| / 8τ)` (the part of
     /// `Q''` across the tangent). A parabola (`|3a| ≤ |b|/1024` in the power form) has
-    /// its vertices in closed form at equal steps of `∫ρ` (see `avx2::Parabola`),
-    /// aiming at `0.98 τ`, where the processor has AVX2 and FMA; otherwise `ρ` is sampled
+    /// its vertices in closed form at equal steps of `∫ρ` (see `Parabola`),
+    /// aiming at `0.98 τ` (in the plane); otherwise `ρ` is sampled
     /// at the ends of up to 32 cells (one per four segments of Wang's uniform count
     /// `√(max|Q''| / 8τ)`), taken as linear within each cell, and the vertices placed at
     /// equal steps of its integral (the inverse of a quadratic within a cell), aiming at
@@ -361,10 +361,9 @@ fn flatten_cubic<P: Vector>(
 enum Front<P: Vector> {
     /// Within the tolerance of its chord: one segment.
     Flat,
-    /// Nearly a parabola: vertices in closed form (plane curves with AVX2 and FMA), at
-    /// the tolerance raised to its floor.
-    #[cfg(target_arch = "x86_64")]
-    Parabola(avx2::Parabola, [[f64; 4]; 2], P::Scalar),
+    /// Nearly a parabola (plane curves): vertices in closed form, at the tolerance
+    /// raised to its floor.
+    Parabola(Parabola, [[f64; 4]; 2], P::Scalar),
     /// The density cells, at the tolerance raised to its floor.
     Cells(P::Scalar),
 }
@@ -406,12 +405,23 @@ fn plan_front<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool) -> Fron
     if flat_within(this, tol) {
         return Front::Flat;
     }
-    #[cfg(target_arch = "x86_64")]
-    if P::DIM == 2 && simd {
+    if P::DIM == 2 {
         let coef = [power_form(this, 0), power_form(this, 1)];
         let f = |k: usize| [coef[0][k], coef[1][k]];
-        // SAFETY: `simd` is set only where the processor has AVX2 and FMA.
-        if let Some(parabola) = unsafe { avx2::Parabola::new(f(0), f(1), f(2), tol.to_f64()) } {
+        let parabola = {
+            #[cfg(target_arch = "x86_64")]
+            {
+                if simd {
+                    // SAFETY: `simd` is set only where the processor has AVX2 and FMA.
+                    unsafe { Parabola::new_avx2(f(0), f(1), f(2), tol.to_f64()) }
+                } else {
+                    Parabola::new(f(0), f(1), f(2), tol.to_f64())
+                }
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            Parabola::new(f(0), f(1), f(2), tol.to_f64())
+        };
+        if let Some(parabola) = parabola {
             return Front::Parabola(parabola, coef, tol);
         }
     }
@@ -436,11 +446,13 @@ fn draw_cubic<P: Vector>(
             out.params.push(offset + scale);
             return;
         }
-        #[cfg(target_arch = "x86_64")]
         Front::Parabola(parabola, coef, tol) => {
-            if !parabola_in_one_pass(this, &parabola, &coef, tol, offset, scale, out) {
-                place_parabola(this, &parabola, cubic_parts(this, tol, offset, scale), out);
+            #[cfg(target_arch = "x86_64")]
+            if simd && parabola_in_one_pass(this, &parabola, &coef, tol, offset, scale, out) {
+                return;
             }
+            let _ = coef;
+            place_parabola(this, &parabola, cubic_parts(this, tol, offset, scale), out, simd);
             return;
         }
         Front::Cells(tol) => tol,
@@ -780,7 +792,7 @@ fn place_with<P: Vector, const D: usize>(
 #[inline(always)]
 fn parabola_in_one_pass<P: Vector>(
     this: &CubicBez<P>,
-    parabola: &avx2::Parabola,
+    parabola: &Parabola,
     coef: &[[f64; 4]; 2],
     tol: P::Scalar,
     offset: P::Scalar,
@@ -796,7 +808,7 @@ fn parabola_in_one_pass<P: Vector>(
         t[0] = 0.0;
         // SAFETY: the plane batch runs only where the processor has AVX2 and FMA; the
         // vectors end by slot `CHUNK + 3 < SLOTS`.
-        unsafe { parabola.place(1, count - 1, 1, t) };
+        unsafe { parabola.place_avx2(1, count - 1, 1, t) };
         t[count] = 1.0;
         let (first, rest) = x.split_at_mut(1);
         let (xs, ys) = (&mut first[0], &mut rest[0]);
@@ -874,14 +886,15 @@ fn power_form<P: Vector>(curve: &CubicBez<P>, d: usize) -> [f64; 4] {
 }
 
 /// Places the vertices of a (nearly) quadratic plane cubic at equal steps of the
-/// parabola's integral (see `avx2::Parabola`) and sends them through the plane batch.
-#[cfg(target_arch = "x86_64")]
+/// parabola's integral (see [`Parabola`]) and sends them through the plane batch
+/// (`simd`: the processor has AVX2 and FMA).
 #[inline(always)]
 fn place_parabola<P: Vector>(
     this: &CubicBez<P>,
-    parabola: &avx2::Parabola,
+    parabola: &Parabola,
     parts: Parts<P>,
     out: &mut Polyline<P>,
+    simd: bool,
 ) {
     let count = parabola.count;
     let room = count + count / 16 + 8;
@@ -889,14 +902,22 @@ fn place_parabola<P: Vector>(
     out.params.reserve(room);
     SCRATCH.with_borrow_mut(|scratch| {
         let Scratch { t, x, v, ok, mid, .. } = scratch;
-        let mut batch = Batch::<P, 2>::new(this, parts, true, Arrays { t, x, v, ok, mid });
+        let mut batch = Batch::<P, 2>::new(this, parts, simd, Arrays { t, x, v, ok, mid });
         // Vertices 1..count; the last, at t = 1, is the curve's end.
         let mut placed = 1;
         while placed < count {
             let take = (CHUNK - batch.len).min(count - placed);
-            // SAFETY: the plane batch runs only where the processor has AVX2 and FMA;
-            // `len + take <= CHUNK`, so the vectors end by slot `CHUNK + 4 < SLOTS`.
-            unsafe { parabola.place(placed, take, batch.len + 1, batch.t) };
+            let base = batch.len + 1;
+            #[cfg(target_arch = "x86_64")]
+            if simd {
+                // SAFETY: `simd` is set only where the processor has AVX2 and FMA;
+                // `len + take <= CHUNK`, so the vectors end by slot `CHUNK + 4 < SLOTS`.
+                unsafe { parabola.place_avx2(placed, take, base, batch.t) };
+            } else {
+                parabola.place(placed, take, base, batch.t);
+            }
+            #[cfg(not(target_arch = "x86_64"))]
+            parabola.place(placed, take, base, batch.t);
             batch.len += take;
             placed += take;
             if batch.len >= CHUNK {
@@ -905,6 +926,147 @@ fn place_parabola<P: Vector>(
         }
         batch.finish(this.p3, out);
     });
+}
+
+/// The vertex placement of a cubic that is a parabola to within a part in a thousand of
+/// its second derivative (`|3a| ≤ |b|/1024`, every TrueType outline piece), from the
+/// parabola `Q' = 2b t + c`, in closed form: no cells.
+///
+/// With `Q'' = 2b` constant, `K = Q'' × Q'` is constant and `|Q'(t)|² = |2b|²(t - t*)² +
+/// K²/|2b|²` with `t* = -(2b·c)/|2b|²`. The density `√(|Q''⊥|/8τ) = √(|K|/(8τ|Q'|))`
+/// integrates, with `u = |2b|²(t - t*)/(2|K|)`, to `S·I(u)`, where
+/// `I(u) = ∫₀ᵘ (1 + 4s²)^(-1/4) ds` and `S = |K| |2b|^(-3/2) / √(2τ)`. `I` has no
+/// elementary form; its inverse is within 0.2 % of `J(y) = y(1 - β + √(β² + y²/4))`
+/// with `β = 0.39` (R. Levien's approximation, "Flattening quadratic Béziers", 2019),
+/// and the vertices are placed at equal steps of `J⁻¹`, the ends found by one Newton
+/// step on `J` from Levien's approximation of `I`. The step in the true integral then
+/// varies by at most 0.25 % (measured against a 30-digit quadrature), so the pieces aim
+/// at `0.98 τ`. Every piece is still tested on the cubic itself.
+#[derive(Clone, Copy)]
+struct Parabola {
+    /// `t*` and `2|K|/|2b|²` (so `t = t* + k u`), mapped so that the ends fall on
+    /// exactly 0 and 1.
+    apex: f64,
+    k: f64,
+    /// `J⁻¹` at the ends, and its step per vertex.
+    y0: f64,
+    step: f64,
+    /// Pieces of the curve.
+    count: usize,
+}
+
+/// Levien's constant in `J` (see [`Parabola`]).
+const BETA: f64 = 0.39;
+
+/// Levien's constant in his approximation of `I` (see [`Parabola`]).
+const LEVIEN_DELTA: f64 = 0.67;
+
+/// The share of the tolerance a parabola's pieces aim at (see [`Parabola`]).
+const PARABOLA_AIM: f64 = 0.98;
+
+impl Parabola {
+    /// The placement for the cubic `a t³ + b t² + c t + d` (per component) at tolerance
+    /// `tol`, or `None` if it is not nearly a parabola, if it is straight (`K = 0`: a
+    /// line traced back and forth, which the cells handle) or if its apex is so far
+    /// outside `[0, 1]` that `t = t* + k u` would lose digits.
+    fn new(a: [f64; 2], b: [f64; 2], c: [f64; 2], tol: f64) -> Option<Self> {
+        Self::build(
+            a,
+            b,
+            c,
+            tol,
+            |u| u.map(levien_inverse),
+            // As `place` computes `t`.
+            |k, apex, y| y.map(|y| apex + k * levien_j(y)),
+        )
+    }
+
+    /// `new` with the inverse of `J` at the two ends (`inverse`) and the vertices'
+    /// parameter `t* + k J(y)` as the placement computes it (`at`) given.
+    #[inline(always)]
+    fn build(
+        a: [f64; 2],
+        b: [f64; 2],
+        c: [f64; 2],
+        tol: f64,
+        inverse: impl Fn([f64; 2]) -> [f64; 2],
+        at: impl Fn(f64, f64, [f64; 2]) -> [f64; 2],
+    ) -> Option<Self> {
+        let b2 = [2.0 * b[0], 2.0 * b[1]];
+        let a2 = b2[0] * b2[0] + b2[1] * b2[1];
+        let cubic = 9.0 * (a[0] * a[0] + a[1] * a[1]);
+        let kappa = (b2[0] * c[1] - b2[1] * c[0]).abs();
+        let dot = b2[0] * c[0] + b2[1] * c[1];
+        // |t*| = |dot|/a2 ≤ 10⁶ and |K| not negligible against |2b||c|.
+        if !(cubic * 1_048_576.0 <= 0.25 * a2
+            && kappa > 1e-9 * a2.sqrt() * (c[0].abs() + c[1].abs())
+            && dot.abs() <= 1e6 * a2
+            && a2 < 1e300)
+        {
+            return None;
+        }
+        let apex = -dot / a2;
+        let inv_2k = 0.5 / kappa;
+        // u at t = 0 and t = 1.
+        let u = [dot * inv_2k, (a2 + dot) * inv_2k];
+        if !(u[0].abs() <= 1e12 && u[1].abs() <= 1e12) {
+            return None;
+        }
+        let [y0, y1] = inverse(u);
+        let scale = kappa / (a2 * a2.sqrt()).sqrt() / (2.0 * PARABOLA_AIM * tol).sqrt();
+        let total = scale * (y1 - y0);
+        if !(0.0..1e7).contains(&total) {
+            return None;
+        }
+        let count = (total.ceil() as usize).max(1);
+        // The ends as the vertices compute them, `t* + k J(y)`, and the map that takes
+        // them to exactly 0 and 1 (so the first and last vertices keep their order next
+        // to the ends however fine the steps; the Newton step leaves `J(y)` within
+        // 5·10⁻⁴ of `u`, and the map moves the vertices by no more).
+        let k = 2.0 * kappa / a2;
+        let [lo, hi] = at(k, apex, [y0, y1]);
+        let inv = 1.0 / (hi - lo);
+        if !(inv > 0.0 && inv < 1e300) {
+            return None;
+        }
+        Some(Parabola {
+            apex: (apex - lo) * inv,
+            k: k * inv,
+            y0,
+            step: (y1 - y0) / count as f64,
+            count,
+        })
+    }
+
+    /// Writes the parameters of vertices `first..first + take` into
+    /// `t[base..base + take]`: `t = t* + k J(y0 + i·step)`, kept within `[0, 1]`.
+    fn place(&self, first: usize, take: usize, base: usize, t: &mut [f64; SLOTS]) {
+        let y0 = self.y0 + self.step * first as f64;
+        for (i, slot) in t[base..base + take].iter_mut().enumerate() {
+            let y = y0 + self.step * i as f64;
+            *slot = (self.apex + self.k * levien_j(y)).clamp(0.0, 1.0);
+        }
+    }
+}
+
+/// Levien's `J(y) = y (1 - β + √(β² + y²/4))`, within 0.2 % of the inverse of the
+/// parabola integral `I` (see [`Parabola`]).
+#[inline(always)]
+fn levien_j(y: f64) -> f64 {
+    y * ((1.0 - BETA) + (BETA * BETA + 0.25 * (y * y)).sqrt())
+}
+
+/// `J⁻¹(u)`: Levien's `I(u) ≈ u / (1 - δ + (δ⁴ + u²/4)^¼)` (within 3 %), then one
+/// Newton step on `J(y) = u`, `y ← y - (J(y) - u) r / ((1 - β + r) r + y²/4)` with
+/// `r = √(β² + y²/4)`.
+#[inline(always)]
+fn levien_inverse(u: f64) -> f64 {
+    let d4 = LEVIEN_DELTA * LEVIEN_DELTA * LEVIEN_DELTA * LEVIEN_DELTA;
+    let y = u / ((1.0 - LEVIEN_DELTA) + (d4 + 0.25 * (u * u)).sqrt().sqrt());
+    let quarter_y2 = 0.25 * (y * y);
+    let r = (BETA * BETA + quarter_y2).sqrt();
+    let base = (1.0 - BETA) + r;
+    y - (y * base - u) * r / (base * r + quarter_y2)
 }
 
 /// A cell of the density: linear from `r0` with twice its slope `sigma2`, over
@@ -1568,7 +1730,7 @@ struct Piece<P: Vector> {
 /// The batch's kernels written with AVX2 and FMA intrinsics, four pieces per vector.
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
-    use super::{CHUNK, Cell, FULL, MAX_CELLS, SLOTS};
+    use super::{BETA, CHUNK, Cell, FULL, LEVIEN_DELTA, MAX_CELLS, Parabola, SLOTS};
     use std::arch::x86_64::*;
 
     /// The density `ρ = √(|Q''⊥|) · inv` at `t = k · width` for `k = 0..=n` into `rho`
@@ -1876,136 +2038,31 @@ mod avx2 {
         }
     }
 
-    /// The vertex placement of a cubic that is a parabola to within a part in a thousand
-    /// of its second derivative (`|3a| ≤ |b|/1024`, every TrueType outline piece), from
-    /// the parabola `Q' = 2b t + c`, in closed form: no cells.
-    ///
-    /// With `Q'' = 2b` constant, `K = Q'' × Q'` is constant and `|Q'(t)|² = |2b|²(t - t*)² +
-    /// K²/|2b|²` with `t* = -(2b·c)/|2b|²`. The density `√(|Q''⊥|/8τ) = √(|K|/(8τ|Q'|))`
-    /// integrates, with `u = |2b|²(t - t*)/(2|K|)`, to `S·I(u)`, where
-    /// `I(u) = ∫₀ᵘ (1 + 4s²)^(-1/4) ds` and `S = |K| |2b|^(-3/2) / √(2τ)`. `I` has no
-    /// elementary form; its inverse is within 0.2 % of `J(y) = y(1 - β + √(β² + y²/4))`
-    /// with `β = 0.39` (R. Levien's approximation, "Flattening quadratic Béziers", 2019),
-    /// and the vertices are placed at equal steps of `J⁻¹`, the ends found by one Newton
-    /// step on `J` from Levien's approximation of `I`. The step in the true integral then
-    /// varies by at most 0.25 % (measured against a 30-digit quadrature), so the pieces
-    /// aim at `0.98 τ`. Every piece is still tested on the cubic itself.
-    #[derive(Clone, Copy)]
-    pub(super) struct Parabola {
-        /// `t*` and `2|K|/|2b|²` (so `t = t* + k u`), mapped so that the ends fall on
-        /// exactly 0 and 1.
-        apex: f64,
-        k: f64,
-        /// `J⁻¹` at the ends, and its step per vertex.
-        y0: f64,
-        step: f64,
-        /// Pieces of the curve.
-        pub(super) count: usize,
-    }
-
-    /// Levien's constant in `J` (see [`Parabola`]).
-    const BETA: f64 = 0.39;
-
-    /// The share of the tolerance a parabola's pieces aim at (see [`Parabola`]).
-    const PARABOLA_AIM: f64 = 0.98;
-
     impl Parabola {
-        /// The placement for the cubic `a t³ + b t² + c t + d` (per component) at
-        /// tolerance `tol`, or `None` if it is not nearly a parabola, if it is straight
-        /// (`K = 0`: a line traced back and forth, which the cells handle) or if its
-        /// apex is so far outside `[0, 1]` that `t = t* + k u` would lose digits.
+        /// [`Parabola::new`] with the end inverses from `f32` estimates (see
+        /// `inverse_j`), two values per vector.
         ///
         /// # Safety
         /// The processor must have AVX2 and FMA.
         #[target_feature(enable = "avx2,fma")]
         #[inline]
-        pub(super) fn new(a: [f64; 2], b: [f64; 2], c: [f64; 2], tol: f64) -> Option<Self> {
-            let b2 = [2.0 * b[0], 2.0 * b[1]];
-            let a2 = b2[0] * b2[0] + b2[1] * b2[1];
-            let cubic = 9.0 * (a[0] * a[0] + a[1] * a[1]);
-            let kappa = (b2[0] * c[1] - b2[1] * c[0]).abs();
-            let dot = b2[0] * c[0] + b2[1] * c[1];
-            // |t*| = |dot|/a2 ≤ 10⁶ and |K| not negligible against |2b||c|.
-            if !(cubic * 1_048_576.0 <= 0.25 * a2
-                && kappa > 1e-9 * a2.sqrt() * (c[0].abs() + c[1].abs())
-                && dot.abs() <= 1e6 * a2
-                && a2 < 1e300)
-            {
-                return None;
-            }
-            let apex = -dot / a2;
-            let inv_2k = 0.5 / kappa;
-            // u at t = 0 and t = 1, in two lanes.
-            let u = _mm_mul_pd(_mm_setr_pd(dot, a2 + dot), _mm_set1_pd(inv_2k));
-            let wide = _mm_cmp_pd(_mm_andnot_pd(_mm_set1_pd(-0.0), u), _mm_set1_pd(1e12), _CMP_LE_OQ);
-            if _mm_movemask_pd(wide) != 0b11 {
-                return None;
-            }
-            let y = Self::inverse_j(u);
-            let (y0, y1) = (_mm_cvtsd_f64(y), _mm_cvtsd_f64(_mm_unpackhi_pd(y, y)));
-            let scale = kappa / (a2 * a2.sqrt()).sqrt() / (2.0 * PARABOLA_AIM * tol).sqrt();
-            let total = scale * (y1 - y0);
-            if !(0.0..1e7).contains(&total) {
-                return None;
-            }
-            let count = (total.ceil() as usize).max(1);
-            // The ends as the vertices compute them, `t* + k J(y)`, and the map that
-            // takes them to exactly 0 and 1 (so the first and last vertices keep their
-            // order next to the ends however fine the steps; the Newton step leaves `J(y)`
-            // within 4·10⁻⁴ of `u`, and the map moves the vertices by no more).
-            let k = 2.0 * kappa / a2;
-            let ends = _mm_fmadd_pd(_mm_set1_pd(k), Self::j(y), _mm_set1_pd(apex));
-            let (lo, hi) = (_mm_cvtsd_f64(ends), _mm_cvtsd_f64(_mm_unpackhi_pd(ends, ends)));
-            let inv = 1.0 / (hi - lo);
-            if !(inv > 0.0 && inv < 1e300) {
-                return None;
-            }
-            Some(Parabola {
-                apex: (apex - lo) * inv,
-                k: k * inv,
-                y0,
-                step: (y1 - y0) / count as f64,
-                count,
-            })
-        }
-
-        /// `J` for the tests.
-        #[cfg(test)]
-        pub(super) fn j_for_test(y: __m128d) -> __m128d {
-            // SAFETY: the caller has checked for AVX2 and FMA.
-            unsafe { Self::j(y) }
-        }
-
-        /// `J(y) = y (1 - β + √(β² + y²/4))` for two values.
-        #[target_feature(enable = "avx2,fma")]
-        #[inline]
-        fn j(y: __m128d) -> __m128d {
-            let s = |c: f64| _mm_set1_pd(c);
-            let r = _mm_sqrt_pd(_mm_fmadd_pd(_mm_mul_pd(y, y), s(0.25), s(BETA * BETA)));
-            _mm_mul_pd(y, _mm_add_pd(s(1.0 - BETA), r))
-        }
-
-        /// `J⁻¹(u)` for two values: Levien's `I(u) ≈ u / (1 - δ + (δ⁴ + u²/4)^¼)`
-        /// (`δ = 0.67`, within 3 %) in `f32` from the reciprocal and reciprocal-square-root
-        /// estimates (a start, so their 10⁻³ do not matter), then one Newton step on
-        /// `J(y) = u` in `f64`, `y ← y - (J(y) - u) r / ((1 - β + r) r + y²/4)` with
-        /// `r = √(β² + y²/4)` (one division). `|u| ≤ 10¹²`.
-        #[target_feature(enable = "avx2,fma")]
-        #[inline]
-        fn inverse_j(u: __m128d) -> __m128d {
-            let s = |c: f64| _mm_set1_pd(c);
-            let f = |c: f32| _mm_set1_ps(c);
-            const DELTA: f32 = 0.67;
-            let u32 = _mm_cvtpd_ps(u);
-            let q = _mm_fmadd_ps(_mm_mul_ps(u32, u32), f(0.25), f(DELTA * DELTA * DELTA * DELTA));
-            let den = _mm_add_ps(f(1.0 - DELTA), _mm_rsqrt_ps(_mm_rsqrt_ps(q)));
-            let y = _mm_cvtps_pd(_mm_mul_ps(u32, _mm_rcp_ps(den)));
-            let quarter_y2 = _mm_mul_pd(s(0.25), _mm_mul_pd(y, y));
-            let r = _mm_sqrt_pd(_mm_add_pd(s(BETA * BETA), quarter_y2));
-            let base = _mm_add_pd(s(1.0 - BETA), r);
-            let j = _mm_mul_pd(y, base);
-            let step = _mm_div_pd(_mm_mul_pd(_mm_sub_pd(j, u), r), _mm_fmadd_pd(base, r, quarter_y2));
-            _mm_sub_pd(y, step)
+        pub(super) fn new_avx2(a: [f64; 2], b: [f64; 2], c: [f64; 2], tol: f64) -> Option<Self> {
+            let pair = |v: __m128d| [_mm_cvtsd_f64(v), _mm_cvtsd_f64(_mm_unpackhi_pd(v, v))];
+            Self::build(
+                a,
+                b,
+                c,
+                tol,
+                |[u0, u1]| pair(inverse_j(_mm_setr_pd(u0, u1))),
+                // As `place_avx2` computes `t`.
+                |k, apex, [y0, y1]| {
+                    pair(_mm_fmadd_pd(
+                        _mm_set1_pd(k),
+                        j(_mm_setr_pd(y0, y1)),
+                        _mm_set1_pd(apex),
+                    ))
+                },
+            )
         }
 
         /// Writes the parameters of vertices `first..first + take` into
@@ -2017,7 +2074,7 @@ mod avx2 {
         /// The processor must have AVX2 and FMA; `base + take + 3 <= SLOTS`.
         #[target_feature(enable = "avx2,fma")]
         #[inline]
-        pub(super) unsafe fn place(&self, first: usize, take: usize, base: usize, t: &mut [f64; SLOTS]) {
+        pub(super) unsafe fn place_avx2(&self, first: usize, take: usize, base: usize, t: &mut [f64; SLOTS]) {
             debug_assert!(base + take + 3 <= SLOTS);
             let s = _mm256_set1_pd;
             let (apex, k, step) = (s(self.apex), s(self.k), s(self.step));
@@ -2037,6 +2094,46 @@ mod avx2 {
                 i += 4;
             }
         }
+    }
+
+    /// `J(y) = y (1 - β + √(β² + y²/4))` for two values (as `levien_j`, with a fused
+    /// multiply-add).
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) fn j(y: __m128d) -> __m128d {
+        let s = |c: f64| _mm_set1_pd(c);
+        let r = _mm_sqrt_pd(_mm_fmadd_pd(_mm_mul_pd(y, y), s(0.25), s(BETA * BETA)));
+        _mm_mul_pd(y, _mm_add_pd(s(1.0 - BETA), r))
+    }
+
+    /// `inverse_j` for the tests.
+    #[cfg(test)]
+    pub(super) fn inverse_j_for_test(u: __m128d) -> __m128d {
+        // SAFETY: the caller has checked for AVX2 and FMA.
+        unsafe { inverse_j(u) }
+    }
+
+    /// `J⁻¹(u)` for two values: Levien's `I(u) ≈ u / (1 - δ + (δ⁴ + u²/4)^¼)`
+    /// (`δ = 0.67`, within 3 %) in `f32` from the reciprocal and reciprocal-square-root
+    /// estimates (a start, so their 10⁻³ do not matter), then one Newton step on
+    /// `J(y) = u` in `f64`, `y ← y - (J(y) - u) r / ((1 - β + r) r + y²/4)` with
+    /// `r = √(β² + y²/4)` (one division). `|u| ≤ 10¹²`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    fn inverse_j(u: __m128d) -> __m128d {
+        let s = |c: f64| _mm_set1_pd(c);
+        let f = |c: f32| _mm_set1_ps(c);
+        let u32 = _mm_cvtpd_ps(u);
+        let d = LEVIEN_DELTA as f32;
+        let q = _mm_fmadd_ps(_mm_mul_ps(u32, u32), f(0.25), f(d * d * d * d));
+        let den = _mm_add_ps(f(1.0 - d), _mm_rsqrt_ps(_mm_rsqrt_ps(q)));
+        let y = _mm_cvtps_pd(_mm_mul_ps(u32, _mm_rcp_ps(den)));
+        let quarter_y2 = _mm_mul_pd(s(0.25), _mm_mul_pd(y, y));
+        let r = _mm_sqrt_pd(_mm_add_pd(s(BETA * BETA), quarter_y2));
+        let base = _mm_add_pd(s(1.0 - BETA), r);
+        let j = _mm_mul_pd(y, base);
+        let step = _mm_div_pd(_mm_mul_pd(_mm_sub_pd(j, u), r), _mm_fmadd_pd(base, r, quarter_y2));
+        _mm_sub_pd(y, step)
     }
 
     /// The cubic's power form as vectors of four equal lanes, with `3a` for the
@@ -2805,13 +2902,11 @@ mod tests {
 
     /// Levien's `J` is within 0.2 % of the inverse of `I(u) = ∫₀ᵘ (1 + 4s²)^(-1/4) ds`
     /// (computed here by Simpson's rule to about 10⁻⁹), and its local step in `I` within
-    /// 0.3 %, over six decades of `u`; the parabola placement's claims rest on both.
+    /// 0.3 %, over six decades of `u`; the parabola placement's claims rest on both. The
+    /// end inverse (`levien_inverse`, and the vector kernel's from `f32` estimates) is
+    /// within 5·10⁻⁴ of `J⁻¹`.
     #[test]
-    #[cfg(target_arch = "x86_64")]
     fn levien_inverse_is_within_its_stated_error() {
-        if !vector_available() {
-            return;
-        }
         let integral = |u: f64| {
             let n = 20_000;
             let h = u / n as f64;
@@ -2821,11 +2916,17 @@ mod tests {
                 .sum();
             (f(0.0) + inner + f(u)) * h / 3.0
         };
-        // SAFETY: the processor has AVX2 and FMA (checked above).
-        let j = |y: f64| unsafe { _mm_cvtsd_f64(avx2::Parabola::j_for_test(_mm_set1_pd(y))) };
-        let (mut worst, mut worst_step) = (0.0f64, 0.0f64);
+        let j = levien_j;
+        let (mut worst, mut worst_step, mut worst_end) = (0.0f64, 0.0f64, 0.0f64);
         for k in 0..=60 {
             let u = 10f64.powf(-3.0 + k as f64 * 0.1);
+            worst_end = worst_end.max((j(levien_inverse(u)) / u - 1.0).abs());
+            #[cfg(target_arch = "x86_64")]
+            if vector_available() {
+                // SAFETY: the processor has AVX2 and FMA (checked just above).
+                let y = unsafe { _mm_cvtsd_f64(avx2::inverse_j_for_test(_mm_set1_pd(u))) };
+                worst_end = worst_end.max((j(y) / u - 1.0).abs());
+            }
             let y = integral(u);
             worst = worst.max((j(y) / u - 1.0).abs());
             // dI(J(y))/dy = I'(J(y)) J'(y), by a central difference of J.
@@ -2836,71 +2937,75 @@ mod tests {
         }
         assert!(worst < 0.002, "J off the inverse by {worst}");
         assert!(worst_step < 0.003, "J's step off by {worst_step}");
+        assert!(worst_end < 5e-4, "the end inverse off by {worst_end}");
     }
 
     /// Elevated quadratics take the closed-form placement (true cubics and straight folds
-    /// do not); their pieces come out balanced (every piece's exact deviation within 10 %
-    /// of the others'), all within the tolerance, at the asymptotic count for the aim,
-    /// and the pieces are rarely cut (only where a needle-sharp apex sends a piece to the
-    /// control-point test).
+    /// do not), on the portable path and the vector one; their pieces come out balanced
+    /// (every piece's exact deviation within 10 % of the others'), all within the
+    /// tolerance, at the asymptotic count for the aim, and the pieces are rarely cut (only
+    /// where a needle-sharp apex sends a piece to the control-point test).
     #[test]
-    #[cfg(target_arch = "x86_64")]
     fn parabola_placement_balances_the_pieces() {
-        if !vector_available() {
-            return;
-        }
-        let parabola = |c: &CubicBez<DVec2>, tol: f64| {
-            let q = c.to_poly();
-            // SAFETY: the processor has AVX2 and FMA (checked above).
-            unsafe { avx2::Parabola::new(q.a.to_array(), q.b.to_array(), q.c.to_array(), tol) }
+        let paths: &[bool] = if vector_available() {
+            &[false, true]
+        } else {
+            &[false]
         };
-        let at = |x: f64, y: f64| DVec2::new(x, y);
-        assert!(
-            parabola(
-                &CubicBez::new(at(0.0, 0.0), at(0.0, 1.0), at(1.0, 1.0), at(1.0, 0.0)),
-                0.01
-            )
-            .is_none()
-        );
-        let fold = crate::QuadBez::new(at(0.0, 0.0), at(1000.0, 0.0), at(200.0, 0.0)).elevate();
-        assert!(parabola(&fold, 0.01).is_none());
-        let mut next = crate::testing::uniform(0xC0FF_EE00_1234_5678);
-        let (mut balanced, mut cut) = (0, 0);
-        for _ in 0..200 {
-            let mut p = || at(next() * 1000.0, next() * 1000.0);
-            let c = crate::QuadBez::new(p(), p(), p()).elevate();
-            for tol in [0.1, 0.01] {
-                let plan = parabola(&c, tol).expect("an elevated quadratic is a parabola");
-                let out = flatten_with(&c, tol, true);
-                if out.segments() != plan.count {
-                    // A piece whose curve runs past its chord's ends (by a needle-sharp
-                    // apex) goes to the control-point test, which may cut it.
-                    cut += 1;
-                    continue;
+        for &simd in paths {
+            let parabola = |c: &CubicBez<DVec2>, tol: f64| {
+                let q = c.to_poly();
+                let (a, b, c) = (q.a.to_array(), q.b.to_array(), q.c.to_array());
+                #[cfg(target_arch = "x86_64")]
+                if simd {
+                    // SAFETY: the processor has AVX2 and FMA (`vector_available`).
+                    return unsafe { Parabola::new_avx2(a, b, c, tol) };
                 }
-                let optimum = crate::draw::optimal_segments(&c, tol);
-                assert!(
-                    plan.count as f64 <= (optimum / 0.98f64.sqrt() * 1.003).ceil(),
-                    "{} pieces for an optimum of {optimum}",
-                    plan.count
-                );
-                let deviations: Vec<f64> = out
-                    .params
-                    .windows(2)
-                    .map(|w| piece_deviation(&c, w[0], w[1]))
-                    .collect();
-                let (low, high) = deviations
-                    .iter()
-                    .fold((f64::INFINITY, 0.0f64), |(l, h), &d| (l.min(d), h.max(d)));
-                assert!(high <= tol, "{high} over {tol}");
-                if deviations.len() >= 8 {
-                    assert!(low >= 0.9 * high, "pieces from {low} to {high}");
-                    balanced += 1;
+                Parabola::new(a, b, c, tol)
+            };
+            let at = |x: f64, y: f64| DVec2::new(x, y);
+            let cubic = CubicBez::new(at(0.0, 0.0), at(0.0, 1.0), at(1.0, 1.0), at(1.0, 0.0));
+            assert!(parabola(&cubic, 0.01).is_none());
+            let fold = crate::QuadBez::new(at(0.0, 0.0), at(1000.0, 0.0), at(200.0, 0.0)).elevate();
+            assert!(parabola(&fold, 0.01).is_none());
+            let mut next = crate::testing::uniform(0xC0FF_EE00_1234_5678);
+            let (mut balanced, mut cut) = (0, 0);
+            for _ in 0..200 {
+                let mut p = || at(next() * 1000.0, next() * 1000.0);
+                let c = crate::QuadBez::new(p(), p(), p()).elevate();
+                for tol in [0.1, 0.01] {
+                    let plan = parabola(&c, tol).expect("an elevated quadratic is a parabola");
+                    let out = flatten_with(&c, tol, simd);
+                    if out.segments() != plan.count {
+                        // A piece whose curve runs past its chord's ends (by a needle-sharp
+                        // apex) goes to the control-point test, which may cut it.
+                        cut += 1;
+                        continue;
+                    }
+                    let optimum = crate::draw::optimal_segments(&c, tol);
+                    assert!(
+                        plan.count as f64 <= (optimum / 0.98f64.sqrt() * 1.003).ceil(),
+                        "{} pieces for an optimum of {optimum}",
+                        plan.count
+                    );
+                    let deviations: Vec<f64> = out
+                        .params
+                        .windows(2)
+                        .map(|w| piece_deviation(&c, w[0], w[1]))
+                        .collect();
+                    let (low, high) = deviations
+                        .iter()
+                        .fold((f64::INFINITY, 0.0f64), |(l, h), &d| (l.min(d), h.max(d)));
+                    assert!(high <= tol, "{high} over {tol}");
+                    if deviations.len() >= 8 {
+                        assert!(low >= 0.9 * high, "pieces from {low} to {high}");
+                        balanced += 1;
+                    }
                 }
             }
+            assert!(balanced > 100, "{balanced} curves of 8 pieces or more");
+            assert!(cut * 100 <= 400 * 3, "{cut} of 400 cut (simd: {simd})");
         }
-        assert!(balanced > 100, "{balanced} curves of 8 pieces or more");
-        assert!(cut * 100 <= 400 * 3, "{cut} of 400 cut");
     }
 
     /// Whether the AVX2 flattener can run on this processor.
