@@ -451,6 +451,7 @@ fn draw_cubic<P: Vector>(
             if simd && parabola_in_one_pass(this, &parabola, &coef, tol, offset, scale, out) {
                 return;
             }
+            // (`coef` serves the one-pass path, on x86-64.)
             let _ = coef;
             place_parabola(this, &parabola, cubic_parts(this, tol, offset, scale), out, simd);
             return;
