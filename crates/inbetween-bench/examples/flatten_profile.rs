@@ -29,6 +29,7 @@ fn main() {
             .into_iter()
             .filter(|p| !straight(p))
             .collect(),
+        "many" => inbetween_bench::box_cubics(10_000, 42),
         _ => inbetween_bench::box_cubics(2_000, 42),
     };
     let curves: Vec<CubicBez<DVec2>> = source
@@ -40,6 +41,7 @@ fn main() {
         params: Vec::with_capacity(1 << 16),
     };
     let mut best = f64::INFINITY;
+    let mut times = Vec::with_capacity(rounds);
     let mut n = 0;
     for _ in 0..rounds {
         n = 0;
@@ -48,6 +50,7 @@ fn main() {
             inbetween::draw::flatten_path_to(&curves, tol, &mut out);
             n = out.points.len() - 1;
             best = best.min(start.elapsed().as_secs_f64());
+            times.push(start.elapsed().as_secs_f64());
             continue;
         }
         for c in &curves {
@@ -59,11 +62,15 @@ fn main() {
             n += out.points.len() - 1;
         }
         best = best.min(start.elapsed().as_secs_f64());
+        times.push(start.elapsed().as_secs_f64());
     }
+    times.sort_by(f64::total_cmp);
+    let median = times[times.len() / 2];
     println!(
-        "{n} segments, fastest round {:.3} ms, {:.1} segments/µs, {:.1} ns a curve",
+        "{n} segments, fastest round {:.3} ms, {:.1} segments/µs (median {:.1}), {:.1} ns a curve",
         best * 1e3,
         n as f64 / best / 1e6,
+        n as f64 / median / 1e6,
         best * 1e9 / curves.len() as f64
     );
 }

@@ -214,7 +214,7 @@ const CELL_WIDTH: [f64; MAX_CELLS + 1] = {
 /// cubics and the glyphs at 0.1: 0.9 gives 1.076× and 1.170× the optimum, 0.95 gives
 /// 1.056× and 1.141× (the glyphs' optimum rounded up per curve is 1.125×) for about
 /// 10 % more time on random cubics (more pieces fail and are cut).
-const AIM: f64 = 0.95;
+const AIM: f64 = 0.90;
 
 /// Pieces are evaluated and tested this many at a time, in structure-of-arrays form
 /// (48 measured 3 % faster than 32; with `WIDE` a batch then fills the 64-bit masks).
@@ -254,12 +254,14 @@ impl<P: Vector> Flatten for CubicBez<P> {
         #[cfg(target_arch = "x86_64")]
         {
             if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
-                // SAFETY: the CPU supports AVX2 and FMA, checked just above.
-                unsafe { flatten_cubic_avx2(self, tol, offset, scale, out) };
+                let wide = std::arch::is_x86_feature_detected!("avx512f");
+                // SAFETY: the CPU supports AVX2 and FMA (and AVX-512F where `wide`),
+                // checked just above.
+                unsafe { flatten_cubic_avx2(self, tol, offset, scale, out, wide) };
                 return;
             }
         }
-        flatten_cubic(self, tol, offset, scale, out, false);
+        flatten_cubic(self, tol, offset, scale, out, false, false);
     }
 
     /// The cubics in turn, each planned (`plan_cubic`) while the one before is drawn.
@@ -270,16 +272,19 @@ impl<P: Vector> Flatten for CubicBez<P> {
         #[cfg(target_arch = "x86_64")]
         {
             if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
-                // SAFETY: the CPU supports AVX2 and FMA, checked just above.
-                unsafe { flatten_cubic_run_avx2(segments, tol, &map, out) };
+                let wide = std::arch::is_x86_feature_detected!("avx512f");
+                // SAFETY: the CPU supports AVX2 and FMA (and AVX-512F where `wide`),
+                // checked just above.
+                unsafe { flatten_cubic_run_avx2(segments, tol, &map, out, wide) };
                 return;
             }
         }
-        flatten_cubic_run(segments, tol, &map, out, false);
+        flatten_cubic_run(segments, tol, &map, out, false, false);
     }
 }
 
-/// [`flatten_cubic_run`] compiled for AVX2 and FMA.
+/// [`flatten_cubic_run`] compiled for AVX2 and FMA (`wide`: the processor has AVX-512F
+/// too, for the one-pass kernel of `avx512`).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn flatten_cubic_run_avx2<P: Vector, F: Fn(usize) -> (P::Scalar, P::Scalar)>(
@@ -287,8 +292,9 @@ unsafe fn flatten_cubic_run_avx2<P: Vector, F: Fn(usize) -> (P::Scalar, P::Scala
     tol: P::Scalar,
     map: &F,
     out: &mut Polyline<P>,
+    wide: bool,
 ) {
-    flatten_cubic_run(segments, tol, map, out, true);
+    flatten_cubic_run(segments, tol, map, out, true, wide);
 }
 
 /// A run of cubics, the next one planned before this one is drawn (its plan does not
@@ -300,6 +306,7 @@ fn flatten_cubic_run<P: Vector, F: Fn(usize) -> (P::Scalar, P::Scalar)>(
     map: &F,
     out: &mut Polyline<P>,
     simd: bool,
+    wide: bool,
 ) {
     let Some(first) = segments.first() else {
         return;
@@ -316,12 +323,15 @@ fn flatten_cubic_run<P: Vector, F: Fn(usize) -> (P::Scalar, P::Scalar)>(
             ahead = plan_cubic(next, tol, simd, cells_ahead);
         }
         let (offset, scale) = map(i);
-        draw_cubic(segment, front, cells, offset, scale, out, simd);
+        draw_cubic(segment, front, cells, offset, scale, out, simd, wide);
     }
 }
 
 /// [`flatten_cubic`] compiled for AVX2 and FMA (four `f64` lanes in the evaluation and
-/// tests; the plane batch written with intrinsics).
+/// tests; the plane batch written with intrinsics; `wide`: the processor has AVX-512F
+/// too, for the one-pass kernel of `avx512`). The rest of the flattener is not compiled
+/// for AVX-512: its plans are chains of scalar roots and divisions, which the lower
+/// clock of 512-bit arithmetic slows (measured 20 % on such a chain).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 unsafe fn flatten_cubic_avx2<P: Vector>(
@@ -330,12 +340,13 @@ unsafe fn flatten_cubic_avx2<P: Vector>(
     offset: P::Scalar,
     scale: P::Scalar,
     out: &mut Polyline<P>,
+    wide: bool,
 ) {
-    flatten_cubic(curve, tol, offset, scale, out, true);
+    flatten_cubic(curve, tol, offset, scale, out, true, wide);
 }
 
 /// The body of the cubic flattener (see the [`Flatten`] implementation of [`CubicBez`]);
-/// `simd`: the processor has AVX2 and FMA (checked by the caller).
+/// `simd`: the processor has AVX2 and FMA, `wide`: AVX-512F too (checked by the caller).
 #[inline(always)]
 fn flatten_cubic<P: Vector>(
     this: &CubicBez<P>,
@@ -344,15 +355,42 @@ fn flatten_cubic<P: Vector>(
     scale: P::Scalar,
     out: &mut Polyline<P>,
     simd: bool,
+    wide: bool,
 ) {
     match plan_front(this, tol, simd) {
-        Front::Cells(tol) => {
-            let mut cells = Cells::new();
-            plan_cells(this, tol, simd, &mut cells);
-            draw_cubic(this, Front::Cells(tol), &cells, offset, scale, out, simd);
-        }
-        front => draw_cubic(this, front, &NO_CELLS, offset, scale, out, simd),
+        // (The cells are kept per thread: a new `Cells` would clear 640 bytes a curve.)
+        Front::Cells(tol) => PLANNED.with_borrow_mut(|cells| {
+            #[cfg(target_arch = "x86_64")]
+            if simd {
+                // SAFETY: `simd` is set only where the processor has AVX2 and FMA.
+                return unsafe { cells_avx2(this, tol, cells, (offset, scale), out, wide) };
+            }
+            plan_cells(this, tol, simd, cells);
+            draw_cubic(this, Front::Cells(tol), cells, offset, scale, out, simd, wide);
+        }),
+        front => draw_cubic(this, front, &NO_CELLS, offset, scale, out, simd, wide),
     }
+}
+
+/// The cells and the drawing of a cubic in `flatten_cubic`, compiled for AVX2 and FMA
+/// (a closure, as the one that lends the cells, does not take its caller's target
+/// features).
+///
+/// # Safety
+/// The processor must have AVX2 and FMA (and AVX-512F where `wide`).
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+unsafe fn cells_avx2<P: Vector>(
+    this: &CubicBez<P>,
+    tol: P::Scalar,
+    cells: &mut Cells,
+    (offset, scale): (P::Scalar, P::Scalar),
+    out: &mut Polyline<P>,
+    wide: bool,
+) {
+    plan_cells(this, tol, true, cells);
+    draw_cubic(this, Front::Cells(tol), cells, offset, scale, out, true, wide);
 }
 
 /// What a cubic's flattening decides before its first vertex (`plan_cubic`), so that a
@@ -428,8 +466,10 @@ fn plan_front<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool) -> Fron
     Front::Cells(tol)
 }
 
-/// The second half of the cubic flattener: the vertices as `front` planned them.
+/// The second half of the cubic flattener: the vertices as `front` planned them
+/// (`simd`: the processor has AVX2 and FMA, `wide`: AVX-512F too).
 #[inline(always)]
+#[allow(clippy::too_many_arguments)]
 fn draw_cubic<P: Vector>(
     this: &CubicBez<P>,
     front: Front<P>,
@@ -438,6 +478,7 @@ fn draw_cubic<P: Vector>(
     scale: P::Scalar,
     out: &mut Polyline<P>,
     simd: bool,
+    wide: bool,
 ) {
     let tol = match front {
         Front::Flat => {
@@ -475,6 +516,11 @@ fn draw_cubic<P: Vector>(
     out.params.reserve(room);
     let step = total / count as f64;
     let inv_step = if total > 0.0 { count as f64 / total } else { 0.0 };
+    #[cfg(target_arch = "x86_64")]
+    if wide && P::DIM == 2 && draw_wide(this, cells, count, tol, (offset, scale), out) {
+        return;
+    }
+    let _ = wide;
     let plan = Plan {
         n,
         width,
@@ -503,6 +549,11 @@ struct Cells {
     /// Its integral at the cells' ends, padded for the vector loops.
     cumulative: [f64; MAX_CELLS + 8],
     total: f64,
+}
+
+thread_local! {
+    /// The cells of the curve being flattened (outside a run, which keeps its own).
+    static PLANNED: std::cell::RefCell<Cells> = const { std::cell::RefCell::new(Cells::new()) };
 }
 
 /// The cells of a curve that has none (flat, or a parabola).
@@ -567,6 +618,14 @@ fn plan_cells<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool, cells: 
     // Padded for the vector loops that read one cell past the last (the padding holds
     // values from an earlier curve, which they mask).
     let cumulative = &mut cells.cumulative;
+    #[cfg(target_arch = "x86_64")]
+    if simd {
+        // SAFETY: `simd` is set only where the processor has AVX2 and FMA; `n <=
+        // MAX_CELLS`.
+        cells.total = unsafe { avx2::integrate(rho, n, width, cumulative) };
+        (cells.n, cells.width) = (n, width);
+        return;
+    }
     cumulative[0] = 0.0;
     for k in 0..n {
         // The integral of the linear density over the cell.
@@ -697,7 +756,32 @@ fn place<P: Vector, const D: usize>(
     out: &mut Polyline<P>,
     simd: bool,
 ) {
-    SCRATCH.with_borrow_mut(|scratch| place_with::<P, D>(this, plan, parts, out, simd, scratch));
+    SCRATCH.with_borrow_mut(|scratch| {
+        #[cfg(target_arch = "x86_64")]
+        if simd {
+            // SAFETY: `simd` is set only where the processor has AVX2 and FMA.
+            return unsafe { place_with_avx2::<P, D>(this, plan, parts, out, scratch) };
+        }
+        place_with::<P, D>(this, plan, parts, out, simd, scratch)
+    });
+}
+
+/// [`place_with`] compiled for AVX2 and FMA (a closure, as `place`'s, does not take its
+/// caller's target features).
+///
+/// # Safety
+/// The processor must have AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+unsafe fn place_with_avx2<P: Vector, const D: usize>(
+    this: &CubicBez<P>,
+    plan: &Plan<'_>,
+    parts: Parts<P>,
+    out: &mut Polyline<P>,
+    scratch: &mut Scratch,
+) {
+    place_with::<P, D>(this, plan, parts, out, true, scratch);
 }
 
 /// [`place`] with the batch's arrays in `scratch`.
@@ -804,35 +888,131 @@ fn parabola_in_one_pass<P: Vector>(
     if count > CHUNK {
         return false;
     }
-    SCRATCH.with_borrow_mut(|scratch| {
-        let Scratch { t, x, mid, .. } = scratch;
-        t[0] = 0.0;
-        // SAFETY: the plane batch runs only where the processor has AVX2 and FMA; the
-        // vectors end by slot `CHUNK + 3 < SLOTS`.
-        unsafe { parabola.place_avx2(1, count - 1, 1, t) };
-        t[count] = 1.0;
-        let (first, rest) = x.split_at_mut(1);
-        let (xs, ys) = (&mut first[0], &mut rest[0]);
-        xs[0] = coef[0][3];
-        ys[0] = coef[1][3];
-        let end = [this.p3.component(0).to_f64(), this.p3.component(1).to_f64()];
-        let tol2 = tol.to_f64() * tol.to_f64();
-        // SAFETY: as above; `count <= CHUNK <= FULL`.
-        let (passed, _) = unsafe { avx2::evaluate_and_test(coef, t, count, [xs, ys], mid, Some(end), tol2) };
-        if passed != ((1u64 << (count + 1)) - 1) & !1 {
-            return false;
-        }
-        let range = 1..count + 1;
+    // SAFETY: the plane batch runs only where the processor has AVX2 and FMA. (The body
+    // is a function of its own: a closure does not take its caller's target features.)
+    SCRATCH.with_borrow_mut(|scratch| unsafe {
+        parabola_one_pass_with(this, parabola, coef, tol, (offset, scale), out, scratch)
+    })
+}
+
+/// [`parabola_in_one_pass`] with its arrays.
+///
+/// # Safety
+/// The processor must have AVX2 and FMA; `parabola.count <= CHUNK`.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+unsafe fn parabola_one_pass_with<P: Vector>(
+    this: &CubicBez<P>,
+    parabola: &Parabola,
+    coef: &[[f64; 4]; 2],
+    tol: P::Scalar,
+    (offset, scale): (P::Scalar, P::Scalar),
+    out: &mut Polyline<P>,
+    scratch: &mut Scratch,
+) -> bool {
+    let count = parabola.count;
+    let Scratch { t, x, mid, .. } = scratch;
+    t[0] = 0.0;
+    // SAFETY: the processor has AVX2 and FMA (this function's condition); the vectors
+    // end by slot `CHUNK + 3 < SLOTS`.
+    unsafe { parabola.place_avx2(1, count - 1, 1, t) };
+    t[count] = 1.0;
+    let (first, rest) = x.split_at_mut(1);
+    let (xs, ys) = (&mut first[0], &mut rest[0]);
+    xs[0] = coef[0][3];
+    ys[0] = coef[1][3];
+    let end = [this.p3.component(0).to_f64(), this.p3.component(1).to_f64()];
+    let tol2 = tol.to_f64() * tol.to_f64();
+    // SAFETY: as above; `count <= CHUNK <= FULL`.
+    let (passed, _) = unsafe { avx2::evaluate_and_test(coef, t, count, [xs, ys], mid, Some(end), tol2) };
+    if passed != ((1u64 << (count + 1)) - 1) & !1 {
+        return false;
+    }
+    let range = 1..count + 1;
+    append_plane(
+        out,
+        &t[range.clone()],
+        &x[0][range.clone()],
+        &x[1][range],
+        offset,
+        scale,
+    );
+    true
+}
+
+/// A plane cubic of at most `avx512::LIMIT` pieces in one pass (see `avx512`), its
+/// vertices placed from its density `cells`, appended if every piece is proven, with the
+/// pieces that were halved (returning `true`); otherwise nothing is appended and the
+/// caller takes the AVX2 path. Called only where the processor has AVX-512F, AVX2 and
+/// FMA.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn draw_wide<P: Vector>(
+    this: &CubicBez<P>,
+    cells: &Cells,
+    count: usize,
+    tol: P::Scalar,
+    map: (P::Scalar, P::Scalar),
+    out: &mut Polyline<P>,
+) -> bool {
+    // SAFETY: the processor has AVX-512F, AVX2 and FMA (the caller's condition). (The
+    // body is a function of its own: a closure does not take its caller's target
+    // features, so it would be compiled for the baseline processor.)
+    ONE_PASS.with_borrow_mut(|wide| unsafe { draw_wide_with(this, cells, count, tol, map, out, wide) })
+}
+
+/// [`draw_wide`] with its arrays.
+///
+/// # Safety
+/// The processor must have AVX-512F, AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+unsafe fn draw_wide_with<P: Vector>(
+    this: &CubicBez<P>,
+    cells: &Cells,
+    count: usize,
+    tol: P::Scalar,
+    (offset, scale): (P::Scalar, P::Scalar),
+    out: &mut Polyline<P>,
+    wide: &mut avx512::Wide,
+) -> bool {
+    let end = [this.p3.component(0).to_f64(), this.p3.component(1).to_f64()];
+    let tol2 = tol.to_f64() * tol.to_f64();
+    let coef = [power_form(this, 0), power_form(this, 1)];
+    // SAFETY: the processor has AVX-512F, AVX2 and FMA (this function's condition).
+    let Some(splits) = (unsafe { wide.run(cells, &coef, count, end, tol2) }) else {
+        return false;
+    };
+    let mut from = 1;
+    for (&at, &[t, x, y]) in wide.split_at[..splits].iter().zip(&wide.split_mid[..splits]) {
         append_plane(
             out,
-            &t[range.clone()],
-            &x[0][range.clone()],
-            &x[1][range],
+            &wide.t[from..at],
+            &wide.x[from..at],
+            &wide.y[from..at],
             offset,
             scale,
         );
-        true
-    })
+        append_plane(out, &[t], &[x], &[y], offset, scale);
+        from = at;
+    }
+    let rest = from..count + 1;
+    append_plane(
+        out,
+        &wide.t[rest.clone()],
+        &wide.x[rest.clone()],
+        &wide.y[rest],
+        offset,
+        scale,
+    );
+    true
+}
+
+#[cfg(target_arch = "x86_64")]
+thread_local! {
+    static ONE_PASS: std::cell::RefCell<avx512::Wide> = const { std::cell::RefCell::new(avx512::Wide::new()) };
 }
 
 /// Appends the plane vertices `(xs[i], ys[i])` at parameters `ts[i]` (mapped to
@@ -1730,6 +1910,9 @@ struct Piece<P: Vector> {
 
 /// The batch's kernels written with AVX2 and FMA intrinsics, four pieces per vector.
 #[cfg(target_arch = "x86_64")]
+mod avx512;
+
+#[cfg(target_arch = "x86_64")]
 mod avx2 {
     use super::{BETA, CHUNK, Cell, FULL, LEVIEN_DELTA, MAX_CELLS, Parabola, SLOTS};
     use std::arch::x86_64::*;
@@ -1825,6 +2008,51 @@ mod avx2 {
             index = _mm256_add_ps(index, eight);
             k += 8;
         }
+    }
+
+    /// The integral of the density `rho` (linear within each of the `n` cells of width
+    /// `width`) at the cells' ends into `cumulative` (slot 0 is 0), returning the total:
+    /// the trapezoids of four cells at a time summed as prefix sums in the vector (two
+    /// shifts and adds), each vector carrying the last lane of the one before (a chain
+    /// of one addition and one permutation per four cells, not one addition per cell).
+    /// Slots past `n` get values from the padding, which are not used.
+    ///
+    /// # Safety
+    /// The processor must have AVX2 and FMA; `n <= MAX_CELLS`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) unsafe fn integrate(
+        rho: &[f64; MAX_CELLS + 8],
+        n: usize,
+        width: f64,
+        cumulative: &mut [f64; MAX_CELLS + 8],
+    ) -> f64 {
+        let half_width = _mm256_set1_pd(0.5 * width);
+        let zero = _mm256_setzero_pd();
+        let mut carry = zero;
+        cumulative[0] = 0.0;
+        let mut k = 0;
+        while k < n.min(MAX_CELLS) {
+            // SAFETY: k + 4 < MAX_CELLS + 4 and k + 1 + 3 < MAX_CELLS + 8.
+            unsafe {
+                let (a, b) = (
+                    _mm256_loadu_pd(rho.as_ptr().add(k)),
+                    _mm256_loadu_pd(rho.as_ptr().add(k + 1)),
+                );
+                let d = _mm256_mul_pd(_mm256_add_pd(a, b), half_width);
+                // [d0, d0 + d1, d1 + d2, d2 + d3], then plus [0, 0, s0, s1].
+                let s = _mm256_add_pd(
+                    d,
+                    _mm256_blend_pd(_mm256_permute4x64_pd(d, 0b10_01_00_00), zero, 0b0001),
+                );
+                let s = _mm256_add_pd(s, _mm256_permute2f128_pd(s, s, 0x08));
+                let v = _mm256_add_pd(s, carry);
+                _mm256_storeu_pd(cumulative.as_mut_ptr().add(k + 1), v);
+                carry = _mm256_permute4x64_pd(v, 0xff);
+            }
+            k += 4;
+        }
+        cumulative[n.min(MAX_CELLS)]
     }
 
     /// Writes the `take` vertices of `cell` whose integral targets are `first + i·step`
@@ -3017,28 +3245,58 @@ mod tests {
         false
     }
 
+    /// The flattener's kernels.
+    #[derive(Clone, Copy, Debug, PartialEq)]
+    enum Kernel {
+        /// No intrinsics (WebAssembly, other processors).
+        Portable,
+        /// AVX2 and FMA: the batches.
+        Avx2,
+        /// AVX-512F as well: plane curves in one pass (`avx512`).
+        Avx512,
+    }
+
+    /// The kernels this processor can run.
+    fn kernels() -> Vec<Kernel> {
+        let mut all = vec![Kernel::Portable];
+        if vector_available() {
+            all.push(Kernel::Avx2);
+            #[cfg(target_arch = "x86_64")]
+            if std::arch::is_x86_feature_detected!("avx512f") {
+                all.push(Kernel::Avx512);
+            }
+        }
+        all
+    }
+
     /// Flattens `c` on the portable path, or (`simd`, where `vector_available`) the
     /// AVX2 one.
     fn flatten_with(c: &CubicBez<DVec2>, tol: f64, simd: bool) -> Polyline<DVec2> {
+        flatten_on(c, tol, if simd { Kernel::Avx2 } else { Kernel::Portable })
+    }
+
+    /// Flattens `c` with `kernel` (one of `kernels()`).
+    fn flatten_on(c: &CubicBez<DVec2>, tol: f64, kernel: Kernel) -> Polyline<DVec2> {
         let mut out = Polyline {
             points: vec![c.p0],
             params: vec![0.0],
         };
-        if simd {
-            assert!(vector_available());
-            #[cfg(target_arch = "x86_64")]
-            // SAFETY: the processor has AVX2 and FMA (checked just above).
-            unsafe {
-                flatten_cubic_avx2(c, tol, 0.0, 1.0, &mut out)
-            };
+        if kernel == Kernel::Portable {
+            flatten_cubic(c, tol, 0.0, 1.0, &mut out, false, false);
         } else {
-            flatten_cubic(c, tol, 0.0, 1.0, &mut out, false);
+            assert!(kernels().contains(&kernel));
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: the processor has AVX2 and FMA, and AVX-512F for that kernel
+            // (checked just above).
+            unsafe {
+                flatten_cubic_avx2(c, tol, 0.0, 1.0, &mut out, kernel == Kernel::Avx512)
+            };
         }
         out
     }
 
     /// Non-finite control points or tolerances give a polyline ending at the curve's end
-    /// (NaN vertices where the curve is NaN), without panicking, on both paths.
+    /// (NaN vertices where the curve is NaN), without panicking, on every kernel.
     #[test]
     fn non_finite_input_does_not_panic() {
         let at = |x: f64, y: f64| DVec2::new(x, y);
@@ -3047,11 +3305,10 @@ mod tests {
             CubicBez::new(at(0.0, 0.0), at(f64::INFINITY, 1.0), at(2.0, 0.0), at(3.0, 1.0)),
             CubicBez::new(at(0.0, 0.0), at(1.0, 1.0), at(2.0, -1.0), at(3.0, 0.0)),
         ];
-        let vector = vector_available();
         for c in &curves {
             for tol in [0.1, f64::NAN, f64::INFINITY, 0.0] {
-                for simd in [false, vector] {
-                    let out = flatten_with(c, tol, simd);
+                for kernel in kernels() {
+                    let out = flatten_on(c, tol, kernel);
                     assert!(out.points.len() >= 2 && out.points.len() == out.params.len());
                     assert_eq!(*out.params.last().unwrap(), 1.0);
                 }
@@ -3059,8 +3316,9 @@ mod tests {
         }
     }
 
-    /// The portable flattener (no AVX2) and the vector one both honour the tolerance on
-    /// hard curves (loops, cusps, near-straight, 1e6 scale) and agree closely in count.
+    /// Every kernel (portable, AVX2, AVX-512 where the processor has them) honours the
+    /// tolerance on hard curves (loops, cusps, near-straight, 1e6 scale), keeps the
+    /// parameters in order and agrees closely in count with the portable one.
     #[test]
     fn portable_and_vector_flatteners_both_honour_the_tolerance() {
         let mut next = crate::testing::uniform(0x2545_F491_4F6C_DD1D);
@@ -3095,23 +3353,135 @@ mod tests {
             at(3e6, -1e6),
             at(4e6, 1e6),
         ));
-        let vector = vector_available();
         for c in &curves {
-            for tol in [0.1, 0.01] {
-                let run = |simd: bool| flatten_with(c, tol, simd);
-                let portable = run(false);
-                let dev = crate::draw::deviation(c, &portable).distance;
-                assert!(dev <= tol * (1.0 + 1e-9), "portable: {dev} over {tol}");
-                assert!(portable.params.windows(2).all(|w| w[0] <= w[1]));
-                if vector {
-                    let simd = run(true);
-                    let dev = crate::draw::deviation(c, &simd).distance;
-                    assert!(dev <= tol * (1.0 + 1e-9), "vector: {dev} over {tol}");
-                    assert!(simd.params.windows(2).all(|w| w[0] <= w[1]));
-                    let (a, b) = (portable.points.len() as f64, simd.points.len() as f64);
-                    assert!((a - b).abs() <= 0.05 * a + 2.0, "counts {a} and {b}");
+            for tol in [0.1, 0.01, 0.001] {
+                let portable = flatten_on(c, tol, Kernel::Portable);
+                for kernel in kernels() {
+                    let out = flatten_on(c, tol, kernel);
+                    let dev = crate::draw::deviation(c, &out).distance;
+                    assert!(dev <= tol * (1.0 + 1e-9), "{kernel:?}: {dev} over {tol}");
+                    assert!(
+                        out.params.windows(2).all(|w| w[0] < w[1]),
+                        "{kernel:?}: params out of order"
+                    );
+                    let (a, b) = (portable.points.len() as f64, out.points.len() as f64);
+                    assert!((a - b).abs() <= 0.05 * a + 2.0, "{kernel:?}: counts {a} and {b}");
                 }
             }
         }
+    }
+
+    /// The one-pass kernel's test (`avx512`) is a proof and as tight as the exact
+    /// largest distance: on 20,000 pieces, short and long, it never accepts one whose
+    /// exact deviation is over the tolerance (at 0.99 and 1 - 10⁻⁶ times it), and at
+    /// 1 + 10⁻⁶ and 1.03 times it accepts what the scalar chord-error bound (exact where
+    /// it decides) accepts. Without the exact refinement the bound alone rejects a good
+    /// share of those.
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn wide_test_is_sound_and_exact() {
+        if !kernels().contains(&Kernel::Avx512) {
+            return;
+        }
+        let mut next = crate::testing::uniform(0x9E37_79B9_7F4A_7C15);
+        let (mut scalar, mut wide, mut bound_alone, mut missed) = (0, 0, 0, 0);
+        for i in 0..20_000 {
+            let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
+            let c = CubicBez::new(p(), p(), p(), p());
+            let coef = [power_form(&c, 0), power_form(&c, 1)];
+            let t0 = next() * 0.8;
+            let t1 = t0 + next() * if i % 2 == 0 { 0.02 } else { 0.2 };
+            let exact = piece_deviation(&c, t0, t1);
+            // (Deviations far above the rounding of the points, about 10⁻¹³ here.)
+            if !(exact > 1e-5) {
+                continue;
+            }
+            for factor in [0.99, 1.0 - 1e-6, 1.0 + 1e-6, 1.03] {
+                let tol = exact * factor;
+                // SAFETY: the processor has AVX-512F (`kernels`).
+                let [alone, refined] = unsafe { avx512::passes(&coef, t0, t1, tol * tol) };
+                if factor < 1.0 {
+                    assert!(!refined, "accepted {exact} over {tol} ({t0}..{t1})");
+                    continue;
+                }
+                let q = c.to_poly();
+                let chord = (q.eval(t1) - q.eval(t0)).to_array();
+                let by_scalar = chord_bound_holds(t0, t1, chord, q.a.to_array(), q.b.to_array(), tol * tol);
+                scalar += by_scalar as usize;
+                wide += refined as usize;
+                bound_alone += alone as usize;
+                missed += (by_scalar && !refined) as usize;
+            }
+        }
+        assert!(
+            scalar > 10_000 && missed * 10_000 <= scalar,
+            "{missed} of {scalar} missed"
+        );
+        assert!(
+            bound_alone * 10 < wide * 9,
+            "the bound alone accepts {bound_alone} of {wide}"
+        );
+    }
+
+    /// The one-pass kernel's evaluation and proof of whole curves: every piece it
+    /// accepts is within the tolerance, the pieces it halves have both halves within
+    /// it and their common vertex on the curve, and it leaves a curve to the AVX2 path
+    /// only for a reason (`None`) that path then handles.
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn wide_kernel_proves_or_halves_every_piece() {
+        if !kernels().contains(&Kernel::Avx512) {
+            return;
+        }
+        let mut next = crate::testing::uniform(0xD1B5_4A32_D192_ED03);
+        let (mut pieces, mut halved, mut declined) = (0, 0, 0);
+        let mut wide = Box::new(avx512::Wide::new());
+        for _ in 0..400 {
+            let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
+            let c = CubicBez::new(p(), p(), p(), p());
+            let coef = [power_form(&c, 0), power_form(&c, 1)];
+            let tol = 0.01 + next();
+            let m = 40 + (next() * 40.0) as usize;
+            let mut t = vec![0.0];
+            for _ in 1..m {
+                let last = t[t.len() - 1];
+                t.push((last + next() * 2.0 / m as f64).min(1.0 - 1e-6));
+            }
+            t.push(1.0);
+            let end = [c.p3.x, c.p3.y];
+            // SAFETY: the processor has AVX-512F (`kernels`).
+            let Some(splits) = (unsafe { wide.test_pieces(&coef, &t, end, tol * tol) }) else {
+                declined += 1;
+                continue;
+            };
+            let split: Vec<usize> = wide.split_at[..splits].to_vec();
+            assert!(split.windows(2).all(|w| w[0] < w[1]));
+            for j in 1..=m {
+                let (t0, t1) = (t[j - 1], t[j]);
+                let on_curve = if j == m { c.p3 } else { c.to_poly().eval(t1) };
+                assert!((DVec2::new(wide.x[j], wide.y[j]) - on_curve).length() <= 1e-9);
+                pieces += 1;
+                if let Some(k) = split.iter().position(|&s| s == j) {
+                    halved += 1;
+                    let [tm, x, y] = wide.split_mid[k];
+                    assert!(t0 < tm && tm < t1);
+                    assert!((c.to_poly().eval(tm) - DVec2::new(x, y)).length() <= 1e-9);
+                    for (a, z) in [(t0, tm), (tm, t1)] {
+                        let half = piece_deviation(&c, a, z);
+                        assert!(half <= tol * (1.0 + 1e-9), "half {a}..{z}: {half} over {tol}");
+                    }
+                } else {
+                    let exact = piece_deviation(&c, t0, t1);
+                    assert!(
+                        exact <= tol * (1.0 + 1e-9),
+                        "accepted {exact} over {tol} ({t0}..{t1})"
+                    );
+                }
+            }
+        }
+        assert!(
+            pieces > 5_000 && halved > 0 && declined < 400,
+            "{pieces} pieces, {halved} halved, {declined} declined"
+        );
     }
 }
