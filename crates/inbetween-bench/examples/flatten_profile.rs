@@ -1,7 +1,8 @@
-//! Flattens 2,000 random cubics (or, with a third argument `glyphs`, the glyph outlines;
-//! `glyph-lines` or `glyph-curves` for their straight or curved pieces alone) at a
-//! tolerance (default 0.01) for a number of rounds (default 1), printing the segments,
-//! the fastest round's segments per µs and its time per curve (a fourth argument `path`:
+//! Flattens 2,000 random cubics (or, with a third argument `many`, the benchmark's
+//! 10,000; `glyphs`, the glyph outlines; `glyph-lines` or `glyph-curves` for their
+//! straight or curved pieces alone) at a tolerance (default 0.01) for a number of rounds
+//! (default 1), printing the segments, the fastest round's segments per µs (and the
+//! median round's) and its time per curve (a fourth argument `path`:
 //! the curves in one call of `draw::flatten_path_to`, as one run); for profilers such as
 //! callgrind or perf:
 //! `valgrind --tool=callgrind target/release/examples/flatten_profile 0.1`.

@@ -13,7 +13,7 @@
 //!   integral has a closed form up to one special function, inverted by R. Levien's
 //!   approximation (`Parabola`): no cells. Other cubics sample `g` at the ends of
 //!   4 to 32 cells, take it as linear within each and invert the piecewise-quadratic
-//!   integral, aiming at `0.95 τ`.
+//!   integral, aiming at `0.9 τ`.
 //! * **Proof.** In the plane, `Q - chord = (t - t0)(t - t1) W(t)` with `W` linear, which
 //!   bounds a piece's distance to its chord from the power form alone, without a
 //!   division or a root and exactly for a parabola (`chord_bound_holds`); the pieces it
@@ -27,7 +27,9 @@
 //!   number of vectors per cell, so no branch on each cell's count), while the points
 //!   and the tests stay in `f64`, 48 pieces at a time, four per vector. A piece that
 //!   fails is halved and both halves tested in the same vectors; only where a half
-//!   fails does the scalar repair run.
+//!   fails does the scalar repair run. With AVX-512F as well, the cubics that take
+//!   cells go through a one-pass kernel (`avx512`): every vertex placed sixteen at a
+//!   time whatever its cell, then evaluated and proven eight at a time.
 //! * **Runs.** A path or a spline is flattened as a run (`flatten_path`,
 //!   `Flatten::flatten_run_into`): each cubic is planned (its floor, flat test,
 //!   parabola or cells) before the one before it is drawn, so the chains of roots and
@@ -209,11 +211,13 @@ const CELL_WIDTH: [f64; MAX_CELLS + 1] = {
     width
 };
 
-/// The vertices aim at this share of the tolerance (deviation grows with the square of
-/// the spacing), leaving room for the density's approximation. Measured on the random
-/// cubics and the glyphs at 0.1: 0.9 gives 1.076× and 1.170× the optimum, 0.95 gives
-/// 1.056× and 1.141× (the glyphs' optimum rounded up per curve is 1.125×) for about
-/// 10 % more time on random cubics (more pieces fail and are cut).
+/// The vertices of the density cells aim at this share of the tolerance (deviation
+/// grows with the square of the spacing), leaving room for the density's
+/// approximation. A piece the bound cannot prove costs a branch and the exact test, one
+/// that fails a halving. Measured on 2,000 random cubics at 0.1 with the one-pass
+/// kernel: 0.95 gives 1.056× the optimum at 337 ns a curve, 0.90 gives 1.076× at
+/// 300 ns, 0.80 gives 1.134× at 288 ns. (Outline pieces are parabolas, placed in
+/// closed form at `PARABOLA_AIM`.)
 const AIM: f64 = 0.90;
 
 /// Pieces are evaluated and tested this many at a time, in structure-of-arrays form
@@ -242,14 +246,15 @@ impl<P: Vector> Flatten for CubicBez<P> {
     /// at the ends of up to 32 cells (one per four segments of Wang's uniform count
     /// `√(max|Q''| / 8τ)`), taken as linear within each cell, and the vertices placed at
     /// equal steps of its integral (the inverse of a quadratic within a cell), aiming at
-    /// `0.95 τ`. Every piece is then proven within the tolerance, 48 pieces at a time in
+    /// `0.9 τ`. Every piece is then proven within the tolerance, 48 pieces at a time in
     /// structure-of-arrays `f64` (AVX2 and FMA intrinsics for plane curves where the
-    /// processor has them): in the plane by the chord-error bound of
+    /// processor has them; with AVX-512F the plane cell curves of up to 1,024 pieces in
+    /// one pass, eight at a time): in the plane by the chord-error bound of
     /// `chord_bound_holds` and, where it cannot decide, the largest distance in closed
     /// form; for more components by the control-point bound of `cheap_bound_holds`.
     /// Pieces neither proves get the exact deviation of their control points, and
     /// those that exceed the tolerance are halved (plane curves, in the same vectors)
-    /// or cut into `⌈√(deviation / 0.95τ)⌉` parts until they pass.
+    /// or cut into `⌈√(deviation / 0.9τ)⌉` parts until they pass.
     fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
         #[cfg(target_arch = "x86_64")]
         {
@@ -1579,7 +1584,7 @@ impl<'s, P: Vector, const D: usize> Batch<'s, P, D> {
     /// its repair: the piece is emitted if its deviation (in closed form when its inner
     /// control points project onto the chord, else bounded by their distance to the
     /// chord segment) is within the tolerance, otherwise cut into
-    /// `k = ⌈√(deviation / 0.95 τ)⌉` equal parts (the deviation falls with the square of
+    /// `k = ⌈√(deviation / 0.9 τ)⌉` equal parts (the deviation falls with the square of
     /// the length, so the parts usually pass at once), each tested the same way.
     fn exact_plane(&self, a: PlanePoint, b: PlanePoint, out: &mut Polyline<P>, depth: u32) {
         let tol = self.parts.tol.to_f64();
@@ -2516,9 +2521,9 @@ mod avx2 {
     /// `end` where given) and tests the pieces `t[j-1]..t[j]` by the chord-error bound
     /// (`chord_bound_holds`), returning the mask of those that pass (bit `j`) and the
     /// mask of those that failed but whose two halves pass, with the halves' common
-    /// vertex (parameter and point) in `mid` at `j`. A piece placed at `0.95 τ` that
+    /// vertex (parameter and point) in `mid` at `j`. A piece placed at `0.9 τ` that
     /// fails is rarely more than 10 % over `τ`, so halving it (one more segment, as
-    /// cutting it into `⌈√(deviation / 0.95τ)⌉` parts would give) almost always repairs
+    /// cutting it into `⌈√(deviation / 0.9τ)⌉` parts would give) almost always repairs
     /// it here, in the same vectors.
     ///
     /// # Safety
