@@ -3376,6 +3376,46 @@ mod tests {
         }
     }
 
+    /// Curves whose piece count straddles the one-pass kernel's limit (1,024 pieces, at
+    /// and past which the AVX2 batches take over) flatten on every kernel within the
+    /// tolerance, in order, and with nearly the portable count.
+    #[test]
+    fn counts_around_the_one_pass_limit_flatten_on_every_kernel() {
+        let mut next = crate::testing::uniform(0x0BAD_5EED_1234_4321);
+        let mut straddled = [false, false];
+        for _ in 0..6 {
+            let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
+            let c = CubicBez::new(p(), p(), p(), p());
+            // The count grows as 1/√τ: aim at 1,024 from a first count, then around it.
+            let first = flatten_on(&c, 0.01, Kernel::Portable).segments() as f64;
+            let aim = 0.01 * (first / 1024.0).powi(2);
+            for factor in [1.1, 1.04, 1.0, 0.96, 0.9] {
+                let tol = aim * factor;
+                let portable = flatten_on(&c, tol, Kernel::Portable);
+                let n = portable.segments();
+                straddled[(n > 1024) as usize] = true;
+                for kernel in kernels() {
+                    let out = flatten_on(&c, tol, kernel);
+                    let dev = crate::draw::deviation(&c, &out).distance;
+                    assert!(
+                        dev <= tol * (1.0 + 1e-9),
+                        "{kernel:?}: {dev} over {tol} ({n} pieces)"
+                    );
+                    assert!(
+                        out.params.windows(2).all(|w| w[0] < w[1]),
+                        "{kernel:?}: out of order"
+                    );
+                    let (a, b) = (n as f64, out.segments() as f64);
+                    assert!((a - b).abs() <= 0.05 * a, "{kernel:?}: counts {a} and {b}");
+                }
+            }
+        }
+        assert!(
+            straddled == [true, true],
+            "counts on both sides of the limit: {straddled:?}"
+        );
+    }
+
     /// The one-pass kernel's test (`avx512`) is a proof and as tight as the exact
     /// largest distance: on 20,000 pieces, short and long, it never accepts one whose
     /// exact deviation is over the tolerance (at 0.99 and 1 - 10⁻⁶ times it), and at
