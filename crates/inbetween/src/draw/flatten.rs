@@ -27,9 +27,11 @@
 //!   number of vectors per cell, so no branch on each cell's count), while the points
 //!   and the tests stay in `f64`, 48 pieces at a time, four per vector. A piece that
 //!   fails is halved and both halves tested in the same vectors; only where a half
-//!   fails does the scalar repair run. With AVX-512F as well, the cubics that take
-//!   cells go through a one-pass kernel (`avx512`): every vertex placed sixteen at a
-//!   time whatever its cell, then evaluated and proven eight at a time.
+//!   fails does the scalar repair run. With AVX-512F and AVX-512VL as well, the
+//!   cubics that take cells go through a one-pass kernel (`avx512`): every vertex
+//!   placed sixteen at a time whatever its cell, then evaluated and proven eight at a
+//!   time; and a parabola's plan takes its end inverses from 14-bit `f64` estimates in
+//!   128-bit vectors (`inverse_j_vl`), a shorter chain than the `f32` one.
 //! * **Runs.** A path or a spline is flattened as a run (`flatten_path`,
 //!   `Flatten::flatten_run_into`): each cubic is planned (its floor, flat test,
 //!   parabola or cells) before the one before it is drawn, so the chains of roots and
@@ -259,7 +261,8 @@ impl<P: Vector> Flatten for CubicBez<P> {
         #[cfg(target_arch = "x86_64")]
         {
             if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
-                let wide = std::arch::is_x86_feature_detected!("avx512f");
+                let wide = std::arch::is_x86_feature_detected!("avx512f")
+                    && std::arch::is_x86_feature_detected!("avx512vl");
                 // SAFETY: the CPU supports AVX2 and FMA (and AVX-512F where `wide`),
                 // checked just above.
                 unsafe { flatten_cubic_avx2(self, tol, offset, scale, out, wide) };
@@ -277,7 +280,8 @@ impl<P: Vector> Flatten for CubicBez<P> {
         #[cfg(target_arch = "x86_64")]
         {
             if std::arch::is_x86_feature_detected!("avx2") && std::arch::is_x86_feature_detected!("fma") {
-                let wide = std::arch::is_x86_feature_detected!("avx512f");
+                let wide = std::arch::is_x86_feature_detected!("avx512f")
+                    && std::arch::is_x86_feature_detected!("avx512vl");
                 // SAFETY: the CPU supports AVX2 and FMA (and AVX-512F where `wide`),
                 // checked just above.
                 unsafe { flatten_cubic_run_avx2(segments, tol, &map, out, wide) };
@@ -320,12 +324,12 @@ fn flatten_cubic_run<P: Vector, F: Fn(usize) -> (P::Scalar, P::Scalar)>(
     let mut buffers = [Cells::new(), Cells::new()];
     let (one, other) = buffers.split_at_mut(1);
     let (mut cells, mut cells_ahead) = (&mut one[0], &mut other[0]);
-    let mut ahead = plan_cubic(first, tol, simd, cells_ahead);
+    let mut ahead = plan_cubic(first, tol, simd, wide, cells_ahead);
     for (i, segment) in segments.iter().enumerate() {
         let front = ahead;
         std::mem::swap(&mut cells, &mut cells_ahead);
         if let Some(next) = segments.get(i + 1) {
-            ahead = plan_cubic(next, tol, simd, cells_ahead);
+            ahead = plan_cubic(next, tol, simd, wide, cells_ahead);
         }
         let (offset, scale) = map(i);
         draw_cubic(segment, front, cells, offset, scale, out, simd, wide);
@@ -362,7 +366,7 @@ fn flatten_cubic<P: Vector>(
     simd: bool,
     wide: bool,
 ) {
-    match plan_front(this, tol, simd) {
+    match plan_front(this, tol, simd, wide) {
         // (The cells are kept per thread: a new `Cells` would clear 640 bytes a curve.)
         Front::Cells(tol) => PLANNED.with_borrow_mut(|cells| {
             #[cfg(target_arch = "x86_64")]
@@ -414,8 +418,14 @@ enum Front<P: Vector> {
 /// The first half of the cubic flattener: the tolerance raised to what the curve's
 /// coordinates resolve, the flat test, and the parabola's placement where it applies.
 #[inline(always)]
-fn plan_cubic<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool, cells: &mut Cells) -> Front<P> {
-    let front = plan_front(this, tol, simd);
+fn plan_cubic<P: Vector>(
+    this: &CubicBez<P>,
+    tol: P::Scalar,
+    simd: bool,
+    wide: bool,
+    cells: &mut Cells,
+) -> Front<P> {
+    let front = plan_front(this, tol, simd, wide);
     if let Front::Cells(tol) = front {
         plan_cells(this, tol, simd, cells);
     }
@@ -424,7 +434,7 @@ fn plan_cubic<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool, cells: 
 
 /// `plan_cubic` short of the cells.
 #[inline(always)]
-fn plan_front<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool) -> Front<P> {
+fn plan_front<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool, wide: bool) -> Front<P> {
     // Within a few dozen ε (of f64, in which the flattener computes) times the largest
     // coordinate the rounding of the points and of the tests is of the order of the
     // tolerance: it cannot be proven there (and pieces would be cut without end), so the
@@ -454,7 +464,11 @@ fn plan_front<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool) -> Fron
         let parabola = {
             #[cfg(target_arch = "x86_64")]
             {
-                if simd {
+                if wide {
+                    // SAFETY: `wide` is set only where the processor has AVX-512F,
+                    // AVX-512VL, AVX2 and FMA.
+                    unsafe { Parabola::new_avx512vl(f(0), f(1), f(2), tol.to_f64()) }
+                } else if simd {
                     // SAFETY: `simd` is set only where the processor has AVX2 and FMA.
                     unsafe { Parabola::new_avx2(f(0), f(1), f(2), tol.to_f64()) }
                 } else {
@@ -2299,6 +2313,31 @@ mod avx2 {
             )
         }
 
+        /// [`Parabola::new_avx2`] with the end inverses of `inverse_j_vl`.
+        ///
+        /// # Safety
+        /// The processor must have AVX-512F, AVX-512VL, AVX2 and FMA.
+        #[target_feature(enable = "avx512f,avx512vl,avx2,fma")]
+        #[inline]
+        pub(super) fn new_avx512vl(a: [f64; 2], b: [f64; 2], c: [f64; 2], tol: f64) -> Option<Self> {
+            let pair = |v: __m128d| [_mm_cvtsd_f64(v), _mm_cvtsd_f64(_mm_unpackhi_pd(v, v))];
+            Self::build(
+                a,
+                b,
+                c,
+                tol,
+                |[u0, u1]| pair(inverse_j_vl(_mm_setr_pd(u0, u1))),
+                // As `place_avx2` computes `t`.
+                |k, apex, [y0, y1]| {
+                    pair(_mm_fmadd_pd(
+                        _mm_set1_pd(k),
+                        j(_mm_setr_pd(y0, y1)),
+                        _mm_set1_pd(apex),
+                    ))
+                },
+            )
+        }
+
         /// Writes the parameters of vertices `first..first + take` into
         /// `t[base..base + take]`, four at a time (the last vector may write up to three
         /// slots past them, which are written again before they are read):
@@ -2368,6 +2407,44 @@ mod avx2 {
         let j = _mm_mul_pd(y, base);
         let step = _mm_div_pd(_mm_mul_pd(_mm_sub_pd(j, u), r), _mm_fmadd_pd(base, r, quarter_y2));
         _mm_sub_pd(y, step)
+    }
+
+    /// `inverse_j` on processors with AVX-512VL, with a shorter chain: the start from the
+    /// 14-bit `f64` estimates (no conversions to `f32`), and in the Newton step `r` as
+    /// `s·rsqrt(s)` and the division as a product with the reciprocal estimate (no
+    /// divider: the plan of an outline piece is a chain of roots and divisions, and
+    /// this takes about a quarter of its length off). The estimates' relative error
+    /// `δ < 2⁻¹⁴` makes the step solve `J̃(y) = u` for a `J̃` within `δ` of `J`, so the
+    /// result moves by at most `6.1·10⁻⁵` relative; the step itself (at most 3 % of `y`)
+    /// is off by `δ` of itself. (The vertices are still placed with the exact `J`.)
+    #[target_feature(enable = "avx512f,avx512vl,avx2,fma")]
+    #[inline]
+    fn inverse_j_vl(u: __m128d) -> __m128d {
+        let s = |c: f64| _mm_set1_pd(c);
+        let d = LEVIEN_DELTA;
+        let q = _mm_fmadd_pd(_mm_mul_pd(u, u), s(0.25), s(d * d * d * d));
+        let den = _mm_add_pd(s(1.0 - d), _mm_rsqrt14_pd(_mm_rsqrt14_pd(q)));
+        let y = _mm_mul_pd(u, _mm_rcp14_pd(den));
+        let quarter_y2 = _mm_mul_pd(s(0.25), _mm_mul_pd(y, y));
+        let square = _mm_add_pd(s(BETA * BETA), quarter_y2);
+        let r = _mm_mul_pd(square, _mm_rsqrt14_pd(square));
+        let base = _mm_add_pd(s(1.0 - BETA), r);
+        let j = _mm_mul_pd(y, base);
+        let step = _mm_mul_pd(
+            _mm_mul_pd(_mm_sub_pd(j, u), r),
+            _mm_rcp14_pd(_mm_fmadd_pd(base, r, quarter_y2)),
+        );
+        _mm_sub_pd(y, step)
+    }
+
+    /// `inverse_j_vl` for the tests.
+    ///
+    /// # Safety
+    /// The processor must have AVX-512F and AVX-512VL.
+    #[cfg(test)]
+    #[target_feature(enable = "avx512f,avx512vl,avx2,fma")]
+    pub(super) unsafe fn inverse_j_vl_for_test(u: __m128d) -> __m128d {
+        inverse_j_vl(u)
     }
 
     /// The cubic's power form as vectors of four equal lanes, with `3a` for the
@@ -3137,7 +3214,8 @@ mod tests {
     /// Levien's `J` is within 0.2 % of the inverse of `I(u) = ∫₀ᵘ (1 + 4s²)^(-1/4) ds`
     /// (computed here by Simpson's rule to about 10⁻⁹), and its local step in `I` within
     /// 0.3 %, over six decades of `u`; the parabola placement's claims rest on both. The
-    /// end inverse (`levien_inverse`, and the vector kernel's from `f32` estimates) is
+    /// end inverse (`levien_inverse`, and the vector kernels' from `f32` and from 14-bit
+    /// `f64` estimates) is
     /// within 5·10⁻⁴ of `J⁻¹`.
     #[test]
     fn levien_inverse_is_within_its_stated_error() {
@@ -3160,6 +3238,11 @@ mod tests {
                 // SAFETY: the processor has AVX2 and FMA (checked just above).
                 let y = unsafe { _mm_cvtsd_f64(avx2::inverse_j_for_test(_mm_set1_pd(u))) };
                 worst_end = worst_end.max((j(y) / u - 1.0).abs());
+                if kernels().contains(&Kernel::Avx512) {
+                    // SAFETY: the processor has AVX-512F and AVX-512VL (`kernels`).
+                    let y = unsafe { _mm_cvtsd_f64(avx2::inverse_j_vl_for_test(_mm_set1_pd(u))) };
+                    worst_end = worst_end.max((j(y) / u - 1.0).abs());
+                }
             }
             let y = integral(u);
             worst = worst.max((j(y) / u - 1.0).abs());
@@ -3181,19 +3264,17 @@ mod tests {
     /// where a needle-sharp apex sends a piece to the control-point test).
     #[test]
     fn parabola_placement_balances_the_pieces() {
-        let paths: &[bool] = if vector_available() {
-            &[false, true]
-        } else {
-            &[false]
-        };
-        for &simd in paths {
+        for kernel in kernels() {
             let parabola = |c: &CubicBez<DVec2>, tol: f64| {
                 let q = c.to_poly();
                 let (a, b, c) = (q.a.to_array(), q.b.to_array(), q.c.to_array());
                 #[cfg(target_arch = "x86_64")]
-                if simd {
-                    // SAFETY: the processor has AVX2 and FMA (`vector_available`).
-                    return unsafe { Parabola::new_avx2(a, b, c, tol) };
+                match kernel {
+                    // SAFETY: the processor has AVX2 and FMA (`kernels`).
+                    Kernel::Avx2 => return unsafe { Parabola::new_avx2(a, b, c, tol) },
+                    // SAFETY: and AVX-512F and AVX-512VL (`kernels`).
+                    Kernel::Avx512 => return unsafe { Parabola::new_avx512vl(a, b, c, tol) },
+                    Kernel::Portable => {}
                 }
                 Parabola::new(a, b, c, tol)
             };
@@ -3209,7 +3290,7 @@ mod tests {
                 let c = crate::QuadBez::new(p(), p(), p()).elevate();
                 for tol in [0.1, 0.01] {
                     let plan = parabola(&c, tol).expect("an elevated quadratic is a parabola");
-                    let out = flatten_with(&c, tol, simd);
+                    let out = flatten_on(&c, tol, kernel);
                     if out.segments() != plan.count {
                         // A piece whose curve runs past its chord's ends (by a needle-sharp
                         // apex) goes to the control-point test, which may cut it.
@@ -3238,7 +3319,7 @@ mod tests {
                 }
             }
             assert!(balanced > 100, "{balanced} curves of 8 pieces or more");
-            assert!(cut * 100 <= 400 * 3, "{cut} of 400 cut (simd: {simd})");
+            assert!(cut * 100 <= 400 * 3, "{cut} of 400 cut ({kernel:?})");
         }
     }
 
@@ -3257,7 +3338,8 @@ mod tests {
         Portable,
         /// AVX2 and FMA: the batches.
         Avx2,
-        /// AVX-512F as well: plane curves in one pass (`avx512`).
+        /// AVX-512F and AVX-512VL as well: plane cell curves in one pass (`avx512`), and
+        /// the parabolas' end inverses from `f64` estimates (`inverse_j_vl`).
         Avx512,
     }
 
@@ -3267,17 +3349,13 @@ mod tests {
         if vector_available() {
             all.push(Kernel::Avx2);
             #[cfg(target_arch = "x86_64")]
-            if std::arch::is_x86_feature_detected!("avx512f") {
+            if std::arch::is_x86_feature_detected!("avx512f")
+                && std::arch::is_x86_feature_detected!("avx512vl")
+            {
                 all.push(Kernel::Avx512);
             }
         }
         all
-    }
-
-    /// Flattens `c` on the portable path, or (`simd`, where `vector_available`) the
-    /// AVX2 one.
-    fn flatten_with(c: &CubicBez<DVec2>, tol: f64, simd: bool) -> Polyline<DVec2> {
-        flatten_on(c, tol, if simd { Kernel::Avx2 } else { Kernel::Portable })
     }
 
     /// Flattens `c` with `kernel` (one of `kernels()`).
