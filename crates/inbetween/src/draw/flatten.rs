@@ -2286,57 +2286,45 @@ mod avx2 {
         }
     }
 
-    impl Parabola {
-        /// [`Parabola::new`] with the end inverses from `f32` estimates (see
-        /// `inverse_j`), two values per vector.
-        ///
-        /// # Safety
-        /// The processor must have AVX2 and FMA.
-        #[target_feature(enable = "avx2,fma")]
-        #[inline]
-        pub(super) fn new_avx2(a: [f64; 2], b: [f64; 2], c: [f64; 2], tol: f64) -> Option<Self> {
-            let pair = |v: __m128d| [_mm_cvtsd_f64(v), _mm_cvtsd_f64(_mm_unpackhi_pd(v, v))];
-            Self::build(
-                a,
-                b,
-                c,
-                tol,
-                |[u0, u1]| pair(inverse_j(_mm_setr_pd(u0, u1))),
-                // As `place_avx2` computes `t`.
-                |k, apex, [y0, y1]| {
-                    pair(_mm_fmadd_pd(
-                        _mm_set1_pd(k),
-                        j(_mm_setr_pd(y0, y1)),
-                        _mm_set1_pd(apex),
-                    ))
-                },
-            )
-        }
+    /// A `Parabola` constructor compiled for `$features`: `Parabola::build` with the end
+    /// inverses of `$inverse` (two values per vector) and the vertices' parameter as
+    /// `Parabola::place_avx2` computes it.
+    macro_rules! vector_constructor {
+        ($(#[$doc:meta])* $name:ident, $features:literal, $inverse:ident) => {
+            $(#[$doc])*
+            #[target_feature(enable = $features)]
+            #[inline]
+            pub(super) fn $name(a: [f64; 2], b: [f64; 2], c: [f64; 2], tol: f64) -> Option<Self> {
+                let pair = |v: __m128d| [_mm_cvtsd_f64(v), _mm_cvtsd_f64(_mm_unpackhi_pd(v, v))];
+                Self::build(
+                    a,
+                    b,
+                    c,
+                    tol,
+                    |[u0, u1]| pair($inverse(_mm_setr_pd(u0, u1))),
+                    |k, apex, [y0, y1]| pair(_mm_fmadd_pd(_mm_set1_pd(k), j(_mm_setr_pd(y0, y1)), _mm_set1_pd(apex))),
+                )
+            }
+        };
+    }
 
-        /// [`Parabola::new_avx2`] with the end inverses of `inverse_j_vl`.
-        ///
-        /// # Safety
-        /// The processor must have AVX-512F, AVX-512VL, AVX2 and FMA.
-        #[target_feature(enable = "avx512f,avx512vl,avx2,fma")]
-        #[inline]
-        pub(super) fn new_avx512vl(a: [f64; 2], b: [f64; 2], c: [f64; 2], tol: f64) -> Option<Self> {
-            let pair = |v: __m128d| [_mm_cvtsd_f64(v), _mm_cvtsd_f64(_mm_unpackhi_pd(v, v))];
-            Self::build(
-                a,
-                b,
-                c,
-                tol,
-                |[u0, u1]| pair(inverse_j_vl(_mm_setr_pd(u0, u1))),
-                // As `place_avx2` computes `t`.
-                |k, apex, [y0, y1]| {
-                    pair(_mm_fmadd_pd(
-                        _mm_set1_pd(k),
-                        j(_mm_setr_pd(y0, y1)),
-                        _mm_set1_pd(apex),
-                    ))
-                },
-            )
-        }
+    impl Parabola {
+        vector_constructor!(
+            /// [`Parabola::new`] with the end inverses from `f32` estimates (see
+            /// `inverse_j`), two values per vector.
+            ///
+            /// # Safety
+            /// The processor must have AVX2 and FMA.
+            new_avx2, "avx2,fma", inverse_j
+        );
+
+        vector_constructor!(
+            /// [`Parabola::new_avx2`] with the end inverses of `inverse_j_vl`.
+            ///
+            /// # Safety
+            /// The processor must have AVX-512F, AVX-512VL, AVX2 and FMA.
+            new_avx512vl, "avx512f,avx512vl,avx2,fma", inverse_j_vl
+        );
 
         /// Writes the parameters of vertices `first..first + take` into
         /// `t[base..base + take]`, four at a time (the last vector may write up to three
