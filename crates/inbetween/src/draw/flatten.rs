@@ -536,8 +536,15 @@ fn draw_cubic<P: Vector>(
     let step = total / count as f64;
     let inv_step = if total > 0.0 { count as f64 / total } else { 0.0 };
     #[cfg(target_arch = "x86_64")]
-    if wide && P::DIM == 2 && draw_wide(this, cells, count, tol, (offset, scale), out) {
-        return;
+    if P::DIM == 2 && simd {
+        let drawn = if wide {
+            draw_wide(this, cells, count, tol, (offset, scale), out)
+        } else {
+            one_pass_enabled() && draw_one_pass(this, cells, count, tol, (offset, scale), out)
+        };
+        if drawn {
+            return;
+        }
     }
     let _ = wide;
     let plan = Plan {
@@ -1004,34 +1011,97 @@ unsafe fn draw_wide_with<P: Vector>(
     let Some(splits) = (unsafe { wide.run(cells, &coef, count, end, tol2) }) else {
         return false;
     };
+    let vertices = [&wide.t[..=count], &wide.x[..=count], &wide.y[..=count]];
+    let halved = (&wide.split_at[..splits], &wide.split_mid[..splits]);
+    append_with_splits(out, vertices, halved, (offset, scale));
+    true
+}
+
+/// Appends the vertices `1..` of a one-pass kernel (`[t, x, y]`, slot 0 the curve's
+/// start), with the common vertex of each halved piece (`halved`: the pieces, by their
+/// end vertex, in order, and the vertices) before the piece's end.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn append_with_splits<P: Vector>(
+    out: &mut Polyline<P>,
+    [t, x, y]: [&[f64]; 3],
+    (split_at, split_mid): (&[usize], &[[f64; 3]]),
+    (offset, scale): (P::Scalar, P::Scalar),
+) {
     let mut from = 1;
-    for (&at, &[t, x, y]) in wide.split_at[..splits].iter().zip(&wide.split_mid[..splits]) {
-        append_plane(
-            out,
-            &wide.t[from..at],
-            &wide.x[from..at],
-            &wide.y[from..at],
-            offset,
-            scale,
-        );
-        append_plane(out, &[t], &[x], &[y], offset, scale);
+    for (&at, &[tm, xm, ym]) in split_at.iter().zip(split_mid) {
+        append_plane(out, &t[from..at], &x[from..at], &y[from..at], offset, scale);
+        append_plane(out, &[tm], &[xm], &[ym], offset, scale);
         from = at;
     }
-    let rest = from..count + 1;
-    append_plane(
-        out,
-        &wide.t[rest.clone()],
-        &wide.x[rest.clone()],
-        &wide.y[rest],
-        offset,
-        scale,
-    );
+    append_plane(out, &t[from..], &x[from..], &y[from..], offset, scale);
+}
+
+/// A plane cubic of at most `one_pass::LIMIT` pieces in one pass on AVX2 (see
+/// `one_pass`), as `draw_wide` on AVX-512: appended if every piece is proven (returning
+/// `true`), otherwise nothing is appended and the caller takes the batches. Called only
+/// where the processor has AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn draw_one_pass<P: Vector>(
+    this: &CubicBez<P>,
+    cells: &Cells,
+    count: usize,
+    tol: P::Scalar,
+    map: (P::Scalar, P::Scalar),
+    out: &mut Polyline<P>,
+) -> bool {
+    // SAFETY: the processor has AVX2 and FMA (the caller's condition). (The body is a
+    // function of its own: a closure does not take its caller's target features.)
+    ONE_PASS_AVX2
+        .with_borrow_mut(|arrays| unsafe { draw_one_pass_with(this, cells, count, tol, map, out, arrays) })
+}
+
+/// [`draw_one_pass`] with its arrays.
+///
+/// # Safety
+/// The processor must have AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+unsafe fn draw_one_pass_with<P: Vector>(
+    this: &CubicBez<P>,
+    cells: &Cells,
+    count: usize,
+    tol: P::Scalar,
+    map: (P::Scalar, P::Scalar),
+    out: &mut Polyline<P>,
+    arrays: &mut one_pass::OnePass,
+) -> bool {
+    let end = [this.p3.component(0).to_f64(), this.p3.component(1).to_f64()];
+    let tol2 = tol.to_f64() * tol.to_f64();
+    let coef = [power_form(this, 0), power_form(this, 1)];
+    // SAFETY: the processor has AVX2 and FMA (this function's condition).
+    let Some(splits) = (unsafe { arrays.run(cells, &coef, count, end, tol2) }) else {
+        return false;
+    };
+    let vertices = [&arrays.t[..=count], &arrays.x[..=count], &arrays.y[..=count]];
+    let halved = (&arrays.split_at[..splits], &arrays.split_mid[..splits]);
+    append_with_splits(out, vertices, halved, map);
+    true
+}
+
+/// Whether plane cell curves may take the AVX2 one-pass kernel (always, but in the tests
+/// that run the batches alone).
+#[cfg(target_arch = "x86_64")]
+#[inline(always)]
+fn one_pass_enabled() -> bool {
+    #[cfg(test)]
+    return !tests::BATCHES_ONLY.get();
+    #[cfg(not(test))]
     true
 }
 
 #[cfg(target_arch = "x86_64")]
 thread_local! {
     static ONE_PASS: std::cell::RefCell<avx512::Wide> = const { std::cell::RefCell::new(avx512::Wide::new()) };
+    static ONE_PASS_AVX2: std::cell::RefCell<one_pass::OnePass> =
+        const { std::cell::RefCell::new(one_pass::OnePass::new()) };
 }
 
 /// Appends the plane vertices `(xs[i], ys[i])` at parameters `ts[i]` (mapped to
@@ -1932,6 +2002,9 @@ struct Piece<P: Vector> {
 mod avx512;
 
 #[cfg(target_arch = "x86_64")]
+mod one_pass;
+
+#[cfg(target_arch = "x86_64")]
 mod avx2 {
     use super::{BETA, CHUNK, Cell, FULL, LEVIEN_DELTA, MAX_CELLS, Parabola, SLOTS};
     use std::arch::x86_64::*;
@@ -2257,23 +2330,9 @@ mod avx2 {
             _mm256_broadcast_sd(&table.start[k]),
             _mm256_broadcast_sd(&table.end[k]),
         );
-        let (zero, half, three_halves, two) = (_mm256_setzero_ps(), splat(0.5), splat(1.5), splat(2.0));
-        let floor = splat(1e-30);
         let mut g = _mm256_add_ps(g0, _mm256_setr_ps(0.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0));
         for i in 0..vectors {
-            let gc = _mm256_max_ps(g, zero);
-            let disc = _mm256_max_ps(_mm256_fmadd_ps(sigma2, gc, r0_squared), floor);
-            let r = _mm256_rsqrt_ps(disc);
-            // Newton: r ← r (3/2 - disc r² / 2), then √disc = disc · r.
-            let r = _mm256_mul_ps(
-                r,
-                _mm256_fnmadd_ps(_mm256_mul_ps(half, disc), _mm256_mul_ps(r, r), three_halves),
-            );
-            let denom = _mm256_fmadd_ps(disc, r, r0);
-            let y = _mm256_rcp_ps(denom);
-            // Newton: y ← y (2 - denom y).
-            let y = _mm256_mul_ps(y, _mm256_fnmadd_ps(denom, y, two));
-            let x = _mm256_mul_ps(_mm256_add_ps(gc, gc), y);
+            let x = cell_offset(r0, r0_squared, sigma2, g);
             let lo = _mm256_cvtps_pd(_mm256_castps256_ps128(x));
             let hi = _mm256_cvtps_pd(_mm256_extractf128_ps(x, 1));
             // SAFETY: base + 8i + 7 < SLOTS (the caller's bound).
@@ -2284,6 +2343,30 @@ mod avx2 {
             }
             g = _mm256_add_ps(g, splat(8.0));
         }
+    }
+
+    /// The offsets `x = 2g / (ρ0 + √(ρ0² + 2σg))` from their cell's start of eight vertices
+    /// with integral targets `g` (floored at 0) in cells with `ρ0`, `ρ0²` and `2σ` (in
+    /// vertex units), in `f32`: the square root and the reciprocal from their estimates
+    /// refined by one Newton step each (relative error a few units in the last place),
+    /// the discriminant floored at `10⁻³⁰`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) fn cell_offset(r0: __m256, r0_squared: __m256, sigma2: __m256, g: __m256) -> __m256 {
+        let splat = _mm256_set1_ps;
+        let g = _mm256_max_ps(g, _mm256_setzero_ps());
+        let disc = _mm256_max_ps(_mm256_fmadd_ps(sigma2, g, r0_squared), splat(1e-30));
+        let r = _mm256_rsqrt_ps(disc);
+        // Newton: r ← r (3/2 - disc r² / 2), then √disc = disc · r.
+        let r = _mm256_mul_ps(
+            r,
+            _mm256_fnmadd_ps(_mm256_mul_ps(splat(0.5), disc), _mm256_mul_ps(r, r), splat(1.5)),
+        );
+        let denom = _mm256_fmadd_ps(disc, r, r0);
+        let y = _mm256_rcp_ps(denom);
+        // Newton: y ← y (2 - denom y).
+        let y = _mm256_mul_ps(y, _mm256_fnmadd_ps(denom, y, splat(2.0)));
+        _mm256_mul_ps(_mm256_add_ps(g, g), y)
     }
 
     /// A `Parabola` constructor compiled for `$features`: `Parabola::build` with the end
@@ -2462,7 +2545,7 @@ mod avx2 {
         /// `Q` at `t` (Horner): `(x, y)`.
         #[target_feature(enable = "avx2,fma")]
         #[inline]
-        fn at(&self, t: __m256d) -> [__m256d; 2] {
+        pub(super) fn at(&self, t: __m256d) -> [__m256d; 2] {
             let point = |[a, b, c, d]: [__m256d; 4]| {
                 _mm256_fmadd_pd(_mm256_fmadd_pd(_mm256_fmadd_pd(a, t, b), t, c), t, d)
             };
@@ -2474,7 +2557,7 @@ mod avx2 {
         /// where the bound fails in one of `lanes`).
         #[target_feature(enable = "avx2,fma")]
         #[inline]
-        fn chord4(
+        pub(super) fn chord4(
             &self,
             ta: __m256d,
             tb: __m256d,
@@ -2489,7 +2572,14 @@ mod avx2 {
         /// The division-free bound alone (no refinement), for the first pass.
         #[target_feature(enable = "avx2,fma")]
         #[inline]
-        fn bound4(&self, ta: __m256d, tb: __m256d, cx: __m256d, cy: __m256d, tol2: __m256d) -> __m256d {
+        pub(super) fn bound4(
+            &self,
+            ta: __m256d,
+            tb: __m256d,
+            cx: __m256d,
+            cy: __m256d,
+            tol2: __m256d,
+        ) -> __m256d {
             self.test4(ta, tb, cx, cy, tol2, 0, false)
         }
 
@@ -3259,7 +3349,7 @@ mod tests {
                 #[cfg(target_arch = "x86_64")]
                 match kernel {
                     // SAFETY: the processor has AVX2 and FMA (`kernels`).
-                    Kernel::Avx2 => return unsafe { Parabola::new_avx2(a, b, c, tol) },
+                    Kernel::Avx2 | Kernel::Avx2Batches => return unsafe { Parabola::new_avx2(a, b, c, tol) },
                     // SAFETY: and AVX-512F and AVX-512VL (`kernels`).
                     Kernel::Avx512 => return unsafe { Parabola::new_avx512vl(a, b, c, tol) },
                     Kernel::Portable => {}
@@ -3319,12 +3409,21 @@ mod tests {
         false
     }
 
+    thread_local! {
+        /// Set: plane cell curves skip the AVX2 one-pass kernel (`one_pass`) for the
+        /// batches (`Kernel::Avx2Batches`).
+        pub(super) static BATCHES_ONLY: std::cell::Cell<bool> = const { std::cell::Cell::new(false) };
+    }
+
     /// The flattener's kernels.
     #[derive(Clone, Copy, Debug, PartialEq)]
     enum Kernel {
         /// No intrinsics (WebAssembly, other processors).
         Portable,
-        /// AVX2 and FMA: the batches.
+        /// AVX2 and FMA: the batches alone (where the one-pass kernel declines a curve).
+        Avx2Batches,
+        /// AVX2 and FMA: plane cell curves in one pass (`one_pass`), the others in
+        /// batches.
         Avx2,
         /// AVX-512F and AVX-512VL as well: plane cell curves in one pass (`avx512`), and
         /// the parabolas' end inverses from `f64` estimates (`inverse_j_vl`).
@@ -3335,6 +3434,7 @@ mod tests {
     fn kernels() -> Vec<Kernel> {
         let mut all = vec![Kernel::Portable];
         if vector_available() {
+            all.push(Kernel::Avx2Batches);
             all.push(Kernel::Avx2);
             #[cfg(target_arch = "x86_64")]
             if std::arch::is_x86_feature_detected!("avx512f")
@@ -3357,11 +3457,13 @@ mod tests {
         } else {
             assert!(kernels().contains(&kernel));
             #[cfg(target_arch = "x86_64")]
-            // SAFETY: the processor has AVX2 and FMA, and AVX-512F for that kernel
-            // (checked just above).
-            unsafe {
-                flatten_cubic_avx2(c, tol, 0.0, 1.0, &mut out, kernel == Kernel::Avx512)
-            };
+            {
+                BATCHES_ONLY.set(kernel == Kernel::Avx2Batches);
+                // SAFETY: the processor has AVX2 and FMA, and AVX-512F for that kernel
+                // (checked just above).
+                unsafe { flatten_cubic_avx2(c, tol, 0.0, 1.0, &mut out, kernel == Kernel::Avx512) };
+                BATCHES_ONLY.set(false);
+            }
         }
         out
     }
@@ -3534,19 +3636,21 @@ mod tests {
         );
     }
 
-    /// The one-pass kernel's evaluation and proof of whole curves: every piece it
+    /// What a one-pass kernel's evaluation and proof gave for a curve: the halved pieces
+    /// (by their end vertex), their halves' common vertices (`[t, x, y]`) and the points
+    /// at the vertices; `None` where it left the curve to the batches.
+    type OnePassResult = Option<(Vec<usize>, Vec<[f64; 3]>, Vec<[f64; 2]>)>;
+
+    /// A one-pass kernel's evaluation and proof of whole curves (`run`: the coefficients,
+    /// the vertices' parameters, the end and the squared tolerance): every piece it
     /// accepts is within the tolerance, the pieces it halves have both halves within
-    /// it and their common vertex on the curve, and it leaves a curve to the AVX2 path
-    /// only for a reason (`None`) that path then handles.
-    #[test]
-    #[cfg(target_arch = "x86_64")]
-    fn wide_kernel_proves_or_halves_every_piece() {
-        if !kernels().contains(&Kernel::Avx512) {
-            return;
-        }
+    /// it and their common vertex on the curve, and it leaves a curve to the batches
+    /// only for a reason (`None`) they then handle.
+    fn one_pass_proves_or_halves_every_piece(
+        mut run: impl FnMut(&[[f64; 4]; 2], &[f64], [f64; 2], f64) -> OnePassResult,
+    ) {
         let mut next = crate::testing::uniform(0xD1B5_4A32_D192_ED03);
         let (mut pieces, mut halved, mut declined) = (0, 0, 0);
-        let mut wide = Box::new(avx512::Wide::new());
         for _ in 0..400 {
             let mut p = || DVec2::new(next() * 1000.0, next() * 1000.0);
             let c = CubicBez::new(p(), p(), p(), p());
@@ -3560,21 +3664,19 @@ mod tests {
             }
             t.push(1.0);
             let end = [c.p3.x, c.p3.y];
-            // SAFETY: the processor has AVX-512F (`kernels`).
-            let Some(splits) = (unsafe { wide.test_pieces(&coef, &t, end, tol * tol) }) else {
+            let Some((split, mids, points)) = run(&coef, &t, end, tol * tol) else {
                 declined += 1;
                 continue;
             };
-            let split: Vec<usize> = wide.split_at[..splits].to_vec();
             assert!(split.windows(2).all(|w| w[0] < w[1]));
             for j in 1..=m {
                 let (t0, t1) = (t[j - 1], t[j]);
                 let on_curve = if j == m { c.p3 } else { c.to_poly().eval(t1) };
-                assert!((DVec2::new(wide.x[j], wide.y[j]) - on_curve).length() <= 1e-9);
+                assert!((DVec2::from(points[j]) - on_curve).length() <= 1e-9);
                 pieces += 1;
                 if let Some(k) = split.iter().position(|&s| s == j) {
                     halved += 1;
-                    let [tm, x, y] = wide.split_mid[k];
+                    let [tm, x, y] = mids[k];
                     assert!(t0 < tm && tm < t1);
                     assert!((c.to_poly().eval(tm) - DVec2::new(x, y)).length() <= 1e-9);
                     for (a, z) in [(t0, tm), (tm, t1)] {
@@ -3594,5 +3696,45 @@ mod tests {
             pieces > 5_000 && halved > 0 && declined < 400,
             "{pieces} pieces, {halved} halved, {declined} declined"
         );
+    }
+
+    /// `one_pass_proves_or_halves_every_piece` for the AVX-512 kernel (`avx512`).
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn wide_kernel_proves_or_halves_every_piece() {
+        if !kernels().contains(&Kernel::Avx512) {
+            return;
+        }
+        let mut wide = Box::new(avx512::Wide::new());
+        one_pass_proves_or_halves_every_piece(|coef, t, end, tol2| {
+            // SAFETY: the processor has AVX-512F (`kernels`).
+            let splits = unsafe { wide.test_pieces(coef, t, end, tol2) }?;
+            let points = (0..t.len()).map(|j| [wide.x[j], wide.y[j]]).collect();
+            Some((
+                wide.split_at[..splits].to_vec(),
+                wide.split_mid[..splits].to_vec(),
+                points,
+            ))
+        });
+    }
+
+    /// `one_pass_proves_or_halves_every_piece` for the AVX2 kernel (`one_pass`).
+    #[test]
+    #[cfg(target_arch = "x86_64")]
+    fn avx2_one_pass_kernel_proves_or_halves_every_piece() {
+        if !kernels().contains(&Kernel::Avx2) {
+            return;
+        }
+        let mut arrays = Box::new(one_pass::OnePass::new());
+        one_pass_proves_or_halves_every_piece(|coef, t, end, tol2| {
+            // SAFETY: the processor has AVX2 and FMA (`kernels`).
+            let splits = unsafe { arrays.test_pieces(coef, t, end, tol2) }?;
+            let points = (0..t.len()).map(|j| [arrays.x[j], arrays.y[j]]).collect();
+            Some((
+                arrays.split_at[..splits].to_vec(),
+                arrays.split_mid[..splits].to_vec(),
+                points,
+            ))
+        });
     }
 }
