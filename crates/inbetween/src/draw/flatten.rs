@@ -1011,23 +1011,43 @@ unsafe fn draw_wide_with<P: Vector>(
     let Some(splits) = (unsafe { wide.run(cells, &coef, count, end, tol2) }) else {
         return false;
     };
-    let vertices = [&wide.t[..=count], &wide.x[..=count], &wide.y[..=count]];
+    let vertices = [&wide.t[..], &wide.x[..], &wide.y[..]];
     let halved = (&wide.split_at[..splits], &wide.split_mid[..splits]);
-    append_with_splits(out, vertices, halved, (offset, scale));
+    append_with_splits(out, vertices, count, halved, (offset, scale));
     true
 }
 
-/// Appends the vertices `1..` of a one-pass kernel (`[t, x, y]`, slot 0 the curve's
-/// start), with the common vertex of each halved piece (`halved`: the pieces, by their
-/// end vertex, in order, and the vertices) before the piece's end.
+/// Appends the vertices `1..=count` of a one-pass kernel (`[t, x, y]`, slot 0 the
+/// curve's start, and at least three slots of padding past `count`), with the common
+/// vertex of each halved piece (`halved`: the pieces, by their end vertex, in order,
+/// and the vertices) before the piece's end.
 #[cfg(target_arch = "x86_64")]
 #[inline(always)]
 fn append_with_splits<P: Vector>(
     out: &mut Polyline<P>,
     [t, x, y]: [&[f64]; 3],
+    count: usize,
     (split_at, split_mid): (&[usize], &[[f64; 3]]),
     (offset, scale): (P::Scalar, P::Scalar),
 ) {
+    if std::any::TypeId::of::<P>() == std::any::TypeId::of::<glam::DVec2>() {
+        // SAFETY: `P` is `DVec2` (so `P::Scalar` is `f64`), and the processor has AVX2
+        // (the callers' condition).
+        let out = unsafe { &mut *(out as *mut Polyline<P>).cast::<Polyline<glam::DVec2>>() };
+        let (offset, scale) = (offset.to_f64(), scale.to_f64());
+        let mut from = 1;
+        for (&at, &[tm, xm, ym]) in split_at.iter().zip(split_mid) {
+            // SAFETY: as above (`at <= count`).
+            unsafe { avx2::append_plane_f64(out, [t, x, y], from..at, (offset, scale)) };
+            out.points.push(glam::DVec2::new(xm, ym));
+            out.params.push(offset + scale * tm);
+            from = at;
+        }
+        // SAFETY: as above.
+        unsafe { avx2::append_plane_f64(out, [t, x, y], from..count + 1, (offset, scale)) };
+        return;
+    }
+    let (t, x, y) = (&t[..=count], &x[..=count], &y[..=count]);
     let mut from = 1;
     for (&at, &[tm, xm, ym]) in split_at.iter().zip(split_mid) {
         append_plane(out, &t[from..at], &x[from..at], &y[from..at], offset, scale);
@@ -1080,9 +1100,9 @@ unsafe fn draw_one_pass_with<P: Vector>(
     let Some(splits) = (unsafe { arrays.run(cells, &coef, count, end, tol2) }) else {
         return false;
     };
-    let vertices = [&arrays.t[..=count], &arrays.x[..=count], &arrays.y[..=count]];
+    let vertices = [&arrays.t[..], &arrays.x[..], &arrays.y[..]];
     let halved = (&arrays.split_at[..splits], &arrays.split_mid[..splits]);
-    append_with_splits(out, vertices, halved, map);
+    append_with_splits(out, vertices, count, halved, map);
     true
 }
 
@@ -2342,6 +2362,58 @@ mod avx2 {
                 _mm256_storeu_pd(at.add(4), _mm256_min_pd(_mm256_add_pd(start, hi), end));
             }
             g = _mm256_add_ps(g, splat(8.0));
+        }
+    }
+
+    /// Appends the plane vertices `(x[i], y[i])` at parameters `t[i]` (mapped to `offset +
+    /// scale·t`, a product and a sum as `append_plane` computes it) for `i` in `range` to
+    /// an `f64` polyline, four at a time in one loop (where `append_plane` has a loop per
+    /// array, each with a data-dependent exit: 4 % of the time of a random cubic at 0.1).
+    /// The last vector reads up to three slots past the range, and writes into the
+    /// polylines' spare room.
+    ///
+    /// # Safety
+    /// The processor must have AVX2.
+    ///
+    /// # Panics
+    /// If `t`, `x` or `y` holds fewer than `range.end + 3` slots, or the range is empty
+    /// the wrong way round.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) unsafe fn append_plane_f64(
+        out: &mut super::Polyline<glam::DVec2>,
+        [t, x, y]: [&[f64]; 3],
+        range: std::ops::Range<usize>,
+        (offset, scale): (f64, f64),
+    ) {
+        assert!(range.start <= range.end && range.end + 3 <= t.len().min(x.len()).min(y.len()));
+        let n = range.end - range.start;
+        out.points.reserve(n + 3);
+        out.params.reserve(n + 3);
+        let (offset, scale) = (_mm256_set1_pd(offset), _mm256_set1_pd(scale));
+        // SAFETY: the spare room holds n + 3 slots, and DVec2 is two f64 (`repr(C)`).
+        let points = unsafe { out.points.as_mut_ptr().add(out.points.len()).cast::<f64>() };
+        let params = unsafe { out.params.as_mut_ptr().add(out.params.len()) };
+        let mut i = 0;
+        while i < n {
+            let k = range.start + i;
+            // SAFETY: k + 3 < range.end + 3 <= a.len() (asserted above).
+            let load = |a: &[f64]| unsafe { _mm256_loadu_pd(a.as_ptr().add(k)) };
+            let (xs, ys, ts) = (load(x), load(y), load(t));
+            // [x0, y0, x2, y2] and [x1, y1, x3, y3], then the points in order.
+            let (even, odd) = (_mm256_unpacklo_pd(xs, ys), _mm256_unpackhi_pd(xs, ys));
+            // SAFETY: i + 3 < n + 3 slots of spare room.
+            unsafe {
+                _mm256_storeu_pd(points.add(2 * i), _mm256_permute2f128_pd(even, odd, 0x20));
+                _mm256_storeu_pd(points.add(2 * i + 4), _mm256_permute2f128_pd(even, odd, 0x31));
+                _mm256_storeu_pd(params.add(i), _mm256_add_pd(offset, _mm256_mul_pd(scale, ts)));
+            }
+            i += 4;
+        }
+        // SAFETY: the first n spare slots of both were written just above.
+        unsafe {
+            out.points.set_len(out.points.len() + n);
+            out.params.set_len(out.params.len() + n);
         }
     }
 
