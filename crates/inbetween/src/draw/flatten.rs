@@ -2590,12 +2590,11 @@ mod avx2 {
         inverse_j_vl(u)
     }
 
-    /// The cubic's power form as vectors of four equal lanes, with `3a` for the
-    /// chord-error bound.
+    /// The cubic's power form as vectors of four equal lanes (the chord-error bound
+    /// needs only its `a` and `b`).
     #[derive(Clone, Copy)]
     pub(super) struct Poly4 {
         point: [[__m256d; 4]; 2],
-        a3: [__m256d; 2],
     }
 
     impl Poly4 {
@@ -2610,7 +2609,6 @@ mod avx2 {
                     [s(a[0]), s(a[1]), s(a[2]), s(a[3])],
                     [s(b[0]), s(b[1]), s(b[2]), s(b[3])],
                 ],
-                a3: [s(3.0 * a[0]), s(3.0 * b[0])],
             }
         }
 
@@ -2675,10 +2673,11 @@ mod avx2 {
             let abs = |v: __m256d| _mm256_andnot_pd(sign, v);
             let [[ax, bx, ..], [ay, by, ..]] = self.point;
             let h = _mm256_sub_pd(tb, ta);
-            let tm = _mm256_mul_pd(splat(0.5), _mm256_add_pd(ta, tb));
-            // W = Q''(tm)/2 = b + 3a tm.
-            let wx = _mm256_fmadd_pd(self.a3[0], tm, bx);
-            let wy = _mm256_fmadd_pd(self.a3[1], tm, by);
+            // W = Q''(tm)/2 = b + 3a tm = b + a·(3tm), with 3tm = 1.5 (ta + tb) (so the
+            // kernel keeps no `3a` in registers).
+            let tm3 = _mm256_mul_pd(splat(1.5), _mm256_add_pd(ta, tb));
+            let wx = _mm256_fmadd_pd(ax, tm3, bx);
+            let wy = _mm256_fmadd_pd(ay, tm3, by);
             let l2 = _mm256_fmadd_pd(cx, cx, _mm256_mul_pd(cy, cy));
             let cross = |vx, vy| abs(_mm256_fmsub_pd(vx, cy, _mm256_mul_pd(vy, cx)));
             let dot = |vx, vy| abs(_mm256_fmadd_pd(vx, cx, _mm256_mul_pd(vy, cy)));

@@ -30,6 +30,9 @@ pub(super) const LIMIT: usize = 1024;
 /// order and within a part in 10³ of their spacing up to this many (as in `avx512`).
 const CELL_LIMIT: i32 = 512;
 
+/// The most vectors of four pieces a curve may have here.
+const VECTORS: usize = LIMIT.div_ceil(4);
+
 /// The most halved pieces a curve may have here.
 const MAX_SPLITS: usize = 64;
 
@@ -53,6 +56,9 @@ pub(super) struct OnePass {
     /// units), and the floor of the integral at its start.
     table: [[f32; MAX_CELLS + 4]; 3],
     floor_at: [i32; MAX_CELLS + 8],
+    /// The vectors of four pieces the bound could not prove: the first piece (its end
+    /// vertex) shifted up by four, and the lanes.
+    undecided: [u32; VECTORS],
     /// The halved pieces in order: the piece (its end vertex) and the common vertex of
     /// its halves (parameter, x, y).
     pub(super) split_at: [usize; MAX_SPLITS],
@@ -72,6 +78,7 @@ impl OnePass {
             cell: [0; SLOTS],
             table: [[0.0; MAX_CELLS + 4]; 3],
             floor_at: [0; MAX_CELLS + 8],
+            undecided: [0; VECTORS],
             split_at: [0; MAX_SPLITS],
             split_mid: [[0.0; 3]; MAX_SPLITS],
         }
@@ -144,7 +151,8 @@ impl OnePass {
             ref cumulative,
             total,
         } = *cells;
-        debug_assert!(n <= MAX_CELLS);
+        // (`n <= MAX_CELLS` always; the bound lets the compiler drop the index checks.)
+        let n = n.min(MAX_CELLS);
         // The vertex count over the integral (the integral in vertex units).
         let inv_step = if total > 0.0 { count as f64 / total } else { 0.0 };
         let splat = _mm256_set1_pd;
@@ -260,7 +268,10 @@ impl OnePass {
         let rotate = |v: __m256d| _mm256_permute4x64_pd(v, 0b10_01_00_11);
         let mut before = [self.t[0], self.x[0], self.y[0]].map(|v| _mm256_set1_pd(v));
         let index = _mm256_setr_pd(0.0, 1.0, 2.0, 3.0);
-        let mut splits = 0;
+        // The vectors with pieces the bound cannot prove (their first vertex, and the
+        // lanes), written for every vector and kept where there are any (no branch, and
+        // no values kept for the rare refinement, which reads the arrays back after).
+        let mut failed = 0;
         let mut j = 1;
         while j <= m {
             // SAFETY: j + 3 <= m + 3 < SLOTS.
@@ -284,44 +295,61 @@ impl OnePass {
             let lanes = if m + 1 - j >= 4 {
                 0xf
             } else {
-                (1u64 << (m + 1 - j)) - 1
+                (1u32 << (m + 1 - j)) - 1
             };
-            let (cx, cy) = (sub(pxb, pxa), sub(pyb, pya));
-            let pass = _mm256_movemask_pd(poly.bound4(ta, tb, cx, cy, tol2)) as u64 & lanes;
-            if pass != lanes {
-                let refined = _mm256_movemask_pd(poly.chord4(ta, tb, cx, cy, tol2, lanes)) as u64 & lanes;
-                let still = lanes & !refined;
-                if still != 0 {
-                    // Halve the pieces that fail and prove both halves.
-                    let tm = _mm256_mul_pd(_mm256_set1_pd(0.5), _mm256_add_pd(ta, tb));
-                    let [pxm, pym] = poly.at(tm);
-                    let first = poly.chord4(ta, tm, sub(pxm, pxa), sub(pym, pya), tol2, still);
-                    let second = poly.chord4(tm, tb, sub(pxb, pxm), sub(pyb, pym), tol2, still);
-                    let both = _mm256_movemask_pd(_mm256_and_pd(first, second)) as u64;
-                    if both & still != still {
-                        return None;
-                    }
-                    let mut mids = [[0.0; 4]; 3];
-                    // SAFETY: four lanes into arrays of four.
-                    unsafe {
-                        _mm256_storeu_pd(mids[0].as_mut_ptr(), tm);
-                        _mm256_storeu_pd(mids[1].as_mut_ptr(), pxm);
-                        _mm256_storeu_pd(mids[2].as_mut_ptr(), pym);
-                    }
-                    let mut bits = still;
-                    while bits != 0 {
-                        let lane = bits.trailing_zeros() as usize;
-                        if splits == MAX_SPLITS {
-                            return None;
-                        }
-                        self.split_at[splits] = j + lane;
-                        self.split_mid[splits] = [mids[0][lane], mids[1][lane], mids[2][lane]];
-                        splits += 1;
-                        bits &= bits - 1;
-                    }
-                }
-            }
+            let pass = _mm256_movemask_pd(poly.bound4(ta, tb, sub(pxb, pxa), sub(pyb, pya), tol2)) as u32;
+            let open = lanes & !pass;
+            // SAFETY: at most one entry per vector, m.div_ceil(4) <= VECTORS.
+            unsafe { *self.undecided.get_unchecked_mut(failed) = (j as u32) << 4 | open };
+            failed += (open != 0) as usize;
             j += 4;
+        }
+        // The undecided pieces: the exact largest distance, then halving.
+        let mut splits = 0;
+        for &entry in &self.undecided[..failed] {
+            let (j, lanes) = ((entry >> 4) as usize, u64::from(entry & 0xf));
+            // SAFETY: 1 <= j <= m, so j - 1 >= 0 and j + 3 < SLOTS.
+            let at = |a: &[f64; SLOTS], k: usize| unsafe { _mm256_loadu_pd(a.as_ptr().add(k)) };
+            let (ta, tb) = (at(&self.t, j - 1), at(&self.t, j));
+            let (pxa, pya, pxb, pyb) = (
+                at(&self.x, j - 1),
+                at(&self.y, j - 1),
+                at(&self.x, j),
+                at(&self.y, j),
+            );
+            let refined =
+                _mm256_movemask_pd(poly.chord4(ta, tb, sub(pxb, pxa), sub(pyb, pya), tol2, lanes)) as u64;
+            let still = lanes & !refined;
+            if still == 0 {
+                continue;
+            }
+            // Halve the pieces that fail and prove both halves.
+            let tm = _mm256_mul_pd(_mm256_set1_pd(0.5), _mm256_add_pd(ta, tb));
+            let [pxm, pym] = poly.at(tm);
+            let first = poly.chord4(ta, tm, sub(pxm, pxa), sub(pym, pya), tol2, still);
+            let second = poly.chord4(tm, tb, sub(pxb, pxm), sub(pyb, pym), tol2, still);
+            let both = _mm256_movemask_pd(_mm256_and_pd(first, second)) as u64;
+            if both & still != still {
+                return None;
+            }
+            let mut mids = [[0.0; 4]; 3];
+            // SAFETY: four lanes into arrays of four.
+            unsafe {
+                _mm256_storeu_pd(mids[0].as_mut_ptr(), tm);
+                _mm256_storeu_pd(mids[1].as_mut_ptr(), pxm);
+                _mm256_storeu_pd(mids[2].as_mut_ptr(), pym);
+            }
+            let mut bits = still;
+            while bits != 0 {
+                let lane = bits.trailing_zeros() as usize;
+                if splits == MAX_SPLITS {
+                    return None;
+                }
+                self.split_at[splits] = j + lane;
+                self.split_mid[splits] = [mids[0][lane], mids[1][lane], mids[2][lane]];
+                splits += 1;
+                bits &= bits - 1;
+            }
         }
         Some(splits)
     }
