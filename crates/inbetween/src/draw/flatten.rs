@@ -610,8 +610,7 @@ fn plan_cells<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool, cells: 
     // chain of square roots and divisions it replaces is every curve's first wait).
     let inv_128_tol = 1.0 / (128.0 * tol.to_f64());
     let wang2 = (a6 + b2).length_squared().max(b2.length_squared()).to_f64();
-    let quarter = ((wang2 * inv_128_tol * inv_128_tol) as f32).sqrt().sqrt();
-    let n = (quarter.ceil() as usize).clamp(4, MAX_CELLS);
+    let n = cell_count(wang2 * inv_128_tol * inv_128_tol);
     let width = CELL_WIDTH[n];
     let inv = 1.0 / (AIM * eight_tol.to_f64()).sqrt();
     // ρ at the cells' ends, in f64 (padded for the vector loop).
@@ -659,6 +658,47 @@ fn plan_cells<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool, cells: 
     }
     cells.total = cumulative[n];
     (cells.n, cells.width) = (n, width);
+}
+
+/// `⌈x^¼⌉` clamped to `4..=MAX_CELLS` (`MAX_CELLS = 32`), or up to 5.7 % more (a
+/// cell count), from the exponent and two leading mantissa bits of `x` in `f32` and a
+/// table: a few integer operations where two square roots and a rounding were every
+/// cell curve's first wait. The bucket `x` in `[2^e (1 + m/4), 2^e (1 + (m + 1)/4))`
+/// takes the count for its end (at most 1.25 times its start, whose fourth root is
+/// 1.057); NaN takes 4.
+#[inline(always)]
+fn cell_count(x: f64) -> usize {
+    /// The counts for the buckets from `x = 2^8` (`x^¼ = 4`) to `2^20` (32), four per
+    /// octave.
+    const TABLE: [u8; 48] = {
+        let mut table = [0u8; 48];
+        let mut i = 0;
+        while i < 48 {
+            // The bucket's end is 2^(8 + q)·(5 + m)/4 (q = i / 4, m = i % 4): the smallest
+            // n with 4n⁴ at or above 2^(8 + q)·(5 + m), in integers.
+            let (q, m) = (i / 4, i % 4);
+            let end = (1u64 << (8 + q)) * (5 + m as u64);
+            let mut n = 4u64;
+            while 4 * n * n * n * n < end {
+                n += 1;
+            }
+            table[i] = n as u8;
+            i += 1;
+        }
+        table
+    };
+    let bits = (x as f32).to_bits();
+    // Bits 21.. are the exponent (biased by 127) and the two leading mantissa bits; 2^8
+    // has exponent 135. Negative and NaN values (sign or all-ones exponent) and values
+    // past 2^20 fall outside the table.
+    let bucket = (bits >> 21) as i64 - (135 << 2);
+    if bucket < 0 {
+        4
+    } else if bucket >= 48 {
+        if x > 0.0 { MAX_CELLS } else { 4 }
+    } else {
+        TABLE[bucket as usize] as usize
+    }
 }
 
 /// The cubic's power form and derivative coefficients for the batch.
@@ -3470,6 +3510,33 @@ mod tests {
             assert!(balanced > 100, "{balanced} curves of 8 pieces or more");
             assert!(cut * 100 <= 400 * 3, "{cut} of 400 cut ({kernel:?})");
         }
+    }
+
+    /// The table-driven cell count is `⌈x^¼⌉` (clamped to 4..=32) or at most 5.7 % more,
+    /// over twelve decades of `x` and at the buckets' edges, and 4 for zero, negative and
+    /// NaN values.
+    #[test]
+    fn cell_count_is_the_fourth_root_or_a_little_more() {
+        let mut next = crate::testing::uniform(0x5EED_CE11_C0DE_0004);
+        let mut xs: Vec<f64> = (0..20_000).map(|_| 10f64.powf(next() * 6.0 + 1.0)).collect();
+        // The buckets' edges, 2^(8 + i/4), and just either side of them.
+        for i in 0..=48 {
+            let edge = 2f64.powf(8.0 + i as f64 / 4.0);
+            xs.extend([edge, edge * (1.0 - 1e-6), edge * (1.0 + 1e-6)]);
+        }
+        let mut over = 0;
+        for x in xs {
+            let exact = x.powf(0.25).ceil().clamp(4.0, 32.0) as usize;
+            let n = cell_count(x);
+            let limit = (x.powf(0.25) * 1.057).ceil().clamp(4.0, 32.0) as usize;
+            assert!(exact <= n && n <= limit, "{x}: {n} for {exact} (at most {limit})");
+            over += (n > exact) as usize;
+        }
+        assert!(over > 0, "the buckets' ends round up somewhere");
+        for x in [0.0, -1.0, f64::NAN, f64::NEG_INFINITY] {
+            assert_eq!(cell_count(x), 4, "{x}");
+        }
+        assert_eq!(cell_count(f64::INFINITY), 32);
     }
 
     /// Whether the AVX2 flattener can run on this processor.
