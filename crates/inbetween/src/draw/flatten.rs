@@ -995,14 +995,12 @@ unsafe fn parabola_one_pass_with<P: Vector>(
     if passed != ((1u64 << (count + 1)) - 1) & !1 {
         return false;
     }
-    let range = 1..count + 1;
-    append_plane(
+    append_with_splits(
         out,
-        &t[range.clone()],
-        &x[0][range.clone()],
-        &x[1][range],
-        offset,
-        scale,
+        [&t[..], &x[0][..], &x[1][..]],
+        count,
+        (&[], &[]),
+        (offset, scale),
     );
     true
 }
@@ -1057,7 +1055,7 @@ unsafe fn draw_wide_with<P: Vector>(
     true
 }
 
-/// Appends the vertices `1..=count` of a one-pass kernel (`[t, x, y]`, slot 0 the
+/// Appends the vertices `1..=count` of a one-pass path (`[t, x, y]`, slot 0 the
 /// curve's start, and at least three slots of padding past `count`), with the common
 /// vertex of each halved piece (`halved`: the pieces, by their end vertex, in order,
 /// and the vertices) before the piece's end.
@@ -1682,6 +1680,15 @@ impl<'s, P: Vector, const D: usize> Batch<'s, P, D> {
         let (offset, scale) = (self.parts.offset, self.parts.scale);
         if D == 2 {
             let y = 1.min(D - 1);
+            #[cfg(target_arch = "x86_64")]
+            if self.simd && std::any::TypeId::of::<P>() == std::any::TypeId::of::<glam::DVec2>() {
+                // SAFETY: `P` is `DVec2` (so `P::Scalar` is `f64`), `simd` is set only where
+                // the processor has AVX2, and `to + 3 <= FULL + 4 <= SLOTS`.
+                let out = unsafe { &mut *(out as *mut Polyline<P>).cast::<Polyline<glam::DVec2>>() };
+                let arrays = [&self.t[..], &self.x[0][..], &self.x[y][..]];
+                let map = (offset.to_f64(), scale.to_f64());
+                return unsafe { avx2::append_plane_f64(out, arrays, from..to.max(from), map) };
+            }
             let range = from..to.max(from);
             return append_plane(
                 out,
