@@ -22,16 +22,19 @@
 //!   their control points. Values of more components use a bound from the pieces'
 //!   control points (`cheap_bound_holds`).
 //! * **Vectors.** The placement only has to be good, not exact, so on x86-64 processors
-//!   with AVX2 and FMA the density and the vertices of cells of up to 16 vertices are
-//!   computed in `f32` from the reciprocal and reciprocal-square-root estimates (a fixed
-//!   number of vectors per cell, so no branch on each cell's count), while the points
-//!   and the tests stay in `f64`, 48 pieces at a time, four per vector. A piece that
-//!   fails is halved and both halves tested in the same vectors; only where a half
-//!   fails does the scalar repair run. With AVX-512F and AVX-512VL as well, the
-//!   cubics that take cells go through a one-pass kernel (`avx512`): every vertex
-//!   placed sixteen at a time whatever its cell, then evaluated and proven eight at a
-//!   time; and a parabola's plan takes its end inverses from 14-bit `f64` estimates in
-//!   128-bit vectors (`inverse_j_vl`), a shorter chain than the `f32` one.
+//!   with AVX2 and FMA the density and the vertices are computed in `f32` from the
+//!   reciprocal and reciprocal-square-root estimates, while the points and the tests
+//!   stay in `f64`, four per vector. Plane cubics that take cells go through a one-pass
+//!   kernel (`one_pass`, up to 1,024 pieces): each cell writes its data over its
+//!   vertices' slots, every vertex is placed eight at a time whatever its cell, then
+//!   all are evaluated and proven four at a time; a piece that fails is halved and both
+//!   halves tested in the same vectors. Curves it declines (a half fails, more pieces,
+//!   other dimensions) take batches of 48 pieces, with cells of up to 16 vertices placed
+//!   a fixed number of vectors per cell, and the scalar repair where a half fails. With
+//!   AVX-512F and AVX-512VL as well, the one-pass kernel is `avx512`'s, sixteen vertices
+//!   and eight pieces at a time; and a parabola's plan takes its end inverses from
+//!   14-bit `f64` estimates in 128-bit vectors (`inverse_j_vl`), a shorter chain than
+//!   the `f32` one.
 //! * **Runs.** A path or a spline is flattened as a run (`flatten_path`,
 //!   `Flatten::flatten_run_into`): each cubic is planned (its floor, flat test,
 //!   parabola or cells) before the one before it is drawn, so the chains of roots and
@@ -218,7 +221,9 @@ const CELL_WIDTH: [f64; MAX_CELLS + 1] = {
 /// approximation. A piece the bound cannot prove costs a branch and the exact test, one
 /// that fails a halving. Measured on 2,000 random cubics at 0.1 with the one-pass
 /// kernel: 0.95 gives 1.056× the optimum at 337 ns a curve, 0.90 gives 1.076× at
-/// 300 ns, 0.80 gives 1.134× at 288 ns. (Outline pieces are parabolas, placed in
+/// 300 ns, 0.80 gives 1.134× at 288 ns (on an AMD Zen 3 with the AVX2 one-pass kernel:
+/// 0.94 takes 3 % longer than 0.90 for 1.6 % fewer segments, 0.86 1 % less time for 2 %
+/// more). (Outline pieces are parabolas, placed in
 /// closed form at `PARABOLA_AIM`.)
 const AIM: f64 = 0.90;
 
@@ -248,10 +253,11 @@ impl<P: Vector> Flatten for CubicBez<P> {
     /// at the ends of up to 32 cells (one per four segments of Wang's uniform count
     /// `√(max|Q''| / 8τ)`), taken as linear within each cell, and the vertices placed at
     /// equal steps of its integral (the inverse of a quadratic within a cell), aiming at
-    /// `0.9 τ`. Every piece is then proven within the tolerance, 48 pieces at a time in
-    /// structure-of-arrays `f64` (AVX2 and FMA intrinsics for plane curves where the
-    /// processor has them; with AVX-512F the plane cell curves of up to 1,024 pieces in
-    /// one pass, eight at a time): in the plane by the chord-error bound of
+    /// `0.9 τ`. Every piece is then proven within the tolerance in structure-of-arrays
+    /// `f64` (AVX2 and FMA intrinsics for plane curves where the processor has them: the
+    /// plane cell curves of up to 1,024 pieces in one pass, four pieces at a time, or
+    /// eight with AVX-512F; the others 48 pieces at a time): in the plane by the
+    /// chord-error bound of
     /// `chord_bound_holds` and, where it cannot decide, the largest distance in closed
     /// form; for more components by the control-point bound of `cheap_bound_holds`.
     /// Pieces neither proves get the exact deviation of their control points, and

@@ -10,10 +10,14 @@
 //!   the cells' counts. Cell by cell, a curve of 46 pieces in 22 cells (random cubics at
 //!   0.1) filled 22 vectors of eight lanes for its 46 vertices; here it fills six.
 //! * **Proof.** The chord-error bound of `chord_bound_holds` (`avx2::Poly4`), each
-//!   vector's previous vertices its own lanes moved up by one; where the bound cannot
-//!   decide, the largest distance exactly, and halving where that fails, in the same
+//!   vector's previous vertices its own lanes moved up by one. The vectors with pieces
+//!   the bound cannot decide are noted without a branch and taken after the loop, from
+//!   the arrays: the largest distance exactly, and halving where that fails, in the same
 //!   vectors. A curve with a piece whose halves fail too (needle-sharp turns, cusps) is
 //!   left to the batches, which repair it; nothing has been appended then.
+//!
+//! Measured on an AMD Zen 3 (2,000 random cubics at 0.1, fastest of 300 rounds): 90 to
+//! 112 segments/µs against the batches, the same segments.
 //!
 //! This is the AVX-512 kernel of `avx512` in vectors of half the width, with the cells'
 //! data stored per vertex instead of looked up in registers (AVX2 has no two-register
