@@ -2325,12 +2325,11 @@ mod avx2 {
         table: &mut CellTable,
     ) -> usize {
         let splat = |c: f64| _mm256_set1_pd(c);
-        let (scale, two_n, w, limit, one) = (
+        let (scale, two_n, w, limit) = (
             splat(inv_step),
             splat(2.0 * n as f64),
             splat(width),
             splat(count.saturating_sub(1) as f64),
-            splat(1.0),
         );
         let mut index = _mm256_setr_pd(0.0, 1.0, 2.0, 3.0);
         let cells = splat(n as f64);
@@ -2340,21 +2339,15 @@ mod avx2 {
             // SAFETY: k + 4 <= MAX_CELLS + 3 < MAX_CELLS + 8 for the inputs, and k + 3 <
             // MAX_CELLS + 4 for the table.
             unsafe {
-                let at = |a: &[f64; MAX_CELLS + 8], i: usize| _mm256_loadu_pd(a.as_ptr().add(i));
-                let r0 = _mm256_mul_pd(at(rho, k), scale);
-                let r1 = _mm256_mul_pd(at(rho, k + 1), scale);
-                let c0 = _mm256_mul_pd(at(cumulative, k), scale);
-                let c1 = _mm256_mul_pd(at(cumulative, k + 1), scale);
-                let floor = |c: __m256d| _mm256_min_pd(_mm256_round_pd(c, _MM_FROUND_TO_NEG_INF), limit);
-                let (l0, l1) = (floor(c0), floor(c1));
+                let [r0, sigma2, g0, l0] = cells_in_units(rho, cumulative, k, scale, two_n, limit);
+                let c1 = _mm256_mul_pd(_mm256_loadu_pd(cumulative.as_ptr().add(k + 1)), scale);
+                let l1 = _mm256_min_pd(_mm256_round_pd(c1, _MM_FROUND_TO_NEG_INF), limit);
                 let inside = _mm256_cmp_pd(index, cells, _CMP_LT_OQ);
                 let take = _mm256_and_pd(_mm256_max_pd(_mm256_sub_pd(l1, l0), _mm256_setzero_pd()), inside);
                 largest = _mm256_max_pd(largest, take);
                 let start = _mm256_mul_pd(index, w);
                 let put =
                     |a: &mut [f64; MAX_CELLS + 4], v: __m256d| _mm256_storeu_pd(a.as_mut_ptr().add(k), v);
-                let sigma2 = _mm256_mul_pd(_mm256_sub_pd(r1, r0), two_n);
-                let g0 = _mm256_sub_pd(_mm256_add_pd(l0, one), c0);
                 put(&mut table.r0, r0);
                 put(&mut table.sigma2, sigma2);
                 put(&mut table.start, start);
@@ -2370,6 +2363,36 @@ mod avx2 {
         }
         let high = _mm_max_pd(_mm256_castpd256_pd128(largest), _mm256_extractf128_pd(largest, 1));
         _mm_cvtsd_f64(_mm_max_sd(high, _mm_unpackhi_pd(high, high))) as usize
+    }
+
+    /// Cells `k..k + 4` in vertex units, from the density `rho` and its integral
+    /// `cumulative` (`scale`: the vertex count over the integral, `two_n`: twice the cell
+    /// count, `limit`: the last vertex's index): `[ρ0, 2σ, g0, l0]`, the density at the
+    /// cell's start, twice its slope, the integral from the start to the first vertex
+    /// and the floor of the integral at the start (capped at `limit`; `min` gives the cap
+    /// for NaN). (`cell_table` and the one-pass kernel.)
+    ///
+    /// # Safety
+    /// The processor must have AVX2 and FMA; `k + 4 <= MAX_CELLS + 7`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) unsafe fn cells_in_units(
+        rho: &[f64; MAX_CELLS + 8],
+        cumulative: &[f64; MAX_CELLS + 8],
+        k: usize,
+        scale: __m256d,
+        two_n: __m256d,
+        limit: __m256d,
+    ) -> [__m256d; 4] {
+        // SAFETY: k + 1 + 3 < MAX_CELLS + 8 (the caller's bound).
+        let at = |a: &[f64; MAX_CELLS + 8], i: usize| unsafe { _mm256_loadu_pd(a.as_ptr().add(i)) };
+        let r0 = _mm256_mul_pd(at(rho, k), scale);
+        let r1 = _mm256_mul_pd(at(rho, k + 1), scale);
+        let c0 = _mm256_mul_pd(at(cumulative, k), scale);
+        let l0 = _mm256_min_pd(_mm256_round_pd(c0, _MM_FROUND_TO_NEG_INF), limit);
+        let sigma2 = _mm256_mul_pd(_mm256_sub_pd(r1, r0), two_n);
+        let g0 = _mm256_sub_pd(_mm256_add_pd(l0, _mm256_set1_pd(1.0)), c0);
+        [r0, sigma2, g0, l0]
     }
 
     /// Places the vertices of cell `k` of `table` into `t[base..]`, `vectors` vectors of

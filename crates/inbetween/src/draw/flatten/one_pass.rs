@@ -23,7 +23,7 @@
 //! data stored per vertex instead of looked up in registers (AVX2 has no two-register
 //! permutation).
 
-use super::avx2::{Poly4, cell_offset};
+use super::avx2::{Poly4, cell_offset, cells_in_units};
 use super::{Cells, MAX_CELLS};
 use std::arch::x86_64::*;
 
@@ -160,26 +160,15 @@ impl OnePass {
         // The vertex count over the integral (the integral in vertex units).
         let inv_step = if total > 0.0 { count as f64 / total } else { 0.0 };
         let splat = _mm256_set1_pd;
-        let (scale, two_n, limit, one) = (
-            splat(inv_step),
-            splat(2.0 * n as f64),
-            splat((count - 1) as f64),
-            splat(1.0),
-        );
-        // The cells' data in vertex units, four cells at a time, and the floor of the
-        // integral at their starts (capped at `count - 1`; `min` gives the cap for NaN).
+        let (scale, two_n, limit) = (splat(inv_step), splat(2.0 * n as f64), splat((count - 1) as f64));
+        // The cells' data in vertex units, four cells at a time (as the batches table
+        // them), and the floor of the integral at their starts.
         let mut k = 0;
         while k < n {
             // SAFETY: k + 4 <= MAX_CELLS + 3 < MAX_CELLS + 8 slots of the inputs and of
             // `floor_at`, and k + 3 < MAX_CELLS + 4 slots of the table.
             unsafe {
-                let at = |a: &[f64; MAX_CELLS + 8], i: usize| _mm256_loadu_pd(a.as_ptr().add(i));
-                let r0 = _mm256_mul_pd(at(rho, k), scale);
-                let r1 = _mm256_mul_pd(at(rho, k + 1), scale);
-                let c0 = _mm256_mul_pd(at(cumulative, k), scale);
-                let l0 = _mm256_min_pd(_mm256_round_pd(c0, _MM_FROUND_TO_NEG_INF), limit);
-                let sigma2 = _mm256_mul_pd(_mm256_sub_pd(r1, r0), two_n);
-                let g0 = _mm256_sub_pd(_mm256_add_pd(l0, one), c0);
+                let [r0, sigma2, g0, l0] = cells_in_units(rho, cumulative, k, scale, two_n, limit);
                 for (row, value) in self.table.iter_mut().zip([r0, sigma2, g0]) {
                     _mm_storeu_ps(row.as_mut_ptr().add(k), _mm256_cvtpd_ps(value));
                 }
