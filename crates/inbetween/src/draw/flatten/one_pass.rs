@@ -110,8 +110,8 @@ impl OnePass {
         if !(1..=LIMIT).contains(&count) || !self.place_cells(cells, count) {
             return None;
         }
+        // (`t[count] = 1` is set with the end point, in `prove_vector`.)
         self.t[0] = 0.0;
-        self.t[count] = 1.0;
         self.x[0] = coef[0][3];
         self.y[0] = coef[1][3];
         self.evaluate_and_test(coef, count, end, tol2)
@@ -256,47 +256,19 @@ impl OnePass {
         let poly = Poly4::new(coef);
         let tol2 = _mm256_set1_pd(tol2);
         let sub = _mm256_sub_pd;
-        // Each vector's previous vertices are its own lanes moved up by one, with lane 3
-        // of the vector before in lane 0.
-        let rotate = |v: __m256d| _mm256_permute4x64_pd(v, 0b10_01_00_11);
         let mut before = [self.t[0], self.x[0], self.y[0]].map(|v| _mm256_set1_pd(v));
-        let index = _mm256_setr_pd(0.0, 1.0, 2.0, 3.0);
         // The vectors with pieces the bound cannot prove (their first vertex, and the
         // lanes), written for every vector and kept where there are any (no branch, and
         // no values kept for the rare refinement, which reads the arrays back after).
         let mut failed = 0;
+        // The vectors before the one that holds the end (every lane a piece), then that
+        // one: no test in the loop for the end and the lanes.
         let mut j = 1;
-        while j <= m {
-            // SAFETY: j + 3 <= m + 3 < SLOTS.
-            let (tb, pxb, pyb) = unsafe {
-                let tb = _mm256_loadu_pd(self.t.as_ptr().add(j));
-                let [mut pxb, mut pyb] = poly.at(tb);
-                if j + 3 >= m {
-                    // The curve's end exactly, in the lane of slot m.
-                    let last = _mm256_cmp_pd(index, _mm256_set1_pd((m - j) as f64), _CMP_EQ_OQ);
-                    pxb = _mm256_blendv_pd(pxb, _mm256_set1_pd(end[0]), last);
-                    pyb = _mm256_blendv_pd(pyb, _mm256_set1_pd(end[1]), last);
-                }
-                _mm256_storeu_pd(self.x.as_mut_ptr().add(j), pxb);
-                _mm256_storeu_pd(self.y.as_mut_ptr().add(j), pyb);
-                (tb, pxb, pyb)
-            };
-            let now = [tb, pxb, pyb].map(rotate);
-            let [ta, pxa, pya] = [0, 1, 2].map(|k| _mm256_blend_pd(now[k], before[k], 0b0001));
-            before = now;
-            // The lanes that hold pieces (j + lane <= m).
-            let lanes = if m + 1 - j >= 4 {
-                0xf
-            } else {
-                (1u32 << (m + 1 - j)) - 1
-            };
-            let pass = _mm256_movemask_pd(poly.bound4(ta, tb, sub(pxb, pxa), sub(pyb, pya), tol2)) as u32;
-            let open = lanes & !pass;
-            // SAFETY: at most one entry per vector, m.div_ceil(4) <= VECTORS.
-            unsafe { *self.undecided.get_unchecked_mut(failed) = (j as u32) << 4 | open };
-            failed += (open != 0) as usize;
+        while j + 3 < m {
+            self.prove_vector::<false>(&poly, j, m, end, tol2, &mut before, &mut failed);
             j += 4;
         }
+        self.prove_vector::<true>(&poly, j, m, end, tol2, &mut before, &mut failed);
         // The undecided pieces: the exact largest distance, then halving.
         let mut splits = 0;
         for &entry in &self.undecided[..failed] {
@@ -345,5 +317,56 @@ impl OnePass {
             }
         }
         Some(splits)
+    }
+
+    /// Evaluates the vertices `j..j + 4` and proves the pieces that end there with the
+    /// chord-error bound, noting the vector in `undecided` where some are not proven
+    /// (`LAST`: the vector holds vertex `m`, the curve's end, which is replaced by `end`
+    /// at `t = 1`, and lanes past it hold no pieces). `before` holds the previous
+    /// vector's vertices (lane 3 is the first piece's start).
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    fn prove_vector<const LAST: bool>(
+        &mut self,
+        poly: &Poly4,
+        j: usize,
+        m: usize,
+        end: [f64; 2],
+        tol2: __m256d,
+        before: &mut [__m256d; 3],
+        failed: &mut usize,
+    ) {
+        let sub = _mm256_sub_pd;
+        // Each vector's previous vertices are its own lanes moved up by one, with lane 3
+        // of the vector before in lane 0.
+        let rotate = |v: __m256d| _mm256_permute4x64_pd(v, 0b10_01_00_11);
+        // SAFETY: j + 3 <= m + 3 < SLOTS.
+        let (tb, pxb, pyb) = unsafe {
+            let mut tb = _mm256_loadu_pd(self.t.as_ptr().add(j));
+            let [mut pxb, mut pyb] = poly.at(tb);
+            if LAST {
+                // The curve's end exactly, in the lane of slot m, at t = 1.
+                let index = _mm256_setr_pd(0.0, 1.0, 2.0, 3.0);
+                let last = _mm256_cmp_pd(index, _mm256_set1_pd((m - j) as f64), _CMP_EQ_OQ);
+                pxb = _mm256_blendv_pd(pxb, _mm256_set1_pd(end[0]), last);
+                pyb = _mm256_blendv_pd(pyb, _mm256_set1_pd(end[1]), last);
+                tb = _mm256_blendv_pd(tb, _mm256_set1_pd(1.0), last);
+                _mm256_storeu_pd(self.t.as_mut_ptr().add(j), tb);
+            }
+            _mm256_storeu_pd(self.x.as_mut_ptr().add(j), pxb);
+            _mm256_storeu_pd(self.y.as_mut_ptr().add(j), pyb);
+            (tb, pxb, pyb)
+        };
+        let now = [tb, pxb, pyb].map(rotate);
+        let [ta, pxa, pya] = [0, 1, 2].map(|k| _mm256_blend_pd(now[k], before[k], 0b0001));
+        *before = now;
+        // The lanes that hold pieces (j + lane <= m).
+        let lanes = if LAST { (1u32 << (m + 1 - j)) - 1 } else { 0xf };
+        let pass = _mm256_movemask_pd(poly.bound4(ta, tb, sub(pxb, pxa), sub(pyb, pya), tol2)) as u32;
+        let open = lanes & !pass;
+        // SAFETY: at most one entry per vector, m.div_ceil(4) <= VECTORS.
+        unsafe { *self.undecided.get_unchecked_mut(*failed) = (j as u32) << 4 | open };
+        *failed += (open != 0) as usize;
     }
 }
