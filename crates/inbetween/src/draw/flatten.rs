@@ -323,23 +323,53 @@ fn flatten_cubic_run<P: Vector, F: Fn(usize) -> (P::Scalar, P::Scalar)>(
     simd: bool,
     wide: bool,
 ) {
-    let Some(first) = segments.first() else {
+    if segments.is_empty() {
         return;
-    };
+    }
     // Two sets of cells, this curve's and the next one's, in turn.
     let mut buffers = [Cells::new(), Cells::new()];
     let (one, other) = buffers.split_at_mut(1);
     let (mut cells, mut cells_ahead) = (&mut one[0], &mut other[0]);
-    let mut ahead = plan_cubic(first, tol, simd, wide, cells_ahead);
+    // The fronts of four curves at a time, where the parabolas are planned in lanes.
+    let mut group = [None; 4];
+    let mut ahead = plan_in_run(segments, 0, tol, (simd, wide), &mut group, cells_ahead);
     for (i, segment) in segments.iter().enumerate() {
         let front = ahead;
         std::mem::swap(&mut cells, &mut cells_ahead);
-        if let Some(next) = segments.get(i + 1) {
-            ahead = plan_cubic(next, tol, simd, wide, cells_ahead);
+        if i + 1 < segments.len() {
+            ahead = plan_in_run(segments, i + 1, tol, (simd, wide), &mut group, cells_ahead);
         }
         let (offset, scale) = map(i);
         draw_cubic(segment, front, cells, offset, scale, out, simd, wide);
     }
+}
+
+/// `plan_cubic` for curve `i` of a run (`i < segments.len()`): on processors with AVX2
+/// and FMA but not AVX-512 (`wide`), plane curves take their fronts from `group`,
+/// filled four curves at a time by `plan_fronts4` when `i` is a multiple of four.
+#[inline(always)]
+fn plan_in_run<P: Vector>(
+    segments: &[CubicBez<P>],
+    i: usize,
+    tol: P::Scalar,
+    (simd, wide): (bool, bool),
+    group: &mut [Option<Front<P>>; 4],
+    cells: &mut Cells,
+) -> Front<P> {
+    #[cfg(target_arch = "x86_64")]
+    if simd && !wide && P::DIM == 2 {
+        if i % 4 == 0 {
+            // SAFETY: `simd` is set only where the processor has AVX2 and FMA.
+            *group = unsafe { plan_fronts4(&segments[i..], tol) };
+        }
+        // (Every curve of the group has its front.)
+        let front = group[i % 4].take().unwrap_or(Front::Cells(tol));
+        if let Front::Cells(tol) = front {
+            plan_cells(&segments[i], tol, simd, cells);
+        }
+        return front;
+    }
+    plan_cubic(&segments[i], tol, simd, wide, cells)
 }
 
 /// [`flatten_cubic`] compiled for AVX2 and FMA (four `f64` lanes in the evaluation and
@@ -441,29 +471,10 @@ fn plan_cubic<P: Vector>(
 /// `plan_cubic` short of the cells.
 #[inline(always)]
 fn plan_front<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool, wide: bool) -> Front<P> {
-    // Within a few dozen ε (of f64, in which the flattener computes) times the largest
-    // coordinate the rounding of the points and of the tests is of the order of the
-    // tolerance: it cannot be proven there (and pieces would be cut without end), so the
-    // tolerance is raised to a floor of 1024 ε times it (2.3·10⁻¹³), where the rounding
-    // is a small part of it. Vertices of a narrower scalar type (f32) are
-    // rounded to it on output, each coordinate by at most half a unit in the last place
-    // (`ε/2` of it), so a vertex moves by up to `√D ε/2` times the largest coordinate and
-    // a segment with it: the pieces are proven within the tolerance less that, and the
-    // floor includes twice it.
-    let size = this.points().iter().fold(0.0f64, |m, p| {
-        (0..P::DIM).fold(m, |m, d| m.max(p.component(d).to_f64().abs()))
-    });
-    let narrow = P::Scalar::epsilon().to_f64();
-    let rounding = if narrow > f64::EPSILON {
-        (P::DIM as f64).sqrt() * 0.5 * narrow * size
-    } else {
-        0.0
+    let tol = match plan_flat(this, tol) {
+        Ok(front) => return front,
+        Err(tol) => tol,
     };
-    let floor = 1024.0 * f64::EPSILON * size + 2.0 * rounding;
-    let tol = P::Scalar::from_f64(tol.to_f64().max(floor) - rounding);
-    if flat_within(this, tol) {
-        return Front::Flat;
-    }
     if P::DIM == 2 {
         let coef = [power_form(this, 0), power_form(this, 1)];
         let f = |k: usize| [coef[0][k], coef[1][k]];
@@ -489,6 +500,76 @@ fn plan_front<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool, wide: b
         }
     }
     Front::Cells(tol)
+}
+
+/// The fronts of four plane cubics of a run (`plan_front` for each, fewer where the run
+/// ends), their parabolas planned together in the four lanes of `Parabola::new4` (a
+/// plan is a chain of roots and divisions too long for the processor to overlap with
+/// the next curve's; in lanes, four take the time of one). The same fronts, to the bit,
+/// as `plan_front` on processors with AVX2 and FMA but not AVX-512.
+///
+/// # Safety
+/// The processor must have AVX2 and FMA.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+#[inline]
+unsafe fn plan_fronts4<P: Vector>(curves: &[CubicBez<P>], tol: P::Scalar) -> [Option<Front<P>>; 4] {
+    debug_assert!(P::DIM == 2);
+    let mut fronts = [None; 4];
+    let mut coefs = [[[0.0; 4]; 2]; 4];
+    let mut tols = [1.0; 4];
+    let mut open = [false; 4];
+    for (lane, curve) in curves.iter().take(4).enumerate() {
+        match plan_flat(curve, tol) {
+            Ok(front) => fronts[lane] = Some(front),
+            Err(tol) => {
+                coefs[lane] = [power_form(curve, 0), power_form(curve, 1)];
+                tols[lane] = tol.to_f64();
+                open[lane] = true;
+                fronts[lane] = Some(Front::Cells(tol));
+            }
+        }
+    }
+    if open.contains(&true) {
+        // SAFETY: the processor has AVX2 and FMA (this function's condition).
+        let parabolas = unsafe { Parabola::new4(&coefs, tols) };
+        for lane in 0..4 {
+            if let (true, Some(Front::Cells(tol)), Some(parabola)) = (open[lane], fronts[lane], parabolas[lane]) {
+                fronts[lane] = Some(Front::Parabola(parabola, coefs[lane], tol));
+            }
+        }
+    }
+    fronts
+}
+
+/// The start of `plan_front`: the tolerance raised to what the curve's coordinates
+/// resolve, and the flat test (`Ok(Front::Flat)`; otherwise `Err` with the tolerance).
+#[inline(always)]
+fn plan_flat<P: Vector>(this: &CubicBez<P>, tol: P::Scalar) -> Result<Front<P>, P::Scalar> {
+    // Within a few dozen ε (of f64, in which the flattener computes) times the largest
+    // coordinate the rounding of the points and of the tests is of the order of the
+    // tolerance: it cannot be proven there (and pieces would be cut without end), so the
+    // tolerance is raised to a floor of 1024 ε times it (2.3·10⁻¹³), where the rounding
+    // is a small part of it. Vertices of a narrower scalar type (f32) are
+    // rounded to it on output, each coordinate by at most half a unit in the last place
+    // (`ε/2` of it), so a vertex moves by up to `√D ε/2` times the largest coordinate and
+    // a segment with it: the pieces are proven within the tolerance less that, and the
+    // floor includes twice it.
+    let size = this.points().iter().fold(0.0f64, |m, p| {
+        (0..P::DIM).fold(m, |m, d| m.max(p.component(d).to_f64().abs()))
+    });
+    let narrow = P::Scalar::epsilon().to_f64();
+    let rounding = if narrow > f64::EPSILON {
+        (P::DIM as f64).sqrt() * 0.5 * narrow * size
+    } else {
+        0.0
+    };
+    let floor = 1024.0 * f64::EPSILON * size + 2.0 * rounding;
+    let tol = P::Scalar::from_f64(tol.to_f64().max(floor) - rounding);
+    if flat_within(this, tol) {
+        return Ok(Front::Flat);
+    }
+    Err(tol)
 }
 
 /// The second half of the cubic flattener: the vertices as `front` planned them
@@ -2079,7 +2160,7 @@ mod one_pass;
 
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
-    use super::{BETA, CHUNK, Cell, FULL, LEVIEN_DELTA, MAX_CELLS, Parabola, SLOTS};
+    use super::{BETA, CHUNK, Cell, FULL, LEVIEN_DELTA, MAX_CELLS, PARABOLA_AIM, Parabola, SLOTS};
     use std::arch::x86_64::*;
 
     /// The density `ρ = √(|Q''⊥|) · inv` at `t = k · width` for `k = 0..=n` into `rho`
@@ -2626,6 +2707,107 @@ mod avx2 {
         let j = _mm_mul_pd(y, base);
         let step = _mm_div_pd(_mm_mul_pd(_mm_sub_pd(j, u), r), _mm_fmadd_pd(base, r, quarter_y2));
         _mm_sub_pd(y, step)
+    }
+
+    /// `inverse_j` for four values (the same operations per lane, so the same bits).
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    fn inverse_j4(u: __m256d) -> __m256d {
+        let s = |c: f64| _mm256_set1_pd(c);
+        let f = |c: f32| _mm_set1_ps(c);
+        let u32 = _mm256_cvtpd_ps(u);
+        let d = LEVIEN_DELTA as f32;
+        let q = _mm_fmadd_ps(_mm_mul_ps(u32, u32), f(0.25), f(d * d * d * d));
+        let den = _mm_add_ps(f(1.0 - d), _mm_rsqrt_ps(_mm_rsqrt_ps(q)));
+        let y = _mm256_cvtps_pd(_mm_mul_ps(u32, _mm_rcp_ps(den)));
+        let quarter_y2 = _mm256_mul_pd(s(0.25), _mm256_mul_pd(y, y));
+        let r = _mm256_sqrt_pd(_mm256_add_pd(s(BETA * BETA), quarter_y2));
+        let base = _mm256_add_pd(s(1.0 - BETA), r);
+        let j = _mm256_mul_pd(y, base);
+        let step = _mm256_div_pd(
+            _mm256_mul_pd(_mm256_sub_pd(j, u), r),
+            _mm256_fmadd_pd(base, r, quarter_y2),
+        );
+        _mm256_sub_pd(y, step)
+    }
+
+    impl Parabola {
+        /// `Parabola::new_avx2` for four cubics at once, one per lane (`coefs`: their
+        /// power coefficients `[a, b, c, d]` per component, `tols`: their tolerances),
+        /// with the same operations in the same order, so the same bits; lanes whose
+        /// cubic is not nearly a parabola (or is outside `build`'s limits) get `None`.
+        ///
+        /// # Safety
+        /// The processor must have AVX2 and FMA.
+        #[target_feature(enable = "avx2,fma")]
+        #[inline]
+        pub(super) unsafe fn new4(coefs: &[[[f64; 4]; 2]; 4], tols: [f64; 4]) -> [Option<Self>; 4] {
+            let s = _mm256_set1_pd;
+            let lanes = |d: usize, k: usize| {
+                _mm256_setr_pd(coefs[0][d][k], coefs[1][d][k], coefs[2][d][k], coefs[3][d][k])
+            };
+            let (ax, ay, bx, by, cx, cy) = (lanes(0, 0), lanes(1, 0), lanes(0, 1), lanes(1, 1), lanes(0, 2), lanes(1, 2));
+            let (mul, add, sub, div) = (_mm256_mul_pd, _mm256_add_pd, _mm256_sub_pd, _mm256_div_pd);
+            let abs = |v: __m256d| _mm256_andnot_pd(s(-0.0), v);
+            let (le, lt, gt) = (
+                |a, b| _mm256_cmp_pd(a, b, _CMP_LE_OQ),
+                |a, b| _mm256_cmp_pd(a, b, _CMP_LT_OQ),
+                |a, b| _mm256_cmp_pd(a, b, _CMP_GT_OQ),
+            );
+            let and = _mm256_and_pd;
+            // As `build`, lane by lane.
+            let (b2x, b2y) = (mul(s(2.0), bx), mul(s(2.0), by));
+            let a2 = add(mul(b2x, b2x), mul(b2y, b2y));
+            let cubic = mul(s(9.0), add(mul(ax, ax), mul(ay, ay)));
+            let kappa = abs(sub(mul(b2x, cy), mul(b2y, cx)));
+            let dot = add(mul(b2x, cx), mul(b2y, cy));
+            let mut ok = and(
+                and(
+                    le(mul(cubic, s(1_048_576.0)), mul(s(0.25), a2)),
+                    gt(kappa, mul(mul(s(1e-9), _mm256_sqrt_pd(a2)), add(abs(cx), abs(cy)))),
+                ),
+                and(le(abs(dot), mul(s(1e6), a2)), lt(a2, s(1e300))),
+            );
+            let apex = div(_mm256_xor_pd(dot, s(-0.0)), a2);
+            let inv_2k = div(s(0.5), kappa);
+            let (u0, u1) = (mul(dot, inv_2k), mul(add(a2, dot), inv_2k));
+            ok = and(ok, and(le(abs(u0), s(1e12)), le(abs(u1), s(1e12))));
+            let (y0, y1) = (inverse_j4(u0), inverse_j4(u1));
+            let tol = _mm256_setr_pd(tols[0], tols[1], tols[2], tols[3]);
+            let scale = div(
+                div(kappa, _mm256_sqrt_pd(mul(a2, _mm256_sqrt_pd(a2)))),
+                _mm256_sqrt_pd(mul(s(2.0 * PARABOLA_AIM), tol)),
+            );
+            let total = mul(scale, sub(y1, y0));
+            ok = and(ok, and(le(s(0.0), total), lt(total, s(1e7))));
+            let count = _mm256_max_pd(_mm256_round_pd(total, _MM_FROUND_TO_POS_INF), s(1.0));
+            let k = div(mul(s(2.0), kappa), a2);
+            let j = |y: __m256d| {
+                let r = _mm256_sqrt_pd(_mm256_fmadd_pd(mul(y, y), s(0.25), s(BETA * BETA)));
+                mul(y, add(s(1.0 - BETA), r))
+            };
+            let (lo, hi) = (_mm256_fmadd_pd(k, j(y0), apex), _mm256_fmadd_pd(k, j(y1), apex));
+            let inv = div(s(1.0), sub(hi, lo));
+            ok = and(ok, and(gt(inv, s(0.0)), lt(inv, s(1e300))));
+            let step = div(sub(y1, y0), count);
+            let out = |v: __m256d| {
+                let mut a = [0.0; 4];
+                // SAFETY: four lanes into four slots.
+                unsafe { _mm256_storeu_pd(a.as_mut_ptr(), v) };
+                a
+            };
+            let (apex, k, y0, step, count) = (out(mul(sub(apex, lo), inv)), out(mul(k, inv)), out(y0), out(step), out(count));
+            let ok = _mm256_movemask_pd(ok);
+            std::array::from_fn(|lane| {
+                (ok >> lane & 1 == 1).then(|| Parabola {
+                    apex: apex[lane],
+                    k: k[lane],
+                    y0: y0[lane],
+                    step: step[lane],
+                    count: count[lane] as usize,
+                })
+            })
+        }
     }
 
     /// `inverse_j` on processors with AVX-512VL, with a shorter chain: the start from the
