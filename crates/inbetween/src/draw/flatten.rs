@@ -1077,9 +1077,9 @@ unsafe fn parabola_one_pass_with<P: Vector>(
     ys[0] = coef[1][3];
     let end = [this.p3.component(0).to_f64(), this.p3.component(1).to_f64()];
     let tol2 = tol.to_f64() * tol.to_f64();
-    // SAFETY: as above; `count <= CHUNK <= FULL`.
-    let (passed, _) = unsafe { avx2::evaluate_and_test(coef, t, count, [xs, ys], mid, Some(end), tol2) };
-    if passed != ((1u64 << (count + 1)) - 1) & !1 {
+    let _ = mid;
+    // SAFETY: as above; `1 <= count <= CHUNK <= FULL`.
+    if !unsafe { avx2::evaluate_and_prove(coef, t, count, [xs, ys], end, tol2) } {
         return false;
     }
     append_with_splits(
@@ -2999,6 +2999,86 @@ mod avx2 {
             let exact = _mm256_cmp_pd(_mm256_mul_pd(best, best), rhs, _CMP_LT_OQ);
             _mm256_or_pd(pass, _mm256_and_pd(valid, exact))
         }
+    }
+
+    /// `evaluate_and_test` for a curve ending at vertex `m` (replaced by `end`), where
+    /// only whether every piece passes matters (the parabola's one pass, which leaves a
+    /// curve with a failing piece to the batch): no refinement and no halving, and the
+    /// vector with the end after the loop (no test for it in every vector).
+    ///
+    /// # Safety
+    /// The processor must have AVX2 and FMA; `1 <= m <= FULL`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) unsafe fn evaluate_and_prove(
+        coef: &[[f64; 4]; 2],
+        t: &[f64; SLOTS],
+        m: usize,
+        [x0, x1]: [&mut [f64; SLOTS]; 2],
+        end: [f64; 2],
+        tol2: f64,
+    ) -> bool {
+        let m = m.clamp(1, FULL);
+        let poly = Poly4::new(coef);
+        let tol2 = _mm256_set1_pd(tol2);
+        let mut before = [t[0], x0[0], x1[0]].map(|v| _mm256_set1_pd(v));
+        let mut open = 0;
+        let mut j = 1;
+        while j + 3 < m {
+            // SAFETY: j + 3 < m <= FULL < SLOTS.
+            open |= unsafe { prove4::<false>(&poly, t, [&mut *x0, &mut *x1], j, m, end, tol2, &mut before) };
+            j += 4;
+        }
+        // SAFETY: j <= m <= j + 3, and j + 3 <= FULL + 3 < SLOTS.
+        open |= unsafe { prove4::<true>(&poly, t, [x0, x1], j, m, end, tol2, &mut before) };
+        open == 0
+    }
+
+    /// One vector of `evaluate_and_prove`: the points at `t[j..j + 4]` into `x`, and the
+    /// lanes of the pieces ending there that the bound does not prove (`LAST`: the
+    /// vector holds vertex `m`, whose point is `end`, and lanes past it no pieces).
+    ///
+    /// # Safety
+    /// The processor must have AVX2 and FMA; `j + 3 < SLOTS`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    #[allow(clippy::too_many_arguments)]
+    unsafe fn prove4<const LAST: bool>(
+        poly: &Poly4,
+        t: &[f64; SLOTS],
+        [x0, x1]: [&mut [f64; SLOTS]; 2],
+        j: usize,
+        m: usize,
+        end: [f64; 2],
+        tol2: __m256d,
+        before: &mut [__m256d; 3],
+    ) -> u32 {
+        // SAFETY: j + 3 < SLOTS (the caller's bound).
+        let (tb, pxb, pyb) = unsafe {
+            let tb = _mm256_loadu_pd(t.as_ptr().add(j));
+            let [mut pxb, mut pyb] = poly.at(tb);
+            if LAST {
+                // The curve's end exactly, in the lane of slot m.
+                let index = _mm256_setr_pd(0.0, 1.0, 2.0, 3.0);
+                let last = _mm256_cmp_pd(index, _mm256_set1_pd((m - j) as f64), _CMP_EQ_OQ);
+                pxb = _mm256_blendv_pd(pxb, _mm256_set1_pd(end[0]), last);
+                pyb = _mm256_blendv_pd(pyb, _mm256_set1_pd(end[1]), last);
+            }
+            _mm256_storeu_pd(x0.as_mut_ptr().add(j), pxb);
+            _mm256_storeu_pd(x1.as_mut_ptr().add(j), pyb);
+            (tb, pxb, pyb)
+        };
+        // Each vector's previous vertices are its own lanes moved up by one, with lane 3
+        // of the vector before in lane 0.
+        let rotate = |v: __m256d| _mm256_permute4x64_pd(v, 0b10_01_00_11);
+        let now = [rotate(tb), rotate(pxb), rotate(pyb)];
+        let ta = _mm256_blend_pd(now[0], before[0], 0b0001);
+        let pxa = _mm256_blend_pd(now[1], before[1], 0b0001);
+        let pya = _mm256_blend_pd(now[2], before[2], 0b0001);
+        *before = now;
+        let lanes = if LAST { (1u32 << (m + 1 - j)) - 1 } else { 0xf };
+        let pass = poly.bound4(ta, tb, _mm256_sub_pd(pxb, pxa), _mm256_sub_pd(pyb, pya), tol2);
+        lanes & !(_mm256_movemask_pd(pass) as u32)
     }
 
     /// Evaluates `Q` at `t[1..=m]` into `x` (per component; the point at `m` replaced by
