@@ -358,7 +358,7 @@ fn plan_in_run<P: Vector>(
 ) -> Front<P> {
     #[cfg(target_arch = "x86_64")]
     if simd && !wide && P::DIM == 2 {
-        if i % 4 == 0 {
+        if i.is_multiple_of(4) {
             // SAFETY: `simd` is set only where the processor has AVX2 and FMA.
             *group = unsafe { plan_fronts4(&segments[i..], tol) };
         }
@@ -534,7 +534,9 @@ unsafe fn plan_fronts4<P: Vector>(curves: &[CubicBez<P>], tol: P::Scalar) -> [Op
         // SAFETY: the processor has AVX2 and FMA (this function's condition).
         let parabolas = unsafe { Parabola::new4(&coefs, tols) };
         for lane in 0..4 {
-            if let (true, Some(Front::Cells(tol)), Some(parabola)) = (open[lane], fronts[lane], parabolas[lane]) {
+            if let (true, Some(Front::Cells(tol)), Some(parabola)) =
+                (open[lane], fronts[lane], parabolas[lane])
+            {
                 fronts[lane] = Some(Front::Parabola(parabola, coefs[lane], tol));
             }
         }
@@ -1076,10 +1078,9 @@ unsafe fn parabola_one_pass_with<P: Vector>(
     xs[0] = coef[0][3];
     ys[0] = coef[1][3];
     let end = [this.p3.component(0).to_f64(), this.p3.component(1).to_f64()];
-    let tol2 = tol.to_f64() * tol.to_f64();
     let _ = mid;
     // SAFETY: as above; `1 <= count <= CHUNK <= FULL`.
-    if !unsafe { avx2::evaluate_and_prove(coef, t, count, [xs, ys], end, tol2) } {
+    if !unsafe { avx2::evaluate_and_prove(coef, t, count, [xs, ys], end, tol.to_f64()) } {
         return false;
     }
     append_with_splits(
@@ -2746,7 +2747,14 @@ mod avx2 {
             let lanes = |d: usize, k: usize| {
                 _mm256_setr_pd(coefs[0][d][k], coefs[1][d][k], coefs[2][d][k], coefs[3][d][k])
             };
-            let (ax, ay, bx, by, cx, cy) = (lanes(0, 0), lanes(1, 0), lanes(0, 1), lanes(1, 1), lanes(0, 2), lanes(1, 2));
+            let (ax, ay, bx, by, cx, cy) = (
+                lanes(0, 0),
+                lanes(1, 0),
+                lanes(0, 1),
+                lanes(1, 1),
+                lanes(0, 2),
+                lanes(1, 2),
+            );
             let (mul, add, sub, div) = (_mm256_mul_pd, _mm256_add_pd, _mm256_sub_pd, _mm256_div_pd);
             let abs = |v: __m256d| _mm256_andnot_pd(s(-0.0), v);
             let (le, lt, gt) = (
@@ -2764,7 +2772,10 @@ mod avx2 {
             let mut ok = and(
                 and(
                     le(mul(cubic, s(1_048_576.0)), mul(s(0.25), a2)),
-                    gt(kappa, mul(mul(s(1e-9), _mm256_sqrt_pd(a2)), add(abs(cx), abs(cy)))),
+                    gt(
+                        kappa,
+                        mul(mul(s(1e-9), _mm256_sqrt_pd(a2)), add(abs(cx), abs(cy))),
+                    ),
                 ),
                 and(le(abs(dot), mul(s(1e6), a2)), lt(a2, s(1e300))),
             );
@@ -2796,7 +2807,13 @@ mod avx2 {
                 unsafe { _mm256_storeu_pd(a.as_mut_ptr(), v) };
                 a
             };
-            let (apex, k, y0, step, count) = (out(mul(sub(apex, lo), inv)), out(mul(k, inv)), out(y0), out(step), out(count));
+            let (apex, k, y0, step, count) = (
+                out(mul(sub(apex, lo), inv)),
+                out(mul(k, inv)),
+                out(y0),
+                out(step),
+                out(count),
+            );
             let ok = _mm256_movemask_pd(ok);
             std::array::from_fn(|lane| {
                 (ok >> lane & 1 == 1).then(|| Parabola {
@@ -2911,6 +2928,44 @@ mod avx2 {
             self.test4(ta, tb, cx, cy, tol2, 0, false)
         }
 
+        /// `bound4` for a cubic whose cubic coefficient `a` is negligible, with `a`'s
+        /// terms taken into the tolerance and a margin once per curve rather than in
+        /// every vector (a third fewer operations): for `t0, t1` in `[0, 1]`,
+        /// `|Wm × ĉ| ≤ |b × ĉ| + 3|a|` and the cubic term is at most `0.049|a|`, so a
+        /// piece passes when `(¼h²|b × ch|)² < τ'²|ch|²` with `τ' = τ - 0.8|a|`
+        /// (`tol2 = τ'²`); along the chord, `|Wm·ch| + h/2 |a·ch| ≤ |b·ch| + 3.5|a| |ch|`
+        /// and `|ch| ≤ h·max|Q'|`, so the projection stays on the chord when
+        /// `h²(|b·ch| + margin) < |ch|²` with `margin = 3.5|a|·max|Q'|`. Exact, as
+        /// `bound4`, for a parabola.
+        #[target_feature(enable = "avx2,fma")]
+        #[inline]
+        pub(super) fn parabola_bound4(
+            &self,
+            ta: __m256d,
+            tb: __m256d,
+            cx: __m256d,
+            cy: __m256d,
+            tol2: __m256d,
+            margin: __m256d,
+        ) -> __m256d {
+            let splat = |c: f64| _mm256_set1_pd(c);
+            let abs = |v: __m256d| _mm256_andnot_pd(splat(-0.0), v);
+            let [[_, bx, ..], [_, by, ..]] = self.point;
+            let h = _mm256_sub_pd(tb, ta);
+            let h2 = _mm256_mul_pd(h, h);
+            let l2 = _mm256_fmadd_pd(cx, cx, _mm256_mul_pd(cy, cy));
+            let cross = abs(_mm256_fmsub_pd(bx, cy, _mm256_mul_pd(by, cx)));
+            let dot = abs(_mm256_fmadd_pd(bx, cx, _mm256_mul_pd(by, cy)));
+            let off = _mm256_mul_pd(_mm256_mul_pd(splat(0.25), h2), cross);
+            let along = _mm256_mul_pd(h2, _mm256_add_pd(dot, margin));
+            let rhs = _mm256_mul_pd(tol2, l2);
+            let valid = _mm256_and_pd(
+                _mm256_cmp_pd(along, l2, _CMP_LT_OQ),
+                _mm256_cmp_pd(rhs, splat(super::BOUND_FLOOR), _CMP_GE_OQ),
+            );
+            _mm256_and_pd(valid, _mm256_cmp_pd(_mm256_mul_pd(off, off), rhs, _CMP_LT_OQ))
+        }
+
         /// `chord4` and `bound4` (`refine`: the exact largest distance where the bound
         /// fails in one of `lanes`).
         #[target_feature(enable = "avx2,fma")]
@@ -3001,10 +3056,13 @@ mod avx2 {
         }
     }
 
-    /// `evaluate_and_test` for a curve ending at vertex `m` (replaced by `end`), where
-    /// only whether every piece passes matters (the parabola's one pass, which leaves a
-    /// curve with a failing piece to the batch): no refinement and no halving, and the
-    /// vector with the end after the loop (no test for it in every vector).
+    /// `evaluate_and_test` for a curve ending at vertex `m` (replaced by `end`) at
+    /// tolerance `tol`, where only whether every piece passes matters (the parabola's
+    /// one pass, which leaves a curve with a failing piece to the batch): no refinement
+    /// and no halving, the vector with the end after the loop (no test for it in every
+    /// vector), and `Poly4::parabola_bound4` where the cubic coefficient `a` is below
+    /// `τ/1.6` (so `τ' = τ - 0.8|a|` is over `τ/2`; `|a|` and `max|Q'|` bounded by
+    /// the sums of their components' magnitudes).
     ///
     /// # Safety
     /// The processor must have AVX2 and FMA; `1 <= m <= FULL`.
@@ -3016,21 +3074,35 @@ mod avx2 {
         m: usize,
         [x0, x1]: [&mut [f64; SLOTS]; 2],
         end: [f64; 2],
-        tol2: f64,
+        tol: f64,
     ) -> bool {
         let m = m.clamp(1, FULL);
         let poly = Poly4::new(coef);
-        let tol2 = _mm256_set1_pd(tol2);
+        // The parabola's bound where the cubic coefficient is negligible (outlines'
+        // quadratics, elevated: `a` is rounding), the full bound otherwise.
+        let [[ax, bx, cx, _], [ay, by, cy, _]] = *coef;
+        let a = ax.abs() + ay.abs();
+        let reduced = tol - 0.8 * a;
+        let lean = reduced > 0.5 * tol;
+        let (tol2, margin) = if lean {
+            let speed = 3.0 * a + 2.0 * (bx.abs() + by.abs()) + cx.abs() + cy.abs();
+            (reduced * reduced, 3.5 * a * speed)
+        } else {
+            (tol * tol, 0.0)
+        };
+        let (tol2, margin) = (_mm256_set1_pd(tol2), _mm256_set1_pd(margin));
         let mut before = [t[0], x0[0], x1[0]].map(|v| _mm256_set1_pd(v));
         let mut open = 0;
         let mut j = 1;
+        let bounds = (tol2, margin, lean);
         while j + 3 < m {
             // SAFETY: j + 3 < m <= FULL < SLOTS.
-            open |= unsafe { prove4::<false>(&poly, t, [&mut *x0, &mut *x1], j, m, end, tol2, &mut before) };
+            open |=
+                unsafe { prove4::<false>(&poly, t, [&mut *x0, &mut *x1], j, m, end, bounds, &mut before) };
             j += 4;
         }
         // SAFETY: j <= m <= j + 3, and j + 3 <= FULL + 3 < SLOTS.
-        open |= unsafe { prove4::<true>(&poly, t, [x0, x1], j, m, end, tol2, &mut before) };
+        open |= unsafe { prove4::<true>(&poly, t, [x0, x1], j, m, end, bounds, &mut before) };
         open == 0
     }
 
@@ -3050,7 +3122,7 @@ mod avx2 {
         j: usize,
         m: usize,
         end: [f64; 2],
-        tol2: __m256d,
+        (tol2, margin, lean): (__m256d, __m256d, bool),
         before: &mut [__m256d; 3],
     ) -> u32 {
         // SAFETY: j + 3 < SLOTS (the caller's bound).
@@ -3077,7 +3149,12 @@ mod avx2 {
         let pya = _mm256_blend_pd(now[2], before[2], 0b0001);
         *before = now;
         let lanes = if LAST { (1u32 << (m + 1 - j)) - 1 } else { 0xf };
-        let pass = poly.bound4(ta, tb, _mm256_sub_pd(pxb, pxa), _mm256_sub_pd(pyb, pya), tol2);
+        let (cx, cy) = (_mm256_sub_pd(pxb, pxa), _mm256_sub_pd(pyb, pya));
+        let pass = if lean {
+            poly.parabola_bound4(ta, tb, cx, cy, tol2, margin)
+        } else {
+            poly.bound4(ta, tb, cx, cy, tol2)
+        };
         lanes & !(_mm256_movemask_pd(pass) as u32)
     }
 
@@ -3696,6 +3773,100 @@ mod tests {
             cheap_rejected * 1000 <= by_cheap,
             "{cheap_rejected} of {by_cheap}"
         );
+    }
+
+    /// The parabola one pass's proof (`avx2::evaluate_and_prove`) never accepts a curve
+    /// with a piece over the tolerance, with the lean bound (`Poly4::parabola_bound4`,
+    /// where the cubic coefficient is negligible) and with the full one: on random
+    /// parabolas (scaled down up to a hundred times) with cubic terms from none (elevated
+    /// quadratics), rounding-sized, as large as the lean bound takes, and up to
+    /// `|3a| = |b|/1024` (the full bound),
+    /// vertices at near-uniform steps, tolerances around the pieces' deviations. With
+    /// `a = 0` the lean bound is the full one, so it accepts every curve whose pieces
+    /// the scalar chord-error bound proves a part in 10⁶ inside the tolerance.
+    #[test]
+    fn parabola_proof_never_accepts_a_piece_over_the_tolerance() {
+        if !vector_available() {
+            return;
+        }
+        let mut next = crate::testing::uniform(0x0A7A_B01A_5EED_1234);
+        let (mut accepted, mut exact_accepted, mut exact_under) = (0, 0, 0);
+        let mut by_kind = [0; 4];
+        for round in 0..8000 {
+            let mut p = || DVec2::new(next() * 500.0 + 500.0, next() * 500.0 + 500.0);
+            let quad = crate::QuadBez::new(p(), p(), p()).elevate();
+            // Scaled towards the origin by up to a hundred times.
+            let scale_points = 10f64.powf(-2.0 * next().abs());
+            let quad = CubicBez::new(
+                quad.p0 * scale_points,
+                quad.p1 * scale_points,
+                quad.p2 * scale_points,
+                quad.p3 * scale_points,
+            );
+            let q = quad.to_poly();
+            // A cubic term along a random direction, from none to the parabola limit.
+            let kind = round % 4;
+            let m = 2 + (next().abs() * 58.0) as usize;
+            let tol = (2.0 * q.b.length()) / (8.0 * (m * m) as f64) * (0.6 + 0.8 * next().abs());
+            let a = match kind {
+                0 => DVec2::ZERO,
+                1 => DVec2::new(next(), next()) * 1e-9,
+                // As large as the lean bound takes (`0.8 (|ax| + |ay|) < τ/2`).
+                2 => DVec2::new(next(), next()) * 0.31 * tol,
+                _ => DVec2::new(next(), next()).normalize_or_zero() * (q.b.length() / 3072.0) * next().abs(),
+            };
+            let coef = [[a.x, q.b.x, q.c.x, q.d.x], [a.y, q.b.y, q.c.y, q.d.y]];
+            let c = CubicBez::from_poly(&CubicPoly { a, ..q });
+            // Near-uniform steps (above), and a tolerance around the largest piece's
+            // deviation (at most |Q''| h²/8), so that both outcomes occur.
+            let mut t = [0.0; SLOTS];
+            for (j, slot) in t.iter_mut().enumerate().take(m).skip(1) {
+                *slot = (j as f64 + 0.15 * next()) / m as f64;
+            }
+            t[m] = 1.0;
+            let (mut xs, mut ys) = ([0.0; SLOTS], [0.0; SLOTS]);
+            xs[0] = coef[0][3];
+            ys[0] = coef[1][3];
+            let end = c.p3.to_array();
+            // SAFETY: the processor has AVX2 and FMA (checked above).
+            let ok = unsafe { avx2::evaluate_and_prove(&coef, &t, m, [&mut xs, &mut ys], end, tol) };
+            let worst = (1..=m)
+                .map(|j| piece_deviation(&c, t[j - 1], t[j]))
+                .fold(0.0, f64::max);
+            if ok {
+                accepted += 1;
+                by_kind[kind] += 1;
+                assert!(
+                    worst <= tol * (1.0 + 1e-9),
+                    "round {round}: accepted {worst} over {tol}"
+                );
+            }
+            if kind == 0 {
+                // The scalar chord-error bound (the full bound's twin) on every piece, a
+                // part in 10⁶ inside the tolerance.
+                let inner = tol * (1.0 - 1e-6);
+                let all = (1..=m).all(|j| {
+                    let (pa, pb) = (q.eval(t[j - 1]), if j == m { c.p3 } else { q.eval(t[j]) });
+                    chord_bound_holds(
+                        t[j - 1],
+                        t[j],
+                        (pb - pa).to_array(),
+                        [0.0; 2],
+                        q.b.to_array(),
+                        inner * inner,
+                    )
+                });
+                if all {
+                    exact_under += 1;
+                    exact_accepted += ok as usize;
+                }
+            }
+        }
+        assert!(
+            by_kind.iter().all(|&k| k > 200) && exact_under > 200,
+            "{accepted} accepted ({by_kind:?} by kind), {exact_under} by the full bound"
+        );
+        assert_eq!(exact_accepted, exact_under);
     }
 
     /// Levien's `J` is within 0.2 % of the inverse of `I(u) = ∫₀ᵘ (1 + 4s²)^(-1/4) ds`
