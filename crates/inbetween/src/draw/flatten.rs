@@ -446,7 +446,7 @@ enum Front<P: Vector> {
     Flat,
     /// Nearly a parabola (plane curves): vertices in closed form, at the tolerance
     /// raised to its floor.
-    Parabola(Parabola, [[f64; 4]; 2], P::Scalar),
+    Parabola(Parabola, P::Scalar),
     /// The density cells, at the tolerance raised to its floor.
     Cells(P::Scalar),
 }
@@ -496,7 +496,7 @@ fn plan_front<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool, wide: b
             Parabola::new(f(0), f(1), f(2), tol.to_f64())
         };
         if let Some(parabola) = parabola {
-            return Front::Parabola(parabola, coef, tol);
+            return Front::Parabola(parabola, tol);
         }
     }
     Front::Cells(tol)
@@ -537,7 +537,7 @@ unsafe fn plan_fronts4<P: Vector>(curves: &[CubicBez<P>], tol: P::Scalar) -> [Op
             if let (true, Some(Front::Cells(tol)), Some(parabola)) =
                 (open[lane], fronts[lane], parabolas[lane])
             {
-                fronts[lane] = Some(Front::Parabola(parabola, coefs[lane], tol));
+                fronts[lane] = Some(Front::Parabola(parabola, tol));
             }
         }
     }
@@ -595,7 +595,10 @@ fn draw_cubic<P: Vector>(
             out.params.push(offset + scale);
             return;
         }
-        Front::Parabola(parabola, coef, tol) => {
+        Front::Parabola(parabola, tol) => {
+            // (Computed again rather than kept in the front: a smaller front is cheaper to
+            // move through a run than the sixteen operations.)
+            let coef = [power_form(this, 0), power_form(this, 1)];
             #[cfg(target_arch = "x86_64")]
             if simd && parabola_in_one_pass(this, &parabola, &coef, tol, offset, scale, out) {
                 return;
