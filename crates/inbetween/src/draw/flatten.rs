@@ -516,6 +516,17 @@ fn plan_front<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool, wide: b
 unsafe fn plan_fronts4<P: Vector>(curves: &[CubicBez<P>], tol: P::Scalar) -> [Option<Front<P>>; 4] {
     debug_assert!(P::DIM == 2);
     let mut fronts = [None; 4];
+    if std::any::TypeId::of::<P>() == std::any::TypeId::of::<glam::DVec2>() {
+        // SAFETY: `P` is `DVec2` (so `P::Scalar` is `f64`, and the fronts the same type);
+        // the processor has AVX2 and FMA (this function's condition).
+        unsafe {
+            let curves = &*(curves as *const [CubicBez<P>] as *const [CubicBez<glam::DVec2>]);
+            let fronts =
+                &mut *(&mut fronts as *mut [Option<Front<P>>; 4]).cast::<[Option<Front<glam::DVec2>>; 4]>();
+            avx2::plane_fronts4(curves, tol.to_f64(), fronts);
+        }
+        return fronts;
+    }
     let mut coefs = [[[0.0; 4]; 2]; 4];
     let mut tols = [1.0; 4];
     let mut open = [false; 4];
@@ -2746,18 +2757,42 @@ mod avx2 {
         #[target_feature(enable = "avx2,fma")]
         #[inline]
         pub(super) unsafe fn new4(coefs: &[[[f64; 4]; 2]; 4], tols: [f64; 4]) -> [Option<Self>; 4] {
+            macro_rules! lanes {
+                ($d:expr, $k:expr) => {
+                    _mm256_setr_pd(
+                        coefs[0][$d][$k],
+                        coefs[1][$d][$k],
+                        coefs[2][$d][$k],
+                        coefs[3][$d][$k],
+                    )
+                };
+            }
+            let tol = _mm256_setr_pd(tols[0], tols[1], tols[2], tols[3]);
+            // SAFETY: the processor has AVX2 and FMA (this function's condition).
+            unsafe {
+                Self::new_lanes(
+                    [lanes!(0, 0), lanes!(1, 0)],
+                    [lanes!(0, 1), lanes!(1, 1)],
+                    [lanes!(0, 2), lanes!(1, 2)],
+                    tol,
+                )
+            }
+        }
+
+        /// `new4` from the power coefficients `a`, `b`, `c` (per component, a cubic per
+        /// lane) and the tolerances in vectors.
+        ///
+        /// # Safety
+        /// The processor must have AVX2 and FMA.
+        #[target_feature(enable = "avx2,fma")]
+        #[inline]
+        pub(super) unsafe fn new_lanes(
+            [ax, ay]: [__m256d; 2],
+            [bx, by]: [__m256d; 2],
+            [cx, cy]: [__m256d; 2],
+            tol: __m256d,
+        ) -> [Option<Self>; 4] {
             let s = _mm256_set1_pd;
-            let lanes = |d: usize, k: usize| {
-                _mm256_setr_pd(coefs[0][d][k], coefs[1][d][k], coefs[2][d][k], coefs[3][d][k])
-            };
-            let (ax, ay, bx, by, cx, cy) = (
-                lanes(0, 0),
-                lanes(1, 0),
-                lanes(0, 1),
-                lanes(1, 1),
-                lanes(0, 2),
-                lanes(1, 2),
-            );
             let (mul, add, sub, div) = (_mm256_mul_pd, _mm256_add_pd, _mm256_sub_pd, _mm256_div_pd);
             let abs = |v: __m256d| _mm256_andnot_pd(s(-0.0), v);
             let (le, lt, gt) = (
@@ -2787,7 +2822,6 @@ mod avx2 {
             let (u0, u1) = (mul(dot, inv_2k), mul(add(a2, dot), inv_2k));
             ok = and(ok, and(le(abs(u0), s(1e12)), le(abs(u1), s(1e12))));
             let (y0, y1) = (inverse_j4(u0), inverse_j4(u1));
-            let tol = _mm256_setr_pd(tols[0], tols[1], tols[2], tols[3]);
             let scale = div(
                 div(kappa, _mm256_sqrt_pd(mul(a2, _mm256_sqrt_pd(a2)))),
                 _mm256_sqrt_pd(mul(s(2.0 * PARABOLA_AIM), tol)),
@@ -2827,6 +2861,142 @@ mod avx2 {
                     count: count[lane] as usize,
                 })
             })
+        }
+    }
+
+    /// The fronts of up to four `f64` plane cubics of a run (`plan_front`, to the bit,
+    /// on processors with AVX2 and FMA but not AVX-512), one per lane: the tolerance's
+    /// floor, the flat test of `flat_within` and `cheap_bound_holds`, the power form and
+    /// the parabolas of `Parabola::new_lanes`, with the same operations in the same
+    /// order. (Without closures, which do not take their caller's target features.)
+    ///
+    /// # Safety
+    /// The processor must have AVX2 and FMA; `1 <= curves.len()`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) unsafe fn plane_fronts4(
+        curves: &[super::CubicBez<glam::DVec2>],
+        tol: f64,
+        fronts: &mut [Option<super::Front<glam::DVec2>>; 4],
+    ) {
+        use super::Front;
+        macro_rules! s {
+            ($c:expr) => {
+                _mm256_set1_pd($c)
+            };
+        }
+        macro_rules! abs {
+            ($v:expr) => {
+                _mm256_andnot_pd(s!(-0.0), $v)
+            };
+        }
+        macro_rules! cmp {
+            ($a:expr, $op:ident, $b:expr) => {
+                _mm256_cmp_pd($a, $b, $op)
+            };
+        }
+        let (mul, add, sub) = (_mm256_mul_pd, _mm256_add_pd, _mm256_sub_pd);
+        let n = curves.len().min(4);
+        // Lanes past the curves hold copies of the last.
+        let (c0, c1, c2, c3) = (
+            &curves[0],
+            &curves[1.min(n - 1)],
+            &curves[2.min(n - 1)],
+            &curves[3.min(n - 1)],
+        );
+        macro_rules! gather {
+            ($p:ident) => {
+                [
+                    _mm256_setr_pd(c0.$p.x, c1.$p.x, c2.$p.x, c3.$p.x),
+                    _mm256_setr_pd(c0.$p.y, c1.$p.y, c2.$p.y, c3.$p.y),
+                ]
+            };
+        }
+        let (p0, p1, p2, p3) = (gather!(p0), gather!(p1), gather!(p2), gather!(p3));
+        // The floor (as `plan_flat`; `max` with the coordinate first keeps the larger and
+        // skips a NaN coordinate, as `f64::max` does).
+        let mut size = _mm256_setzero_pd();
+        for v in [p0[0], p0[1], p1[0], p1[1], p2[0], p2[1], p3[0], p3[1]] {
+            size = _mm256_max_pd(abs!(v), size);
+        }
+        let floor = add(mul(s!(1024.0 * f64::EPSILON), size), s!(0.0));
+        let tol = sub(_mm256_max_pd(s!(tol), floor), s!(0.0));
+        // `flat_within`.
+        let (cx, cy) = (sub(p3[0], p0[0]), sub(p3[1], p0[1]));
+        let (v0x, v0y) = (mul(sub(p1[0], p0[0]), s!(3.0)), mul(sub(p1[1], p0[1]), s!(3.0)));
+        let (v1x, v1y) = (mul(sub(p3[0], p2[0]), s!(3.0)), mul(sub(p3[1], p2[1]), s!(3.0)));
+        let l2 = add(mul(cx, cx), mul(cy, cy));
+        let (e0, e1) = (add(mul(cx, v0x), mul(cy, v0y)), add(mul(cx, v1x), mul(cy, v1y)));
+        let (s0, s1) = (sub(mul(cx, v0y), mul(cy, v0x)), sub(mul(cx, v1y), mul(cy, v1x)));
+        let (x0, x1) = (abs!(s0), abs!(s1));
+        let opposite = cmp!(mul(s0, s1), _CMP_GT_OQ, s!(0.0));
+        let tol2 = mul(tol, tol);
+        // `cheap_bound_holds`.
+        let larger = _mm256_blendv_pd(x1, x0, cmp!(x0, _CMP_GT_OQ, x1));
+        let three_l2 = mul(s!(3.0), l2);
+        let on_chord = _mm256_and_pd(
+            _mm256_and_pd(cmp!(e0, _CMP_GE_OQ, s!(0.0)), cmp!(e0, _CMP_LE_OQ, three_l2)),
+            _mm256_and_pd(cmp!(e1, _CMP_GE_OQ, s!(0.0)), cmp!(e1, _CMP_LE_OQ, three_l2)),
+        );
+        let by_max = mul(s!(0.25), larger);
+        let by_sum = mul(s!(4.0 / 27.0), add(x0, x1));
+        let same_side = _mm256_blendv_pd(by_sum, by_max, cmp!(by_max, _CMP_LT_OQ, by_sum));
+        let m = _mm256_blendv_pd(same_side, mul(s!(4.0 / 27.0), larger), opposite);
+        let (sum, delta) = (add(x0, x1), sub(x1, x0));
+        let shape = add(mul(mul(s!(4.0), sum), sum), mul(delta, delta));
+        let by_shape = _mm256_andnot_pd(
+            opposite,
+            _mm256_and_pd(
+                cmp!(shape, _CMP_GE_OQ, s!(1e-140)),
+                cmp!(
+                    mul(shape, shape),
+                    _CMP_LE_OQ,
+                    mul(mul(mul(s!(1024.0), sum), sum), mul(tol2, l2))
+                ),
+            ),
+        );
+        let flat = _mm256_and_pd(
+            _mm256_and_pd(cmp!(l2, _CMP_GT_OQ, s!(0.0)), on_chord),
+            _mm256_or_pd(cmp!(mul(m, m), _CMP_LE_OQ, mul(tol2, l2)), by_shape),
+        );
+        let flat = _mm256_movemask_pd(flat) as usize;
+        let mut tols = [0.0; 4];
+        // SAFETY: four lanes into four slots.
+        unsafe { _mm256_storeu_pd(tols.as_mut_ptr(), tol) };
+        let used = (1usize << n) - 1;
+        let mut parabolas = [None; 4];
+        if flat & used != used {
+            // `power_form`, per component.
+            macro_rules! power {
+                ($d:expr) => {{
+                    let (q0, q1, q2) = (p0[$d], p1[$d], p2[$d]);
+                    [
+                        add(
+                            add(
+                                add(_mm256_xor_pd(q0, s!(-0.0)), mul(q1, s!(3.0))),
+                                mul(q2, s!(-3.0)),
+                            ),
+                            p3[$d],
+                        ),
+                        add(add(mul(q0, s!(3.0)), mul(q1, s!(-6.0))), mul(q2, s!(3.0))),
+                        add(mul(q0, s!(-3.0)), mul(q1, s!(3.0))),
+                    ]
+                }};
+            }
+            let (px, py) = (power!(0), power!(1));
+            // SAFETY: the processor has AVX2 and FMA (this function's condition).
+            parabolas = unsafe { Parabola::new_lanes([px[0], py[0]], [px[1], py[1]], [px[2], py[2]], tol) };
+        }
+        for (lane, front) in fronts.iter_mut().enumerate() {
+            *front = if lane >= n {
+                None
+            } else if flat >> lane & 1 == 1 {
+                Some(Front::Flat)
+            } else if let Some(parabola) = parabolas[lane] {
+                Some(Front::Parabola(parabola, tols[lane]))
+            } else {
+                Some(Front::Cells(tols[lane]))
+            };
         }
     }
 
