@@ -4042,6 +4042,124 @@ mod tests {
         assert_eq!(exact_accepted, exact_under);
     }
 
+    /// A front as comparable bits: its kind, the tolerance, and the parabola's fields.
+    fn front_bits(front: Option<Front<DVec2>>) -> Option<(u8, u64, [u64; 4], usize)> {
+        front.map(|front| match front {
+            Front::Flat => (0, 0, [0; 4], 0),
+            Front::Cells(tol) => (1, tol.to_bits(), [0; 4], 0),
+            Front::Parabola(p, tol) => (
+                2,
+                tol.to_bits(),
+                [p.apex, p.k, p.y0, p.step].map(f64::to_bits),
+                p.count,
+            ),
+        })
+    }
+
+    /// A run's fronts, four curves in the lanes of one pass (`avx2::plane_fronts4`, and
+    /// `Parabola::new4` for other plane types), are `plan_front`'s to the bit: on lines,
+    /// flat and tiny curves, outline quadratics (elevated), cubics at and around the
+    /// parabola limit, apexes far outside the curve, a line traced back and forth,
+    /// coordinates from 10⁻³ to 10⁹, non-finite coordinates, and groups cut short by the
+    /// end of the run.
+    #[test]
+    fn fronts_in_lanes_are_the_curves_own() {
+        if !vector_available() || std::arch::is_x86_feature_detected!("avx512f") {
+            return;
+        }
+        let mut next = crate::testing::uniform(0x4F2E_A1B7_90C3_D5E6);
+        let mut curves = Vec::new();
+        let mut kinds = [0usize; 3];
+        for round in 0..4000 {
+            let scale = 10f64.powf(-3.0 + 12.0 * next().abs());
+            let mut p = || DVec2::new(next(), next()) * scale;
+            let c = match round % 8 {
+                0 => {
+                    let (a, b) = (p(), p());
+                    CubicBez::new(a, a.lerp(b, 1.0 / 3.0), a.lerp(b, 2.0 / 3.0), b)
+                }
+                1 | 2 => crate::QuadBez::new(p(), p(), p()).elevate(),
+                3 => {
+                    // The cubic term at a random fraction of the parabola limit and past it.
+                    let q = crate::QuadBez::new(p(), p(), p()).elevate().to_poly();
+                    let a = DVec2::new(next(), next()).normalize_or_zero() * q.b.length() / 3072.0
+                        * (2.0 * next().abs());
+                    CubicBez::from_poly(&CubicPoly { a, ..q })
+                }
+                4 => {
+                    // A short piece of a long parabola, its apex far away.
+                    let (a, b) = (p(), p());
+                    let far = a + (b - a) * 1e7 + DVec2::new(-(b - a).y, (b - a).x) * 1e3;
+                    crate::QuadBez::new(a, a.lerp(far, 1e-7), b).elevate()
+                }
+                5 => {
+                    // A line traced back and forth.
+                    let (a, b) = (p(), p());
+                    crate::QuadBez::new(a, b, a.lerp(b, 0.5)).elevate()
+                }
+                6 if round % 16 == 6 => CubicBez::new(p(), DVec2::new(f64::NAN, 1.0), p(), p()),
+                _ => CubicBez::new(p(), p(), p(), p()),
+            };
+            curves.push(c);
+        }
+        for tol in [0.1, 1e-3, 1e-9] {
+            for start in (0..curves.len()).step_by(4) {
+                // Groups cut short at the end of every eleventh.
+                let end = if start % 44 == 40 {
+                    start + 1 + start % 3
+                } else {
+                    start + 4
+                };
+                let group = &curves[start..end.min(curves.len())];
+                // SAFETY: the processor has AVX2 and FMA (checked above).
+                let lanes = unsafe { plan_fronts4(group, tol) };
+                for (lane, front) in lanes.into_iter().enumerate() {
+                    let own = group.get(lane).map(|c| plan_front(c, tol, true, false));
+                    if let Some(f) = own {
+                        kinds[match f {
+                            Front::Flat => 0,
+                            Front::Cells(_) => 1,
+                            Front::Parabola(..) => 2,
+                        }] += 1;
+                    }
+                    assert_eq!(
+                        front_bits(front),
+                        front_bits(own),
+                        "curve {} at {tol}",
+                        start + lane
+                    );
+                }
+                // The plane type of `f32` through `Parabola::new4`.
+                let narrow: Vec<CubicBez<glam::Vec2>> = group
+                    .iter()
+                    .map(|c| CubicBez::new(c.p0.as_vec2(), c.p1.as_vec2(), c.p2.as_vec2(), c.p3.as_vec2()))
+                    .collect();
+                // SAFETY: as above.
+                let lanes = unsafe { plan_fronts4(&narrow, tol as f32) };
+                for (lane, front) in lanes.into_iter().enumerate() {
+                    let own = narrow.get(lane).map(|c| plan_front(c, tol as f32, true, false));
+                    let bits = |f: Option<Front<glam::Vec2>>| {
+                        f.map(|f| match f {
+                            Front::Flat => (0, 0, [0; 4], 0),
+                            Front::Cells(tol) => (1, tol.to_bits(), [0; 4], 0),
+                            Front::Parabola(p, tol) => (
+                                2,
+                                tol.to_bits(),
+                                [p.apex, p.k, p.y0, p.step].map(f64::to_bits),
+                                p.count,
+                            ),
+                        })
+                    };
+                    assert_eq!(bits(front), bits(own), "f32 curve {} at {tol}", start + lane);
+                }
+            }
+        }
+        assert!(
+            kinds.iter().all(|&k| k > 1000),
+            "{kinds:?} flat, cells, parabolas"
+        );
+    }
+
     /// Levien's `J` is within 0.2 % of the inverse of `I(u) = ∫₀ᵘ (1 + 4s²)^(-1/4) ds`
     /// (computed here by Simpson's rule to about 10⁻⁹), and its local step in `I` within
     /// 0.3 %, over six decades of `u`; the parabola placement's claims rest on both. The
