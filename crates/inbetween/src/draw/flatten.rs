@@ -35,10 +35,20 @@
 //!   and eight pieces at a time; and a parabola's plan takes its end inverses from
 //!   14-bit `f64` estimates in 128-bit vectors (`inverse_j_vl`), a shorter chain than
 //!   the `f32` one.
+//!   A parabola's pieces are proven in one loop (`avx2::evaluate_and_prove`, pass or
+//!   fail: a curve with a failing piece takes the batch); where its cubic coefficient
+//!   is negligible (outline quadratics, elevated) by `Poly4::parabola_bound4`, the
+//!   chord-error bound with that coefficient's terms taken into the tolerance once per
+//!   curve.
 //! * **Runs.** A path or a spline is flattened as a run (`flatten_path`,
 //!   `Flatten::flatten_run_into`): each cubic is planned (its floor, flat test,
 //!   parabola or cells) before the one before it is drawn, so the chains of roots and
-//!   divisions of short curves overlap.
+//!   divisions of short curves overlap. On AVX2 (without AVX-512) the plane cubics of
+//!   a run are planned four at a time, one per lane (`plan_fronts4`:
+//!   `avx2::plane_fronts4` for `f64`, `Parabola::new4` for other plane types), with the
+//!   same operations as one curve's plan, so the same vertices: a parabola's plan is a
+//!   chain of roots and divisions too long for the processor to overlap with the next
+//!   curve's, and in lanes four take the time of one.
 
 use crate::curve::{Curve, Differentiable};
 use crate::curves::{Bezier, CubicBez, CubicHermite, CubicPoly, Line, Polynomial, QuadBez};
