@@ -2994,8 +2994,18 @@ mod avx2 {
                 }};
             }
             let (px, py) = (power!(0), power!(1));
-            // SAFETY: the processor has AVX2 and FMA (this function's condition).
-            parabolas = unsafe { Parabola::new_lanes([px[0], py[0]], [px[1], py[1]], [px[2], py[2]], tol) };
+            // `build`'s first condition, nearly a parabola (`|3a| ≤ |b|/1024`), alone
+            // first: a group of cubics that are not (random curves) skips the plan.
+            let (b2x, b2y) = (mul(s!(2.0), px[1]), mul(s!(2.0), py[1]));
+            let a2 = add(mul(b2x, b2x), mul(b2y, b2y));
+            let cubic = mul(s!(9.0), add(mul(px[0], px[0]), mul(py[0], py[0])));
+            let near =
+                _mm256_movemask_pd(cmp!(mul(cubic, s!(1_048_576.0)), _CMP_LE_OQ, mul(s!(0.25), a2))) as usize;
+            if near & !flat & used != 0 {
+                // SAFETY: the processor has AVX2 and FMA (this function's condition).
+                parabolas =
+                    unsafe { Parabola::new_lanes([px[0], py[0]], [px[1], py[1]], [px[2], py[2]], tol) };
+            }
         }
         for (lane, front) in fronts.iter_mut().enumerate() {
             *front = if lane >= n {
