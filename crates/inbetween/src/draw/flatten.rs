@@ -4118,6 +4118,7 @@ mod tests {
                     crate::QuadBez::new(a, b, a.lerp(b, 0.5)).elevate()
                 }
                 6 if round % 16 == 6 => CubicBez::new(p(), DVec2::new(f64::NAN, 1.0), p(), p()),
+                6 if round % 32 == 14 => CubicBez::new(p(), p(), DVec2::new(1.0, f64::INFINITY), p()),
                 _ => CubicBez::new(p(), p(), p(), p()),
             };
             curves.push(c);
@@ -4404,6 +4405,14 @@ mod tests {
                     assert_eq!(*out.params.last().unwrap(), 1.0);
                 }
             }
+        }
+        // The same curves in runs (where the fronts are planned four at a time), each
+        // with at least one segment and its parameters ending at its index.
+        for tol in [0.1, f64::NAN, f64::INFINITY, 0.0] {
+            let path: Vec<_> = (0..9).map(|i| curves[i % 3]).collect();
+            let out = super::flatten_path(&path, tol);
+            assert!(out.points.len() > path.len() && out.points.len() == out.params.len());
+            assert_eq!(*out.params.last().unwrap(), path.len() as f64);
         }
     }
 
