@@ -3299,6 +3299,69 @@ mod avx2 {
         open == 0
     }
 
+    /// Four pieces of a proof loop, as `pieces4` gives them: their parameters, chords
+    /// and the lanes that hold pieces.
+    pub(super) struct Pieces4 {
+        pub(super) ta: __m256d,
+        pub(super) tb: __m256d,
+        pub(super) cx: __m256d,
+        pub(super) cy: __m256d,
+        pub(super) lanes: u32,
+    }
+
+    /// The vertices `j..j + 4` of a proof loop (the one-pass kernel's and the parabola's):
+    /// `Q` at `t[j..j + 4]`, stored into `x` and `y`, and the pieces ending there, each
+    /// vector's previous vertices its own lanes moved up by one with lane 3 of the
+    /// vector before (`before`, updated) in lane 0. `LAST`: the vector holds vertex `m`,
+    /// whose point is replaced by `end` and whose parameter (in the returned `tb`) by 1,
+    /// and lanes past it hold no pieces.
+    ///
+    /// # Safety
+    /// The processor must have AVX2 and FMA; `j + 3` must be below the lengths of `t`,
+    /// `x` and `y`, and `j <= m <= j + 3` where `LAST`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) unsafe fn pieces4<const LAST: bool>(
+        poly: &Poly4,
+        t: &[f64],
+        [x, y]: [&mut [f64]; 2],
+        j: usize,
+        m: usize,
+        end: [f64; 2],
+        before: &mut [__m256d; 3],
+    ) -> Pieces4 {
+        debug_assert!(j + 3 < t.len().min(x.len()).min(y.len()));
+        // SAFETY: j + 3 is within the three arrays (the caller's bound).
+        let (tb, pxb, pyb) = unsafe {
+            let mut tb = _mm256_loadu_pd(t.as_ptr().add(j));
+            let [mut pxb, mut pyb] = poly.at(tb);
+            if LAST {
+                // The curve's end exactly, in the lane of slot m, at t = 1.
+                let index = _mm256_setr_pd(0.0, 1.0, 2.0, 3.0);
+                let last = _mm256_cmp_pd(index, _mm256_set1_pd((m - j) as f64), _CMP_EQ_OQ);
+                pxb = _mm256_blendv_pd(pxb, _mm256_set1_pd(end[0]), last);
+                pyb = _mm256_blendv_pd(pyb, _mm256_set1_pd(end[1]), last);
+                tb = _mm256_blendv_pd(tb, _mm256_set1_pd(1.0), last);
+            }
+            _mm256_storeu_pd(x.as_mut_ptr().add(j), pxb);
+            _mm256_storeu_pd(y.as_mut_ptr().add(j), pyb);
+            (tb, pxb, pyb)
+        };
+        let rotate = |v: __m256d| _mm256_permute4x64_pd(v, 0b10_01_00_11);
+        let now = [rotate(tb), rotate(pxb), rotate(pyb)];
+        let ta = _mm256_blend_pd(now[0], before[0], 0b0001);
+        let pxa = _mm256_blend_pd(now[1], before[1], 0b0001);
+        let pya = _mm256_blend_pd(now[2], before[2], 0b0001);
+        *before = now;
+        Pieces4 {
+            ta,
+            tb,
+            cx: _mm256_sub_pd(pxb, pxa),
+            cy: _mm256_sub_pd(pyb, pya),
+            lanes: if LAST { (1u32 << (m + 1 - j)) - 1 } else { 0xf },
+        }
+    }
+
     /// One vector of `evaluate_and_prove`: the points at `t[j..j + 4]` into `x`, and the
     /// lanes of the pieces ending there that the bound does not prove (`LAST`: the
     /// vector holds vertex `m`, whose point is `end`, and lanes past it no pieces).
@@ -3319,30 +3382,13 @@ mod avx2 {
         before: &mut [__m256d; 3],
     ) -> u32 {
         // SAFETY: j + 3 < SLOTS (the caller's bound).
-        let (tb, pxb, pyb) = unsafe {
-            let tb = _mm256_loadu_pd(t.as_ptr().add(j));
-            let [mut pxb, mut pyb] = poly.at(tb);
-            if LAST {
-                // The curve's end exactly, in the lane of slot m.
-                let index = _mm256_setr_pd(0.0, 1.0, 2.0, 3.0);
-                let last = _mm256_cmp_pd(index, _mm256_set1_pd((m - j) as f64), _CMP_EQ_OQ);
-                pxb = _mm256_blendv_pd(pxb, _mm256_set1_pd(end[0]), last);
-                pyb = _mm256_blendv_pd(pyb, _mm256_set1_pd(end[1]), last);
-            }
-            _mm256_storeu_pd(x0.as_mut_ptr().add(j), pxb);
-            _mm256_storeu_pd(x1.as_mut_ptr().add(j), pyb);
-            (tb, pxb, pyb)
-        };
-        // Each vector's previous vertices are its own lanes moved up by one, with lane 3
-        // of the vector before in lane 0.
-        let rotate = |v: __m256d| _mm256_permute4x64_pd(v, 0b10_01_00_11);
-        let now = [rotate(tb), rotate(pxb), rotate(pyb)];
-        let ta = _mm256_blend_pd(now[0], before[0], 0b0001);
-        let pxa = _mm256_blend_pd(now[1], before[1], 0b0001);
-        let pya = _mm256_blend_pd(now[2], before[2], 0b0001);
-        *before = now;
-        let lanes = if LAST { (1u32 << (m + 1 - j)) - 1 } else { 0xf };
-        let (cx, cy) = (_mm256_sub_pd(pxb, pxa), _mm256_sub_pd(pyb, pya));
+        let Pieces4 {
+            ta,
+            tb,
+            cx,
+            cy,
+            lanes,
+        } = unsafe { pieces4::<LAST>(poly, &t[..], [&mut x0[..], &mut x1[..]], j, m, end, before) };
         let pass = if lean {
             poly.parabola_bound4(ta, tb, cx, cy, tol2, margin)
         } else {

@@ -23,7 +23,7 @@
 //! data stored per vertex instead of looked up in registers (AVX2 has no two-register
 //! permutation).
 
-use super::avx2::{Poly4, cell_offset, cells_in_units};
+use super::avx2::{Pieces4, Poly4, cell_offset, cells_in_units, pieces4};
 use super::{Cells, MAX_CELLS};
 use std::arch::x86_64::*;
 
@@ -337,33 +337,30 @@ impl OnePass {
         before: &mut [__m256d; 3],
         failed: &mut usize,
     ) {
-        let sub = _mm256_sub_pd;
-        // Each vector's previous vertices are its own lanes moved up by one, with lane 3
-        // of the vector before in lane 0.
-        let rotate = |v: __m256d| _mm256_permute4x64_pd(v, 0b10_01_00_11);
-        // SAFETY: j + 3 <= m + 3 < SLOTS.
-        let (tb, pxb, pyb) = unsafe {
-            let mut tb = _mm256_loadu_pd(self.t.as_ptr().add(j));
-            let [mut pxb, mut pyb] = poly.at(tb);
-            if LAST {
-                // The curve's end exactly, in the lane of slot m, at t = 1.
-                let index = _mm256_setr_pd(0.0, 1.0, 2.0, 3.0);
-                let last = _mm256_cmp_pd(index, _mm256_set1_pd((m - j) as f64), _CMP_EQ_OQ);
-                pxb = _mm256_blendv_pd(pxb, _mm256_set1_pd(end[0]), last);
-                pyb = _mm256_blendv_pd(pyb, _mm256_set1_pd(end[1]), last);
-                tb = _mm256_blendv_pd(tb, _mm256_set1_pd(1.0), last);
-                _mm256_storeu_pd(self.t.as_mut_ptr().add(j), tb);
-            }
-            _mm256_storeu_pd(self.x.as_mut_ptr().add(j), pxb);
-            _mm256_storeu_pd(self.y.as_mut_ptr().add(j), pyb);
-            (tb, pxb, pyb)
+        // SAFETY: j + 3 <= m + 3 < SLOTS, and j <= m <= j + 3 where `LAST`.
+        let Pieces4 {
+            ta,
+            tb,
+            cx,
+            cy,
+            lanes,
+        } = unsafe {
+            pieces4::<LAST>(
+                poly,
+                &self.t[..],
+                [&mut self.x[..], &mut self.y[..]],
+                j,
+                m,
+                end,
+                before,
+            )
         };
-        let now = [tb, pxb, pyb].map(rotate);
-        let [ta, pxa, pya] = [0, 1, 2].map(|k| _mm256_blend_pd(now[k], before[k], 0b0001));
-        *before = now;
-        // The lanes that hold pieces (j + lane <= m).
-        let lanes = if LAST { (1u32 << (m + 1 - j)) - 1 } else { 0xf };
-        let pass = _mm256_movemask_pd(poly.bound4(ta, tb, sub(pxb, pxa), sub(pyb, pya), tol2)) as u32;
+        if LAST {
+            // The end's `t = 1` into its slot, for the append.
+            // SAFETY: as above.
+            unsafe { _mm256_storeu_pd(self.t.as_mut_ptr().add(j), tb) };
+        }
+        let pass = _mm256_movemask_pd(poly.bound4(ta, tb, cx, cy, tol2)) as u32;
         let open = lanes & !pass;
         // SAFETY: at most one entry per vector, m.div_ceil(4) <= VECTORS.
         unsafe { *self.undecided.get_unchecked_mut(*failed) = (j as u32) << 4 | open };
