@@ -2716,25 +2716,15 @@ mod avx2 {
     /// estimates (a start, so their 10⁻³ do not matter), then one Newton step on
     /// `J(y) = u` in `f64`, `y ← y - (J(y) - u) r / ((1 - β + r) r + y²/4)` with
     /// `r = √(β² + y²/4)` (one division). `|u| ≤ 10¹²`.
+    /// (Two lanes of `inverse_j4`, whose other two hold zeros: the same operations, so
+    /// one curve's plan and four curves' plans in lanes agree to the bit.)
     #[target_feature(enable = "avx2,fma")]
     #[inline]
     fn inverse_j(u: __m128d) -> __m128d {
-        let s = |c: f64| _mm_set1_pd(c);
-        let f = |c: f32| _mm_set1_ps(c);
-        let u32 = _mm_cvtpd_ps(u);
-        let d = LEVIEN_DELTA as f32;
-        let q = _mm_fmadd_ps(_mm_mul_ps(u32, u32), f(0.25), f(d * d * d * d));
-        let den = _mm_add_ps(f(1.0 - d), _mm_rsqrt_ps(_mm_rsqrt_ps(q)));
-        let y = _mm_cvtps_pd(_mm_mul_ps(u32, _mm_rcp_ps(den)));
-        let quarter_y2 = _mm_mul_pd(s(0.25), _mm_mul_pd(y, y));
-        let r = _mm_sqrt_pd(_mm_add_pd(s(BETA * BETA), quarter_y2));
-        let base = _mm_add_pd(s(1.0 - BETA), r);
-        let j = _mm_mul_pd(y, base);
-        let step = _mm_div_pd(_mm_mul_pd(_mm_sub_pd(j, u), r), _mm_fmadd_pd(base, r, quarter_y2));
-        _mm_sub_pd(y, step)
+        _mm256_castpd256_pd128(inverse_j4(_mm256_zextpd128_pd256(u)))
     }
 
-    /// `inverse_j` for four values (the same operations per lane, so the same bits).
+    /// `J⁻¹` for four values (see `inverse_j`).
     #[target_feature(enable = "avx2,fma")]
     #[inline]
     fn inverse_j4(u: __m256d) -> __m256d {
