@@ -620,6 +620,10 @@ fn draw_cubic<P: Vector>(
             // (Computed again rather than kept in the front: a smaller front is cheaper to
             // move through a run than the sixteen operations.)
             let coef = [power_form(this, 0), power_form(this, 1)];
+            if parabola.is_uniform() {
+                draw_uniform(this, &parabola, &coef, (offset, scale), out, simd);
+                return;
+            }
             #[cfg(target_arch = "x86_64")]
             if simd && parabola_in_one_pass(this, &parabola, &coef, tol, offset, scale, out) {
                 return;
@@ -1047,6 +1051,58 @@ fn place_with<P: Vector, const D: usize>(
     batch.finish(this.p3, out);
 }
 
+/// The vertices `1..=count` of a (nearly) quadratic plane cubic at equal steps of `t`
+/// (`Parabola::is_uniform`), evaluated from its power form `coef` and appended without
+/// a test: [`uniform_count`] bounds every piece within the tolerance. The last vertex is
+/// the curve's end.
+#[inline(always)]
+fn draw_uniform<P: Vector>(
+    this: &CubicBez<P>,
+    parabola: &Parabola,
+    coef: &[[f64; 4]; 2],
+    (offset, scale): (P::Scalar, P::Scalar),
+    out: &mut Polyline<P>,
+    simd: bool,
+) {
+    let n = parabola.count;
+    #[cfg(target_arch = "x86_64")]
+    if simd && std::any::TypeId::of::<P>() == std::any::TypeId::of::<glam::DVec2>() {
+        // SAFETY: `P` is `DVec2` (so `P::Scalar` is `f64`), and the processor has AVX2 and
+        // FMA (`simd`); `n >= 1`.
+        unsafe {
+            let out = &mut *(out as *mut Polyline<P>).cast::<Polyline<glam::DVec2>>();
+            let end = glam::DVec2::new(this.p3.component(0).to_f64(), this.p3.component(1).to_f64());
+            let map = (offset.to_f64(), scale.to_f64());
+            avx2::draw_uniform_f64(out, coef, (n, parabola.step), end, map);
+        }
+        return;
+    }
+    let _ = simd;
+    out.points.reserve(n);
+    out.params.reserve(n);
+    let [[ax, bx, cx, dx], [ay, by, cy, dy]] = *coef;
+    let points = &mut out.points.spare_capacity_mut()[..n];
+    let params = &mut out.params.spare_capacity_mut()[..n];
+    for (i, (point, param)) in points.iter_mut().zip(params.iter_mut()).enumerate().take(n - 1) {
+        let t = parabola.step * (i + 1) as f64;
+        let x = ((ax * t + bx) * t + cx) * t + dx;
+        let y = ((ay * t + by) * t + cy) * t + dy;
+        point.write(
+            P::ZERO
+                .with_component(0, P::Scalar::from_f64(x))
+                .with_component(1, P::Scalar::from_f64(y)),
+        );
+        param.write(offset + scale * P::Scalar::from_f64(t));
+    }
+    points[n - 1].write(this.p3);
+    params[n - 1].write(offset + scale);
+    // SAFETY: the first `n` spare slots of both vectors were written just above.
+    unsafe {
+        out.points.set_len(out.points.len() + n);
+        out.params.set_len(out.params.len() + n);
+    }
+}
+
 /// A (nearly) quadratic plane cubic of at most `CHUNK` pieces in one pass, without the
 /// batch's bookkeeping: its vertices placed by `parabola`, evaluated and tested by the
 /// vector kernel, and appended if every piece passes (returning `true`); otherwise
@@ -1385,7 +1441,8 @@ fn place_parabola<P: Vector>(
 #[derive(Clone, Copy)]
 struct Parabola {
     /// `t*` and `2|K|/|2b|²` (so `t = t* + k u`), mapped so that the ends fall on
-    /// exactly 0 and 1.
+    /// exactly 0 and 1; `k = 0` where the vertices are at equal steps of `t` instead,
+    /// `t = i·step` (where that costs no more pieces, see [`uniform_count`]).
     apex: f64,
     k: f64,
     /// `J⁻¹` at the ends, and its step per vertex.
@@ -1446,6 +1503,17 @@ impl Parabola {
             return None;
         }
         let apex = -dot / a2;
+        let (pieces, holds, few) = uniform_count(a, b, c, [kappa, dot, a2, apex], tol);
+        let uniform = || Parabola {
+            apex: 0.0,
+            k: 0.0,
+            y0: 0.0,
+            step: 1.0 / pieces,
+            count: pieces as usize,
+        };
+        if holds && few {
+            return Some(uniform());
+        }
         let inv_2k = 0.5 / kappa;
         // u at t = 0 and t = 1.
         let u = [dot * inv_2k, (a2 + dot) * inv_2k];
@@ -1458,7 +1526,7 @@ impl Parabola {
         if !(0.0..1e7).contains(&total) {
             return None;
         }
-        let count = (total.ceil() as usize).max(1);
+        let count = total.ceil().max(1.0);
         // The ends as the vertices compute them, `t* + k J(y)`, and the map that takes
         // them to exactly 0 and 1 (so the first and last vertices keep their order next
         // to the ends however fine the steps; the Newton step leaves `J(y)` within
@@ -1469,24 +1537,93 @@ impl Parabola {
         if !(inv > 0.0 && inv < 1e300) {
             return None;
         }
+        if holds && pieces <= count {
+            return Some(uniform());
+        }
         Some(Parabola {
             apex: (apex - lo) * inv,
             k: k * inv,
             y0,
-            step: (y1 - y0) / count as f64,
-            count,
+            step: (y1 - y0) / count,
+            count: count as usize,
         })
+    }
+
+    /// Whether the vertices are at equal steps of `t` (`t = i·step`, see
+    /// [`uniform_count`]) rather than of the parabola's integral.
+    #[inline(always)]
+    fn is_uniform(&self) -> bool {
+        self.k == 0.0
     }
 
     /// Writes the parameters of vertices `first..first + take` into
     /// `t[base..base + take]`: `t = t* + k J(y0 + i·step)`, kept within `[0, 1]`.
     fn place(&self, first: usize, take: usize, base: usize, t: &mut [f64; SLOTS]) {
+        if self.is_uniform() {
+            for (i, slot) in t[base..base + take].iter_mut().enumerate() {
+                *slot = (self.step * (first + i) as f64).min(1.0);
+            }
+            return;
+        }
         let y0 = self.y0 + self.step * first as f64;
         for (i, slot) in t[base..base + take].iter_mut().enumerate() {
             let y = y0 + self.step * i as f64;
             *slot = (self.apex + self.k * levien_j(y)).clamp(0.0, 1.0);
         }
     }
+}
+
+/// The share of the tolerance uniform steps over a parabola aim at (see
+/// [`uniform_count`]): their bound is exact, so this is only room for the rounding of the
+/// points, which the tolerance's floor (1024 ε of the largest coordinate) keeps within
+/// a few per cent of it.
+const UNIFORM_AIM: f64 = 0.99;
+
+/// The number `n` of equal steps of `t` that keep the nearly quadratic plane cubic
+/// `a t³ + b t² + c t + d` within `tol` of its chords, where the bound below holds and
+/// `n` is no more than the closed-form placement needs; otherwise `None`. The
+/// parabola's `[|2b × c|, 2b·c, |2b|², t*]` are given, as [`Parabola::build`] computes
+/// them.
+///
+/// On a piece `[t0, t1]` of length `h`, `Q(t) - chord(t) = (t - t0)(t - t1) W(t)` with
+/// `W = b + a (t + t0 + t1)`, so the distance to the chord's line is at most
+/// `h²/4 (|b × ĉ| + 3|a|)`. The chord is `h v` with `v = Q'(tm) + a h²/4`, and
+/// `b × Q'(tm) = b × c + 3 tm² (b × a)`, so `|b × ĉ| ≤ (|b × c| + 4|a||b|) / (s - 3.25|a|)`
+/// where `s` is the least speed `|2b t + c|` of the parabola on `[0, 1]` (at its apex or
+/// an end). For a parabola (`a = 0`) the first bound is the exact distance
+/// `|b × c| h² / (4 |Q'(tm)|)`, largest at the slowest piece. The curve stays over its
+/// chord (its projection on the chord runs forwards, so the distance to the line is the
+/// distance to the segment) while `s - 3.5|a| > h (3|a| + |b|)`. Norms of `a` and `b`
+/// are taken as the sums of the components' magnitudes, which are no smaller.
+///
+/// Where the speed varies, equal steps of `t` cost more pieces than equal steps of the
+/// integral `∫ √(|b × c| / (4τ|Q'|)) dt`, so they are taken only where `n` is at most
+/// `⌈L⌉` for a lower bound `L` of that integral at the closed form's aim: by Jensen's
+/// inequality (`x^(-1/4)` is convex) `∫₀¹ |Q'|^(-1/2) dt ≥ M^(-1/4)` with
+/// `M = ∫₀¹ |Q'|² dt = |2b|²/3 + 2b·c + |c|²`. (On the glyph outlines at 0.1, 165 of
+/// the 288 curved pieces, with the same number of segments in all.) The test needs
+/// no more than the parabola's coefficients, so a plan that takes it skips the closed
+/// form's chain of roots and divisions.
+#[inline(always)]
+fn uniform_count(a: [f64; 2], b: [f64; 2], c: [f64; 2], [kappa, dot, a2, apex]: [f64; 4], tol: f64) -> (f64, bool, bool) {
+    let norm_a = a[0].abs() + a[1].abs();
+    let norm_b = b[0].abs() + b[1].abs();
+    let slowest = apex.max(0.0).min(1.0);
+    let (sx, sy) = (2.0 * b[0] * slowest + c[0], 2.0 * b[1] * slowest + c[1]);
+    let speed = (sx * sx + sy * sy).sqrt();
+    let across = 0.5 * kappa + 4.0 * norm_a * norm_b;
+    let least = speed - 3.25 * norm_a;
+    // `n = ⌈√((across / least + 3|a|) / 4τ)⌉`, with one division.
+    let count = ((across + 3.0 * norm_a * least) / (least * (tol * (4.0 * UNIFORM_AIM))))
+        .sqrt()
+        .ceil()
+        .max(1.0);
+    // `n ≤ ⌈L⌉`, `L = (w² / M)^¼` with `w = |b × c| / 4τ'`, as `(n - 1)⁴ M (4τ')² < |b × c|²`.
+    let mean = a2 * (1.0 / 3.0) + dot + (c[0] * c[0] + c[1] * c[1]);
+    let (fewer, tol_aimed, half) = (count - 1.0, tol * (4.0 * PARABOLA_AIM), 0.5 * kappa);
+    let within = (fewer * fewer) * (fewer * fewer) * mean * (tol_aimed * tol_aimed) < half * half;
+    let holds = least > 0.0 && (speed - 3.5 * norm_a) * count > 1.01 * (3.0 * norm_a + norm_b);
+    (count, holds, within)
 }
 
 /// Levien's `J(y) = y (1 - β + √(β² + y²/4))`, within 0.2 % of the inverse of the
@@ -2185,7 +2322,7 @@ mod one_pass;
 
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
-    use super::{BETA, CHUNK, Cell, FULL, LEVIEN_DELTA, MAX_CELLS, PARABOLA_AIM, Parabola, SLOTS};
+    use super::{BETA, CHUNK, Cell, FULL, LEVIEN_DELTA, MAX_CELLS, PARABOLA_AIM, Parabola, SLOTS, UNIFORM_AIM};
     use std::arch::x86_64::*;
 
     /// The density `ρ = √(|Q''⊥|) · inv` at `t = k · width` for `k = 0..=n` into `rho`
@@ -2599,6 +2736,60 @@ mod avx2 {
         }
     }
 
+    /// `super::draw_uniform` for `f64` plane curves, four vertices a vector: `t = i·step`
+    /// for `i` in `1..count`, the points by Horner's rule from the power form `coef`
+    /// (fused), then the curve's `end` at `t = 1`.
+    ///
+    /// # Safety
+    /// The processor must have AVX2 and FMA; `count >= 1`.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    pub(super) unsafe fn draw_uniform_f64(
+        out: &mut super::Polyline<glam::DVec2>,
+        coef: &[[f64; 4]; 2],
+        (count, step): (usize, f64),
+        end: glam::DVec2,
+        (offset, scale): (f64, f64),
+    ) {
+        let n = count;
+        out.points.reserve(n + 3);
+        out.params.reserve(n + 3);
+        let s = _mm256_set1_pd;
+        let [[ax, bx, cx, dx], [ay, by, cy, dy]] = *coef;
+        let (ax, bx, cx, dx) = (s(ax), s(bx), s(cx), s(dx));
+        let (ay, by, cy, dy) = (s(ay), s(by), s(cy), s(dy));
+        let (offset_v, scale_v, step) = (s(offset), s(scale), s(step));
+        let len = (out.points.len(), out.params.len());
+        // SAFETY: the spare room holds n + 3 slots, and DVec2 is two f64 (`repr(C)`).
+        let points = unsafe { out.points.as_mut_ptr().add(len.0).cast::<f64>() };
+        let params = unsafe { out.params.as_mut_ptr().add(len.1) };
+        let mut index = _mm256_setr_pd(1.0, 2.0, 3.0, 4.0);
+        let mut i = 0;
+        while i + 1 < n {
+            let t = _mm256_mul_pd(step, index);
+            let xs = _mm256_fmadd_pd(_mm256_fmadd_pd(_mm256_fmadd_pd(ax, t, bx), t, cx), t, dx);
+            let ys = _mm256_fmadd_pd(_mm256_fmadd_pd(_mm256_fmadd_pd(ay, t, by), t, cy), t, dy);
+            // [x0, y0, x2, y2] and [x1, y1, x3, y3], then the points in order.
+            let (even, odd) = (_mm256_unpacklo_pd(xs, ys), _mm256_unpackhi_pd(xs, ys));
+            // SAFETY: i + 3 < n + 2 slots of spare room.
+            unsafe {
+                _mm256_storeu_pd(points.add(2 * i), _mm256_permute2f128_pd(even, odd, 0x20));
+                _mm256_storeu_pd(points.add(2 * i + 4), _mm256_permute2f128_pd(even, odd, 0x31));
+                _mm256_storeu_pd(params.add(i), _mm256_add_pd(offset_v, _mm256_mul_pd(scale_v, t)));
+            }
+            index = _mm256_add_pd(index, s(4.0));
+            i += 4;
+        }
+        // SAFETY: slot n - 1 is in the spare room; the first n were written (the last just
+        // here, over what the vectors put past the curve's end).
+        unsafe {
+            out.points.as_mut_ptr().add(len.0 + n - 1).write(end);
+            params.add(n - 1).write(offset + scale);
+            out.points.set_len(len.0 + n);
+            out.params.set_len(len.1 + n);
+        }
+    }
+
     /// The offsets `x = 2g / (ρ0 + √(ρ0² + 2σg))` from their cell's start of eight vertices
     /// with integral targets `g` (floored at 0) in cells with `ρ0`, `ρ0²` and `2σ` (in
     /// vertex units), in `f32`: the square root and the reciprocal from their estimates
@@ -2675,6 +2866,19 @@ mod avx2 {
         pub(super) unsafe fn place_avx2(&self, first: usize, take: usize, base: usize, t: &mut [f64; SLOTS]) {
             debug_assert!(base + take + 3 <= SLOTS);
             let s = _mm256_set1_pd;
+            if self.is_uniform() {
+                let step = s(self.step);
+                let mut index = _mm256_add_pd(_mm256_setr_pd(0.0, 1.0, 2.0, 3.0), s(first as f64));
+                let mut i = 0;
+                while i < take {
+                    let v = _mm256_min_pd(_mm256_mul_pd(step, index), s(1.0));
+                    // SAFETY: base + i + 3 < SLOTS (the caller's bound).
+                    unsafe { _mm256_storeu_pd(t.as_mut_ptr().add(base + i), v) };
+                    index = _mm256_add_pd(index, s(4.0));
+                    i += 4;
+                }
+                return;
+            }
             let (apex, k, step) = (s(self.apex), s(self.k), s(self.step));
             let y0 = s(self.y0 + self.step * first as f64);
             let (beta2, base_j) = (s(BETA * BETA), s(1.0 - BETA));
@@ -2817,6 +3021,7 @@ mod avx2 {
                 ),
                 and(le(abs(dot), mul(s(1e6), a2)), lt(a2, s(1e300))),
             );
+            let first = ok;
             let apex = div(_mm256_xor_pd(dot, s(-0.0)), a2);
             let inv_2k = div(s(0.5), kappa);
             let (u0, u1) = (mul(dot, inv_2k), mul(add(a2, dot), inv_2k));
@@ -2829,6 +3034,39 @@ mod avx2 {
             let total = mul(scale, sub(y1, y0));
             ok = and(ok, and(le(s(0.0), total), lt(total, s(1e7))));
             let count = _mm256_max_pd(_mm256_round_pd(total, _MM_FROUND_TO_POS_INF), s(1.0));
+            // `uniform_count`, lane by lane (taken where the first checks passed, whatever
+            // the closed form's).
+            let norm_a = add(abs(ax), abs(ay));
+            let norm_b = add(abs(bx), abs(by));
+            let slowest = _mm256_min_pd(_mm256_max_pd(apex, s(0.0)), s(1.0));
+            let (sx, sy) = (add(mul(b2x, slowest), cx), add(mul(b2y, slowest), cy));
+            let speed = _mm256_sqrt_pd(add(mul(sx, sx), mul(sy, sy)));
+            let across = add(mul(s(0.5), kappa), mul(mul(s(4.0), norm_a), norm_b));
+            let least = sub(speed, mul(s(3.25), norm_a));
+            let pieces = _mm256_max_pd(
+                _mm256_round_pd(
+                    _mm256_sqrt_pd(div(
+                        add(across, mul(mul(s(3.0), norm_a), least)),
+                        mul(least, mul(tol, s(4.0 * UNIFORM_AIM))),
+                    )),
+                    _MM_FROUND_TO_POS_INF,
+                ),
+                s(1.0),
+            );
+            let mean = add(add(mul(a2, s(1.0 / 3.0)), dot), add(mul(cx, cx), mul(cy, cy)));
+            let (fewer, tol_aimed, half) = (sub(pieces, s(1.0)), mul(tol, s(4.0 * PARABOLA_AIM)), mul(s(0.5), kappa));
+            let within = lt(
+                mul(mul(mul(mul(fewer, fewer), mul(fewer, fewer)), mean), mul(tol_aimed, tol_aimed)),
+                mul(half, half),
+            );
+            let holds = and(
+                and(first, gt(least, s(0.0))),
+                gt(
+                    mul(sub(speed, mul(s(3.5), norm_a)), pieces),
+                    mul(s(1.01), add(mul(s(3.0), norm_a), norm_b)),
+                ),
+            );
+            let early = and(holds, within);
             let k = div(mul(s(2.0), kappa), a2);
             let j = |y: __m256d| {
                 let r = _mm256_sqrt_pd(_mm256_fmadd_pd(mul(y, y), s(0.25), s(BETA * BETA)));
@@ -2837,7 +3075,10 @@ mod avx2 {
             let (lo, hi) = (_mm256_fmadd_pd(k, j(y0), apex), _mm256_fmadd_pd(k, j(y1), apex));
             let inv = div(s(1.0), sub(hi, lo));
             ok = and(ok, and(gt(inv, s(0.0)), lt(inv, s(1e300))));
-            let step = div(sub(y1, y0), count);
+            let uniform = _mm256_or_pd(early, and(and(holds, ok), le(pieces, count)));
+            let step = _mm256_blendv_pd(div(sub(y1, y0), count), div(s(1.0), pieces), uniform);
+            let count = _mm256_blendv_pd(count, pieces, uniform);
+            let keep = |v: __m256d| _mm256_andnot_pd(uniform, v);
             let out = |v: __m256d| {
                 let mut a = [0.0; 4];
                 // SAFETY: four lanes into four slots.
@@ -2845,13 +3086,13 @@ mod avx2 {
                 a
             };
             let (apex, k, y0, step, count) = (
-                out(mul(sub(apex, lo), inv)),
-                out(mul(k, inv)),
-                out(y0),
+                out(keep(mul(sub(apex, lo), inv))),
+                out(keep(mul(k, inv))),
+                out(keep(y0)),
                 out(step),
                 out(count),
             );
-            let ok = _mm256_movemask_pd(ok);
+            let ok = _mm256_movemask_pd(_mm256_or_pd(ok, uniform));
             std::array::from_fn(|lane| {
                 (ok >> lane & 1 == 1).then(|| Parabola {
                     apex: apex[lane],
