@@ -13,7 +13,10 @@
 //!   integral has a closed form up to one special function, inverted by R. Levien's
 //!   approximation (`Parabola`): no cells. Other cubics sample `g` at the ends of
 //!   4 to 32 cells, take it as linear within each and invert the piecewise-quadratic
-//!   integral, aiming at `0.9 τ`.
+//!   integral, aiming at `0.9 τ`. A parabola whose speed varies so little that equal
+//!   steps of `t` need no more pieces is drawn at equal steps instead, its tolerance
+//!   proven once for all pieces by a bound on the slowest (`uniform_count`): no closed
+//!   form, no test per piece.
 //! * **Proof.** In the plane, `Q - chord = (t - t0)(t - t1) W(t)` with `W` linear, which
 //!   bounds a piece's distance to its chord from the power form alone, without a
 //!   division or a root and exactly for a parabola (`chord_bound_holds`); the pieces it
@@ -1605,10 +1608,16 @@ const UNIFORM_AIM: f64 = 0.99;
 /// no more than the parabola's coefficients, so a plan that takes it skips the closed
 /// form's chain of roots and divisions.
 #[inline(always)]
-fn uniform_count(a: [f64; 2], b: [f64; 2], c: [f64; 2], [kappa, dot, a2, apex]: [f64; 4], tol: f64) -> (f64, bool, bool) {
+fn uniform_count(
+    a: [f64; 2],
+    b: [f64; 2],
+    c: [f64; 2],
+    [kappa, dot, a2, apex]: [f64; 4],
+    tol: f64,
+) -> (f64, bool, bool) {
     let norm_a = a[0].abs() + a[1].abs();
     let norm_b = b[0].abs() + b[1].abs();
-    let slowest = apex.max(0.0).min(1.0);
+    let slowest = apex.clamp(0.0, 1.0);
     let (sx, sy) = (2.0 * b[0] * slowest + c[0], 2.0 * b[1] * slowest + c[1]);
     let speed = (sx * sx + sy * sy).sqrt();
     let across = 0.5 * kappa + 4.0 * norm_a * norm_b;
@@ -2322,7 +2331,9 @@ mod one_pass;
 
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
-    use super::{BETA, CHUNK, Cell, FULL, LEVIEN_DELTA, MAX_CELLS, PARABOLA_AIM, Parabola, SLOTS, UNIFORM_AIM};
+    use super::{
+        BETA, CHUNK, Cell, FULL, LEVIEN_DELTA, MAX_CELLS, PARABOLA_AIM, Parabola, SLOTS, UNIFORM_AIM,
+    };
     use std::arch::x86_64::*;
 
     /// The density `ρ = √(|Q''⊥|) · inv` at `t = k · width` for `k = 0..=n` into `rho`
@@ -3054,9 +3065,16 @@ mod avx2 {
                 s(1.0),
             );
             let mean = add(add(mul(a2, s(1.0 / 3.0)), dot), add(mul(cx, cx), mul(cy, cy)));
-            let (fewer, tol_aimed, half) = (sub(pieces, s(1.0)), mul(tol, s(4.0 * PARABOLA_AIM)), mul(s(0.5), kappa));
+            let (fewer, tol_aimed, half) = (
+                sub(pieces, s(1.0)),
+                mul(tol, s(4.0 * PARABOLA_AIM)),
+                mul(s(0.5), kappa),
+            );
             let within = lt(
-                mul(mul(mul(mul(fewer, fewer), mul(fewer, fewer)), mean), mul(tol_aimed, tol_aimed)),
+                mul(
+                    mul(mul(mul(fewer, fewer), mul(fewer, fewer)), mean),
+                    mul(tol_aimed, tol_aimed),
+                ),
                 mul(half, half),
             );
             let holds = and(
@@ -4366,7 +4384,7 @@ mod tests {
         }
         let mut next = crate::testing::uniform(0x4F2E_A1B7_90C3_D5E6);
         let mut curves = Vec::new();
-        let mut kinds = [0usize; 3];
+        let mut kinds = [0usize; 4];
         for round in 0..4000 {
             let scale = 10f64.powf(-3.0 + 12.0 * next().abs());
             let mut p = || DVec2::new(next(), next()) * scale;
@@ -4375,7 +4393,13 @@ mod tests {
                     let (a, b) = (p(), p());
                     CubicBez::new(a, a.lerp(b, 1.0 / 3.0), a.lerp(b, 2.0 / 3.0), b)
                 }
-                1 | 2 => crate::QuadBez::new(p(), p(), p()).elevate(),
+                1 => crate::QuadBez::new(p(), p(), p()).elevate(),
+                2 => {
+                    // A gentle arc, which equal steps of `t` flatten in as few pieces.
+                    let (a, b) = (p(), p());
+                    let mid = a.lerp(b, 0.5 + 0.3 * next()) + (b - a).perp() * (0.4 * next());
+                    crate::QuadBez::new(a, mid, b).elevate()
+                }
                 3 => {
                     // The cubic term at a random fraction of the parabola limit and past it.
                     let q = crate::QuadBez::new(p(), p(), p()).elevate().to_poly();
@@ -4417,6 +4441,7 @@ mod tests {
                         kinds[match f {
                             Front::Flat => 0,
                             Front::Cells(_) => 1,
+                            Front::Parabola(p, _) if p.is_uniform() => 3,
                             Front::Parabola(..) => 2,
                         }] += 1;
                     }
@@ -4453,8 +4478,8 @@ mod tests {
             }
         }
         assert!(
-            kinds.iter().all(|&k| k > 1000),
-            "{kinds:?} flat, cells, parabolas"
+            kinds[..3].iter().all(|&k| k > 1000) && kinds[3] > 100,
+            "{kinds:?} flat, cells, parabolas, parabolas at equal steps"
         );
     }
 
@@ -4531,7 +4556,7 @@ mod tests {
             let fold = crate::QuadBez::new(at(0.0, 0.0), at(1000.0, 0.0), at(200.0, 0.0)).elevate();
             assert!(parabola(&fold, 0.01).is_none());
             let mut next = crate::testing::uniform(0xC0FF_EE00_1234_5678);
-            let (mut balanced, mut cut) = (0, 0);
+            let (mut balanced, mut cut, mut uniform) = (0, 0, 0);
             for _ in 0..200 {
                 let mut p = || at(next() * 1000.0, next() * 1000.0);
                 let c = crate::QuadBez::new(p(), p(), p()).elevate();
@@ -4559,15 +4584,95 @@ mod tests {
                         .iter()
                         .fold((f64::INFINITY, 0.0f64), |(l, h), &d| (l.min(d), h.max(d)));
                     assert!(high <= tol, "{high} over {tol}");
+                    if plan.is_uniform() {
+                        // Equal steps of `t`, where they cost no more pieces: the slowest
+                        // piece is the fullest.
+                        uniform += 1;
+                        continue;
+                    }
                     if deviations.len() >= 8 {
                         assert!(low >= 0.9 * high, "pieces from {low} to {high}");
                         balanced += 1;
                     }
                 }
             }
-            assert!(balanced > 100, "{balanced} curves of 8 pieces or more");
+            assert!(
+                balanced > 100,
+                "{balanced} curves of 8 pieces or more ({uniform} at equal steps)"
+            );
             assert!(cut * 100 <= 400 * 3, "{cut} of 400 cut ({kernel:?})");
         }
+    }
+
+    /// Parabolas at equal steps of `t` (`uniform_count`) stay within the tolerance on
+    /// every kernel, measured by `draw::deviation` on the polyline itself: elevated
+    /// quadratics from 10⁻³ to 10⁵ across, offset up to 10⁶, with no cubic term, one of
+    /// rounding size and one up to the parabola limit (`|3a| = |b|/1024`), and needle-sharp
+    /// apexes, where the curve runs past its chords' ends and the bound declines. Where
+    /// they are taken they use no more pieces than the closed form is held to.
+    #[test]
+    fn uniform_steps_hold_the_tolerance() {
+        let mut next = crate::testing::uniform(0x5EED_0F0A_1F01_2300);
+        let (mut taken, mut declined, mut fullest) = (0, 0, 0.0f64);
+        for round in 0..6000 {
+            let size = 10f64.powf(-3.0 + 8.0 * next().abs());
+            let offset = DVec2::new(next(), next()) * 1e6 * (round % 3 == 0) as u8 as f64;
+            let mut p = || DVec2::new(next(), next()) * size + offset;
+            let (p0, p2) = (p(), p());
+            let chord = p2 - p0;
+            let p1 = match round % 5 {
+                // A needle: the control point far out along the chord's normal.
+                4 => (p0 + p2) * 0.5 + chord.perp() * (50.0 + 1e4 * next().abs()),
+                // A gentle arc, as most outline pieces are.
+                1 | 2 => (p0 + p2) * 0.5 + chord * (0.3 * next()) + chord.perp() * (0.4 * next()),
+                _ => p(),
+            };
+            let q = crate::QuadBez::new(p0, p1, p2).elevate().to_poly();
+            let a = match round % 3 {
+                0 => DVec2::ZERO,
+                1 => DVec2::new(next(), next()) * 1e-9 * size,
+                _ => DVec2::new(next(), next()).normalize_or_zero() * (q.b.length() / 3072.0) * next().abs(),
+            };
+            let c = CubicBez::from_poly(&CubicPoly { a, ..q });
+            let q = c.to_poly();
+            let tol = size * 10f64.powf(-1.0 - 4.0 * next().abs());
+            let (a2, b2, c2) = (q.a.to_array(), q.b.to_array(), q.c.to_array());
+            // (As the flattener plans it: a curve within the tolerance of its chord is one
+            // segment before it is a parabola, and the tolerance is raised to its floor,
+            // 1024 ε of the largest coordinate.)
+            let Front::Parabola(plan, floored) = plan_front(&c, tol, false, false) else {
+                continue;
+            };
+            let tol = floored;
+            if !plan.is_uniform() {
+                let kappa = (2.0 * q.b).perp_dot(q.c).abs();
+                let dot = (2.0 * q.b).dot(q.c);
+                let apex = -dot / (2.0 * q.b).length_squared();
+                let (_, holds, _) =
+                    uniform_count(a2, b2, c2, [kappa, dot, (2.0 * q.b).length_squared(), apex], tol);
+                declined += !holds as usize;
+                continue;
+            }
+            taken += 1;
+            let optimum = crate::draw::optimal_segments(&c, tol);
+            assert!(
+                plan.count as f64 <= (optimum / 0.98f64.sqrt() * 1.003).ceil(),
+                "round {round}: {} pieces for an optimum of {optimum}",
+                plan.count
+            );
+            for kernel in kernels() {
+                let out = flatten_on(&c, tol, kernel);
+                assert_eq!(out.segments(), plan.count, "round {round} ({kernel:?})");
+                let worst = crate::draw::deviation(&c, &out).distance;
+                assert!(worst <= tol, "round {round} ({kernel:?}): {worst} over {tol}");
+                fullest = fullest.max(worst / tol);
+            }
+        }
+        // (The bound is exact for a parabola's slowest piece, so some curves come close.)
+        assert!(
+            taken > 800 && declined > 100 && fullest > 0.95,
+            "{taken} taken, {declined} declined by the bound, fullest piece {fullest} of the tolerance"
+        );
     }
 
     /// The table-driven cell count is `⌈x^¼⌉` (clamped to 4..=32) or at most 5.7 % more,
