@@ -1441,6 +1441,11 @@ fn place_parabola<P: Vector>(
 /// step on `J` from Levien's approximation of `I`. The step in the true integral then
 /// varies by at most 0.25 % (measured against a 30-digit quadrature), so the pieces aim
 /// at `0.98 τ`. Every piece is still tested on the cubic itself.
+///
+/// Where the speed varies little, equal steps of `t` take no more pieces and no test
+/// ([`uniform_count`] proves them all at once): they are chosen before the closed form
+/// where a lower bound on its count shows they cost none, and after it where its count
+/// is no smaller.
 #[derive(Clone, Copy)]
 struct Parabola {
     /// `t*` and `2|K|/|2b|²` (so `t = t* + k u`), mapped so that the ends fall on
@@ -1583,10 +1588,10 @@ impl Parabola {
 const UNIFORM_AIM: f64 = 0.99;
 
 /// The number `n` of equal steps of `t` that keep the nearly quadratic plane cubic
-/// `a t³ + b t² + c t + d` within `tol` of its chords, where the bound below holds and
-/// `n` is no more than the closed-form placement needs; otherwise `None`. The
-/// parabola's `[|2b × c|, 2b·c, |2b|², t*]` are given, as [`Parabola::build`] computes
-/// them.
+/// `a t³ + b t² + c t + d` within `tol` of its chords, by the bound below, for
+/// [`Parabola::build`], which takes them where the bound holds and `n` is no more than
+/// the closed-form placement needs. The parabola's `[|2b × c|, 2b·c, |2b|², t*]` are
+/// given, as `build` computes them.
 ///
 /// On a piece `[t0, t1]` of length `h`, `Q(t) - chord(t) = (t - t0)(t - t1) W(t)` with
 /// `W = b + a (t + t0 + t1)`, so the distance to the chord's line is at most
@@ -1597,7 +1602,9 @@ const UNIFORM_AIM: f64 = 0.99;
 /// `|b × c| h² / (4 |Q'(tm)|)`, largest at the slowest piece. The curve stays over its
 /// chord (its projection on the chord runs forwards, so the distance to the line is the
 /// distance to the segment) while `s - 3.5|a| > h (3|a| + |b|)`. Norms of `a` and `b`
-/// are taken as the sums of the components' magnitudes, which are no smaller.
+/// are taken as the sums of the components' magnitudes, which are no smaller. Returns
+/// `n`, whether the bound holds (and `n < 10⁷`), and whether `n` is within the count
+/// below.
 ///
 /// Where the speed varies, equal steps of `t` cost more pieces than equal steps of the
 /// integral `∫ √(|b × c| / (4τ|Q'|)) dt`, so they are taken only where `n` is at most
@@ -1631,7 +1638,7 @@ fn uniform_count(
     let mean = a2 * (1.0 / 3.0) + dot + (c[0] * c[0] + c[1] * c[1]);
     let (fewer, tol_aimed, half) = (count - 1.0, tol * (4.0 * PARABOLA_AIM), 0.5 * kappa);
     let within = (fewer * fewer) * (fewer * fewer) * mean * (tol_aimed * tol_aimed) < half * half;
-    let holds = least > 0.0 && (speed - 3.5 * norm_a) * count > 1.01 * (3.0 * norm_a + norm_b);
+    let holds = least > 0.0 && count < 1e7 && (speed - 3.5 * norm_a) * count > 1.01 * (3.0 * norm_a + norm_b);
     (count, holds, within)
 }
 
@@ -3078,7 +3085,7 @@ mod avx2 {
                 mul(half, half),
             );
             let holds = and(
-                and(first, gt(least, s(0.0))),
+                and(first, and(gt(least, s(0.0)), lt(pieces, s(1e7)))),
                 gt(
                     mul(sub(speed, mul(s(3.5), norm_a)), pieces),
                     mul(s(1.01), add(mul(s(3.0), norm_a), norm_b)),
