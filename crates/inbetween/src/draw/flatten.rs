@@ -262,7 +262,9 @@ impl<P: Vector> Flatten for CubicBez<P> {
     /// The fewest segments follow the density `ρ(t) = √(|Q''⊥| / 8τ)` (the part of
     /// `Q''` across the tangent). A parabola (`|3a| ≤ |b|/1024` in the power form) has
     /// its vertices in closed form at equal steps of `∫ρ` (see `Parabola`),
-    /// aiming at `0.98 τ` (in the plane); otherwise `ρ` is sampled
+    /// aiming at `0.98 τ` (in the plane), or at equal steps of `t` where its speed varies
+    /// so little that they need no more pieces (all of them proven at once by a bound on
+    /// the slowest, so untested); otherwise `ρ` is sampled
     /// at the ends of up to 32 cells (one per four segments of Wang's uniform count
     /// `√(max|Q''| / 8τ)`), taken as linear within each cell, and the vertices placed at
     /// equal steps of its integral (the inverse of a quadratic within a cell), aiming at
