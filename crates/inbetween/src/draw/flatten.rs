@@ -1618,10 +1618,11 @@ const UNIFORM_AIM: f64 = 0.99;
 /// integral `∫ √(|b × c| / (4τ|Q'|)) dt`, so they are taken only where `n` is at most
 /// `⌈L⌉` for a lower bound `L` of that integral at the closed form's aim: by Jensen's
 /// inequality (`x^(-1/4)` is convex) `∫₀¹ |Q'|^(-1/2) dt ≥ M^(-1/4)` with
-/// `M = ∫₀¹ |Q'|² dt = |2b|²/3 + 2b·c + |c|²`. (On the glyph outlines at 0.1, 165 of
-/// the 288 curved pieces, with the same number of segments in all.) The test needs
-/// no more than the parabola's coefficients, so a plan that takes it skips the closed
-/// form's chain of roots and divisions.
+/// `M = ∫₀¹ |Q'|² dt = |2b|²/3 + 2b·c + |c|²`. The test needs no more than the
+/// parabola's coefficients, so a plan that takes it skips the closed form's chain of
+/// roots and divisions. (On the glyph outlines at 0.1, 173 of the 288 curved pieces take
+/// equal steps, this way or after the closed form, with the same number of segments in
+/// all.)
 #[inline(always)]
 fn uniform_count(
     a: [f64; 2],
