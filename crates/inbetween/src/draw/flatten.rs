@@ -4625,11 +4625,13 @@ mod tests {
     /// quadratics from 10⁻³ to 10⁵ across, offset up to 10⁶, with no cubic term, one of
     /// rounding size and one up to the parabola limit (`|3a| = |b|/1024`), and needle-sharp
     /// apexes, where the curve runs past its chords' ends and the bound declines. Where
-    /// they are taken they use no more pieces than the closed form is held to.
+    /// they are taken they use no more pieces than the closed form is held to. The same
+    /// curves in `f32` stay within the tolerance (raised to its floor) after their
+    /// vertices are rounded to `f32`.
     #[test]
     fn uniform_steps_hold_the_tolerance() {
         let mut next = crate::testing::uniform(0x5EED_0F0A_1F01_2300);
-        let (mut taken, mut declined, mut fullest) = (0, 0, 0.0f64);
+        let (mut taken, mut declined, mut fullest, mut narrow_fullest) = (0, 0, 0.0f64, 0.0f64);
         for round in 0..6000 {
             let size = 10f64.powf(-3.0 + 8.0 * next().abs());
             let offset = DVec2::new(next(), next()) * 1e6 * (round % 3 == 0) as u8 as f64;
@@ -4683,11 +4685,42 @@ mod tests {
                 assert!(worst <= tol, "round {round} ({kernel:?}): {worst} over {tol}");
                 fullest = fullest.max(worst / tol);
             }
+            // The same curve in `f32` (the control points rounded), its polyline's
+            // vertices rounded to `f32` on output, measured in `f64` (exactly the same
+            // curve and vertices).
+            let narrow = CubicBez::new(c.p0.as_vec2(), c.p1.as_vec2(), c.p2.as_vec2(), c.p3.as_vec2());
+            let out = crate::draw::flatten(&narrow, tol as f32);
+            let wide = CubicBez::new(
+                narrow.p0.as_dvec2(),
+                narrow.p1.as_dvec2(),
+                narrow.p2.as_dvec2(),
+                narrow.p3.as_dvec2(),
+            );
+            let polyline = Polyline {
+                points: out.points.iter().map(|p| p.as_dvec2()).collect(),
+                params: out.params.iter().map(|&t| t as f64).collect(),
+            };
+            let worst = crate::draw::deviation(&wide, &polyline).distance;
+            // The guarantee: within the tolerance raised to its floor, `1024 ε` of `f64`
+            // plus twice the vertices' rounding to `f32` (`√2 ε/2` of `f32`), times the
+            // largest coordinate (as `plan_flat`).
+            let largest = wide
+                .points()
+                .iter()
+                .fold(0.0f64, |m, p| m.max(p.abs().max_element()));
+            let rounding = 2f64.sqrt() * 0.5 * f32::EPSILON as f64 * largest;
+            let floored = ((tol as f32) as f64).max(1024.0 * f64::EPSILON * largest + 2.0 * rounding);
+            assert!(
+                worst <= floored * (1.0 + 1e-9),
+                "round {round} (f32): {worst} over {floored}"
+            );
+            narrow_fullest = narrow_fullest.max(worst / floored);
         }
         // (The bound is exact for a parabola's slowest piece, so some curves come close.)
         assert!(
-            taken > 800 && declined > 100 && fullest > 0.95,
-            "{taken} taken, {declined} declined by the bound, fullest piece {fullest} of the tolerance"
+            taken > 800 && declined > 100 && fullest > 0.95 && narrow_fullest > 0.9,
+            "{taken} taken, {declined} declined by the bound, fullest piece {fullest} of the \
+             tolerance ({narrow_fullest} in f32)"
         );
     }
 
