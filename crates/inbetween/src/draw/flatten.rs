@@ -1575,12 +1575,8 @@ impl Parabola {
     /// Writes the parameters of vertices `first..first + take` into
     /// `t[base..base + take]`: `t = t* + k J(y0 + i·step)`, kept within `[0, 1]`.
     fn place(&self, first: usize, take: usize, base: usize, t: &mut [f64; SLOTS]) {
-        if self.is_uniform() {
-            for (i, slot) in t[base..base + take].iter_mut().enumerate() {
-                *slot = (self.step * (first + i) as f64).min(1.0);
-            }
-            return;
-        }
+        // (Equal steps of `t` are drawn by `draw_uniform`, never placed here.)
+        debug_assert!(!self.is_uniform());
         let y0 = self.y0 + self.step * first as f64;
         for (i, slot) in t[base..base + take].iter_mut().enumerate() {
             let y = y0 + self.step * i as f64;
@@ -2746,20 +2742,38 @@ mod avx2 {
             // SAFETY: k + 3 < range.end + 3 <= a.len() (asserted above).
             let load = |a: &[f64]| unsafe { _mm256_loadu_pd(a.as_ptr().add(k)) };
             let (xs, ys, ts) = (load(x), load(y), load(t));
-            // [x0, y0, x2, y2] and [x1, y1, x3, y3], then the points in order.
-            let (even, odd) = (_mm256_unpacklo_pd(xs, ys), _mm256_unpackhi_pd(xs, ys));
             // SAFETY: i + 3 < n + 3 slots of spare room.
-            unsafe {
-                _mm256_storeu_pd(points.add(2 * i), _mm256_permute2f128_pd(even, odd, 0x20));
-                _mm256_storeu_pd(points.add(2 * i + 4), _mm256_permute2f128_pd(even, odd, 0x31));
-                _mm256_storeu_pd(params.add(i), _mm256_add_pd(offset, _mm256_mul_pd(scale, ts)));
-            }
+            unsafe { store_plane4(points.add(2 * i), params.add(i), [xs, ys, ts], (offset, scale)) };
             i += 4;
         }
         // SAFETY: the first n spare slots of both were written just above.
         unsafe {
             out.points.set_len(out.points.len() + n);
             out.params.set_len(out.params.len() + n);
+        }
+    }
+
+    /// Four plane vertices (`[x, y, t]` in vectors) as points `[x, y]` in order from
+    /// `points` and parameters `offset + scale·t` from `params`.
+    ///
+    /// # Safety
+    /// The processor must have AVX2; `points` must have room for eight `f64`, `params`
+    /// for four.
+    #[target_feature(enable = "avx2,fma")]
+    #[inline]
+    unsafe fn store_plane4(
+        points: *mut f64,
+        params: *mut f64,
+        [xs, ys, ts]: [__m256d; 3],
+        (offset, scale): (__m256d, __m256d),
+    ) {
+        // [x0, y0, x2, y2] and [x1, y1, x3, y3], then the points in order.
+        let (even, odd) = (_mm256_unpacklo_pd(xs, ys), _mm256_unpackhi_pd(xs, ys));
+        // SAFETY: the caller's bounds.
+        unsafe {
+            _mm256_storeu_pd(points, _mm256_permute2f128_pd(even, odd, 0x20));
+            _mm256_storeu_pd(points.add(4), _mm256_permute2f128_pd(even, odd, 0x31));
+            _mm256_storeu_pd(params, _mm256_add_pd(offset, _mm256_mul_pd(scale, ts)));
         }
     }
 
@@ -2796,14 +2810,8 @@ mod avx2 {
             let t = _mm256_mul_pd(step, index);
             let xs = _mm256_fmadd_pd(_mm256_fmadd_pd(_mm256_fmadd_pd(ax, t, bx), t, cx), t, dx);
             let ys = _mm256_fmadd_pd(_mm256_fmadd_pd(_mm256_fmadd_pd(ay, t, by), t, cy), t, dy);
-            // [x0, y0, x2, y2] and [x1, y1, x3, y3], then the points in order.
-            let (even, odd) = (_mm256_unpacklo_pd(xs, ys), _mm256_unpackhi_pd(xs, ys));
             // SAFETY: i + 3 < n + 2 slots of spare room.
-            unsafe {
-                _mm256_storeu_pd(points.add(2 * i), _mm256_permute2f128_pd(even, odd, 0x20));
-                _mm256_storeu_pd(points.add(2 * i + 4), _mm256_permute2f128_pd(even, odd, 0x31));
-                _mm256_storeu_pd(params.add(i), _mm256_add_pd(offset_v, _mm256_mul_pd(scale_v, t)));
-            }
+            unsafe { store_plane4(points.add(2 * i), params.add(i), [xs, ys, t], (offset_v, scale_v)) };
             index = _mm256_add_pd(index, s(4.0));
             i += 4;
         }
@@ -2893,19 +2901,8 @@ mod avx2 {
         pub(super) unsafe fn place_avx2(&self, first: usize, take: usize, base: usize, t: &mut [f64; SLOTS]) {
             debug_assert!(base + take + 3 <= SLOTS);
             let s = _mm256_set1_pd;
-            if self.is_uniform() {
-                let step = s(self.step);
-                let mut index = _mm256_add_pd(_mm256_setr_pd(0.0, 1.0, 2.0, 3.0), s(first as f64));
-                let mut i = 0;
-                while i < take {
-                    let v = _mm256_min_pd(_mm256_mul_pd(step, index), s(1.0));
-                    // SAFETY: base + i + 3 < SLOTS (the caller's bound).
-                    unsafe { _mm256_storeu_pd(t.as_mut_ptr().add(base + i), v) };
-                    index = _mm256_add_pd(index, s(4.0));
-                    i += 4;
-                }
-                return;
-            }
+            // (Equal steps of `t` are drawn by `draw_uniform`, never placed here.)
+            debug_assert!(!self.is_uniform());
             let (apex, k, step) = (s(self.apex), s(self.k), s(self.step));
             let y0 = s(self.y0 + self.step * first as f64);
             let (beta2, base_j) = (s(BETA * BETA), s(1.0 - BETA));
