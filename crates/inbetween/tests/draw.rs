@@ -624,3 +624,35 @@ fn a_path_flattens_as_its_curves_do() {
     }
     assert!(draw::flatten_path::<CubicBez<DVec2>>(&[], 0.1).points.is_empty());
 }
+
+/// `flatten_sampled` honours tolerances relative to the curve at every scale: circles
+/// from 10⁻²⁰ to 10⁶ across at a tolerance of 10⁻³ of their radius (an absolute floor of
+/// `ε` once left the smallest at eight segments, 10⁷ times the tolerance off), and a
+/// tolerance far below the coordinates' resolution is raised to it instead of halving
+/// every piece to the depth limit.
+#[test]
+fn sampled_flattening_is_relative_to_the_curve() {
+    for e in [-20, -12, -6, 0, 6] {
+        let r = 10f64.powi(e);
+        let circle = Circle::new(DVec2::new(0.5 * r, -2.0 * r), r).unwrap();
+        let tol = 1e-3 * r;
+        let p = draw::flatten_sampled(&circle, tol);
+        let d = draw::deviation(&circle, &p).distance;
+        assert!(d <= tol, "radius {r}: deviation {d} over {tol}");
+        // Close to the fewest: a circle needs π/√(2τ/r) segments at τ.
+        let fewest = std::f64::consts::PI / (2.0 * tol / r).sqrt();
+        let n = p.points.len() - 1;
+        assert!(
+            n as f64 >= fewest && (n as f64) < 2.5 * fewest,
+            "radius {r}: {n} segments, fewest {fewest}"
+        );
+    }
+    // A line 10⁶ from the origin at a tolerance of 10⁻³⁰: the deviation measured on it
+    // is rounding (about ε·10⁶), which the floor (64 ε times its largest coordinate)
+    // covers, so its 8 starting pieces stand instead of each being halved to the depth
+    // limit (65,536 segments).
+    let line = Line::new(DVec2::new(1e6, 1e6), DVec2::new(1e6 + 3.0, 1e6 - 7.0));
+    let p = draw::flatten_sampled(&line, 1e-30);
+    assert_eq!(p.points.len() - 1, 8);
+    assert!(draw::deviation(&line, &p).distance <= 64.0 * f64::EPSILON * 1e6);
+}

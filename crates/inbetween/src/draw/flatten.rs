@@ -3912,20 +3912,47 @@ impl<P: Vector> Flatten for BSpline<P> {
 /// piece's deviation, measured on 32 samples with refinement, is within `tolerance`.
 /// Not a proof like [`flatten`] (a feature narrower than the sampling could hide), but
 /// measured on every piece; use [`flatten`] for curves that implement [`Flatten`].
+///
+/// A tolerance below what the curve's coordinates resolve (`64 ε` of its scalar type
+/// times the largest coordinate of its nine starting points), zero or NaN, is raised to
+/// that floor, which is relative: a circle a nanometre across flattens to `10⁻²⁰` as one
+/// a metre across does to `10⁻¹¹`. Each of the 8 starting pieces is halved at most
+/// [`SAMPLED_MAX_DEPTH`] times.
+///
+/// ```
+/// use inbetween::{Circle, draw};
+/// use glam::DVec2;
+/// let tiny = Circle::new(DVec2::ZERO, 1e-9).unwrap();
+/// let p = draw::flatten_sampled(&tiny, 1e-12);
+/// assert!(draw::deviation(&tiny, &p).distance <= 1e-12);
+/// ```
 pub fn flatten_sampled<C: Curve>(curve: &C, tolerance: <C::Point as Vector>::Scalar) -> Polyline<C::Point> {
     let (a, b) = curve.domain();
-    let tol = tolerance.abs().max(<C::Point as Vector>::Scalar::epsilon());
+    // Start from 8 pieces so a closed curve (start = end) is not mistaken for a point.
+    let n = 8;
+    let step = (b - a) / <C::Point as Vector>::Scalar::from_usize(n);
+    let at = |i: usize| {
+        if i == n {
+            b
+        } else {
+            a + step * <C::Point as Vector>::Scalar::from_usize(i)
+        }
+    };
+    let size = (0..=n).fold(<C::Point as Vector>::Scalar::ZERO, |m, i| {
+        let p = curve.eval(at(i));
+        (0..<C::Point as Vector>::DIM).fold(m, |m, d| m.max(p.component(d).abs()))
+    });
+    let floor = <C::Point as Vector>::Scalar::from_f64(64.0) * <C::Point as Vector>::Scalar::epsilon() * size;
+    let tol = tolerance
+        .abs()
+        .max(floor)
+        .max(<C::Point as Vector>::Scalar::min_positive_value());
     let mut out = Polyline {
         points: vec![curve.eval(a)],
         params: vec![a],
     };
-    // Start from 8 pieces so a closed curve (start = end) is not mistaken for a point.
-    let n = 8;
-    let step = (b - a) / <C::Point as Vector>::Scalar::from_usize(n);
     for i in 0..n {
-        let t0 = a + step * <C::Point as Vector>::Scalar::from_usize(i);
-        let t1 = if i + 1 == n { b } else { t0 + step };
-        sampled_rec(curve, t0, t1, tol, &mut out, 0);
+        sampled_rec(curve, at(i), at(i + 1), tol, &mut out, 0);
     }
     out
 }
