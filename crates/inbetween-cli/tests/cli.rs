@@ -482,6 +482,15 @@ fn fit_points_into_a_spline_that_samples_back() {
         "{}",
         stderr(&bad)
     );
+    // Too few points to fit, said in those words, on one line.
+    for (text, got) in [("x,y\n", 0), ("x,y\n1,2\n", 1)] {
+        let few = run(&["fit"], Some(text));
+        assert_eq!(few.status.code(), Some(1));
+        assert_eq!(
+            stderr(&few).trim(),
+            format!("inbetween: error: <stdin>: needs at least 2 points to fit, got {got}")
+        );
+    }
 }
 
 #[test]

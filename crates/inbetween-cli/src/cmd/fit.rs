@@ -86,6 +86,12 @@ pub fn run(args: Args) -> Result<(), String> {
         }
     };
     let rows = parse_points(&text, &name)?;
+    if rows.len() < 2 {
+        return Err(format!(
+            "{name}: needs at least 2 points to fit, got {}",
+            rows.len()
+        ));
+    }
     let json = match rows.first().map(Vec::len) {
         Some(3) => fit::<DVec3>(&rows, args.tolerance, &name)?,
         _ => fit::<DVec2>(&rows, args.tolerance, &name)?,
