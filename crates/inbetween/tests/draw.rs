@@ -656,3 +656,127 @@ fn sampled_flattening_is_relative_to_the_curve() {
     assert_eq!(p.points.len() - 1, 8);
     assert!(draw::deviation(&line, &p).distance <= 64.0 * f64::EPSILON * 1e6);
 }
+
+/// Bezier curves of degree four and more (and the polynomials that convert to them)
+/// flatten within the tolerance on every curve and close to the fewest segments: on
+/// random curves of degree 4 to 10 in the plane and in space, at three tolerances, the
+/// total stays within 1.12× the asymptotic optimum (subdivision until each control
+/// polygon was flat took 1.54× to 1.68×), with the ends exact and the parameters in
+/// order.
+#[test]
+fn high_degree_beziers_flatten_within_the_tolerance_close_to_the_fewest() {
+    let mut seed = 0x9E37_79B9_7F4A_7C15u64;
+    let mut next = move || {
+        seed = seed
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+    };
+    fn check<P: Vector<Scalar = f64>>(b: &Bezier<P>, tol: f64) -> (usize, f64) {
+        let p = draw::flatten(b, tol);
+        let dev = draw::deviation(b, &p).distance;
+        assert!(
+            dev <= tol * (1.0 + 1e-9),
+            "degree {}: {dev} over {tol}",
+            b.degree()
+        );
+        assert_eq!(p.points[0], b.points()[0]);
+        assert_eq!(p.points.last(), b.points().last());
+        assert!(
+            p.params.windows(2).all(|w| w[0] < w[1]),
+            "parameters out of order"
+        );
+        (p.segments(), draw::optimal_segments(b, tol))
+    }
+    for degree in [4, 5, 7, 10] {
+        for tol in [0.1, 0.01, 0.001] {
+            let (mut segments, mut optimum) = (0, 0.0);
+            for _ in 0..8 {
+                let plane: Vec<DVec2> = (0..=degree).map(|_| DVec2::new(next(), next()) * 500.0).collect();
+                let (s, o) = check(&Bezier::new(plane).unwrap(), tol);
+                let space: Vec<DVec3> = (0..=degree)
+                    .map(|_| DVec3::new(next(), next(), next()) * 500.0)
+                    .collect();
+                let (s3, o3) = check(&Bezier::new(space).unwrap(), tol);
+                segments += s + s3;
+                optimum += o + o3;
+            }
+            let ratio = segments as f64 / optimum;
+            assert!(
+                ratio <= 1.12,
+                "degree {degree} at {tol}: {ratio} times the optimum"
+            );
+        }
+    }
+    // A power-basis quintic flattens the same way.
+    let poly = Polynomial::new(vec![
+        DVec2::ZERO,
+        DVec2::new(300.0, -100.0),
+        DVec2::new(-900.0, 700.0),
+        DVec2::new(1200.0, -900.0),
+        DVec2::new(-600.0, 400.0),
+        DVec2::new(100.0, 50.0),
+    ])
+    .unwrap();
+    let p = draw::flatten(&poly, 0.01);
+    assert!(draw::deviation(&poly, &p).distance <= 0.01 * (1.0 + 1e-9));
+}
+
+/// Hard high-degree curves: every control point the same (a point), a straight curve
+/// that doubles back on itself (zero density, the chord too short), a cusp from
+/// coincident control points, a loop, a curve 10⁶ from the origin and one 10⁻⁹ across;
+/// and tolerances of zero and NaN, raised to the floor (`1024 ε` of the largest
+/// coordinate) with a bounded count.
+#[test]
+fn high_degree_beziers_flatten_hard_curves() {
+    let at = DVec2::new;
+    let within = |b: &Bezier<DVec2>, tol: f64| {
+        let p = draw::flatten(b, tol);
+        let dev = draw::deviation(b, &p).distance;
+        assert!(dev <= tol * (1.0 + 1e-9), "{:?}: {dev} over {tol}", b.points());
+        assert!(p.params.windows(2).all(|w| w[0] < w[1]));
+        p
+    };
+    let point = Bezier::new(vec![at(3.0, 4.0); 6]).unwrap();
+    assert_eq!(within(&point, 0.1).segments(), 1);
+    // Along the x axis from 0 out to about 6, back past 0 and out to 8.
+    let back = Bezier::new([0.0, 20.0, -10.0, -10.0, 25.0, 8.0].map(|x| at(x, 0.0)).to_vec()).unwrap();
+    let p = within(&back, 0.01);
+    assert!(p.segments() > 1);
+    let cusp = Bezier::new(vec![
+        at(0.0, 0.0),
+        at(100.0, 100.0),
+        at(100.0, 100.0),
+        at(100.0, 100.0),
+        at(0.0, 100.0),
+    ])
+    .unwrap();
+    for tol in [0.1, 0.001] {
+        within(&cusp, tol);
+    }
+    let looped = Bezier::new(vec![
+        at(0.0, 0.0),
+        at(300.0, 200.0),
+        at(-200.0, 300.0),
+        at(-100.0, -200.0),
+        at(200.0, 0.0),
+    ])
+    .unwrap();
+    within(&looped, 0.05);
+    let far = Bezier::new(looped.points().iter().map(|&p| p + at(1e6, -1e6)).collect()).unwrap();
+    within(&far, 0.05);
+    let tiny = Bezier::new(looped.points().iter().map(|&p| p * 1e-11).collect()).unwrap();
+    within(&tiny, 1e-14);
+    // (A gentle curve, so that the count at the floor stays small enough to measure.)
+    let gentle = Bezier::new((0..6).map(|i| at(i as f64, 0.001 * (i % 2) as f64)).collect()).unwrap();
+    for tol in [0.0, f64::NAN] {
+        let p = draw::flatten(&gentle, tol);
+        let floor = 1024.0 * f64::EPSILON * 5.0;
+        assert!(draw::deviation(&gentle, &p).distance <= floor, "{tol}");
+        assert!(
+            p.segments() > 1 && p.segments() < 100_000,
+            "{} segments at {tol}",
+            p.segments()
+        );
+    }
+}
