@@ -67,7 +67,14 @@ pub(super) fn flatten_high_degree<P: Vector>(
     let params = place(points, tol, &mut scratch);
     let mut before = (zero, first);
     for (i, &t) in params.iter().enumerate().skip(1) {
-        let p = if i + 1 == params.len() {
+        let end = i + 1 == params.len();
+        // (A vertex that rounding placed on the one before, or on the end, is dropped:
+        // its neighbours' piece is proven, and cut where it needs to be.)
+        let inside = t > before.0 && t < P::Scalar::ONE;
+        if !(end || inside) {
+            continue;
+        }
+        let p = if end {
             last
         } else {
             eval(points, t, &mut scratch.eval)
