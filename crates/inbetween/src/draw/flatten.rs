@@ -3866,7 +3866,7 @@ impl<P: Vector> Flatten for Bezier<P> {
             2 => Line::new(p[0], p[1]).flatten_into(tol, offset, scale, out),
             3 => QuadBez::new(p[0], p[1], p[2]).flatten_into(tol, offset, scale, out),
             4 => CubicBez::new(p[0], p[1], p[2], p[3]).flatten_into(tol, offset, scale, out),
-            _ => high_degree::flatten_high_degree(p, tol, offset, scale, out),
+            _ => high_degree::flatten_high_degree(self, tol, offset, scale, out),
         }
     }
 }

@@ -19,6 +19,8 @@
 //! took 1.54× to 1.68×), and 22 to 41 µs a curve at 0.1 against 33 to 61.
 
 use super::Polyline;
+use crate::curves::Bezier;
+use crate::curves::bezier::de_casteljau_in_place;
 use crate::measure::distance_to_segment;
 #[allow(unused_imports)]
 use crate::vector::Float;
@@ -38,18 +40,19 @@ const PARTS: usize = 64;
 /// whose arithmetic overflows are never proven and stop there.
 const MAX_CUTS: u32 = 24;
 
-/// Appends the vertices after the start of the Bezier curve with control points
-/// `points` (degree four or more) within `tol` (positive; raised to `1024 ε` of the
-/// scalar type times the largest coordinate, where the rounding of de Casteljau's
-/// points is a small part of it), its parameter `u` mapped to `offset + scale · u`.
+/// Appends the vertices after the start of the Bezier `curve` (degree four or more)
+/// within `tol` (positive; raised to `1024 ε` of the scalar type times the largest
+/// coordinate, where the rounding of de Casteljau's points is a small part of it), its
+/// parameter `u` mapped to `offset + scale · u`.
 pub(super) fn flatten_high_degree<P: Vector>(
-    points: &[P],
+    curve: &Bezier<P>,
     tol: P::Scalar,
     offset: P::Scalar,
     scale: P::Scalar,
     out: &mut Polyline<P>,
 ) {
     let zero = P::Scalar::ZERO;
+    let points = curve.points();
     let n = points.len() - 1;
     debug_assert!(n >= 4);
     let (first, last) = (points[0], points[n]);
@@ -64,7 +67,7 @@ pub(super) fn flatten_high_degree<P: Vector>(
         out.params.push(offset + scale);
         return;
     }
-    let params = place(points, tol, &mut scratch);
+    let params = place(curve, tol, &mut scratch);
     let mut before = (zero, first);
     for (i, &t) in params.iter().enumerate().skip(1) {
         let end = i + 1 == params.len();
@@ -120,22 +123,17 @@ struct Piece<P: Vector> {
 
 /// The vertex parameters, from 0 to 1: `⌈∫ρ⌉` pieces at equal steps of the integral of
 /// the density, linear within each of the `CELLS` cells.
-fn place<P: Vector>(points: &[P], tol: P::Scalar, scratch: &mut Scratch<P>) -> Vec<P::Scalar> {
-    let n = points.len() - 1;
+fn place<P: Vector>(curve: &Bezier<P>, tol: P::Scalar, scratch: &mut Scratch<P>) -> Vec<P::Scalar> {
     let s = |v: f64| P::Scalar::from_f64(v);
-    // The first and second hodographs' control points.
-    let d1: Vec<P> = (0..n)
-        .map(|i| (points[i + 1] - points[i]) * P::Scalar::from_usize(n))
-        .collect();
-    let d2: Vec<P> = (0..n - 1)
-        .map(|i| (d1[i + 1] - d1[i]) * P::Scalar::from_usize(n - 1))
-        .collect();
+    // The first and second hodographs.
+    let first = curve.hodograph();
+    let (d1, d2) = (first.points(), first.hodograph().points().to_vec());
     let inv = (s(AIM * 8.0) * tol).sqrt().recip();
     let width = 1.0 / CELLS as f64;
     let rho: Vec<f64> = (0..=CELLS)
         .map(|k| {
             let t = s(k as f64 * width);
-            let (v, a) = (eval(&d1, t, &mut scratch.eval), eval(&d2, t, &mut scratch.eval));
+            let (v, a) = (eval(d1, t, &mut scratch.eval), eval(&d2, t, &mut scratch.eval));
             let (s2, a2, dot) = (v.length_squared(), a.length_squared(), v.dot(a));
             // |Q''⊥|² = |Q''|² - (Q'·Q'')²/|Q'|² (all of Q'' where the curve stops).
             let across2 = if s2 > P::Scalar::ZERO {
@@ -258,24 +256,16 @@ fn piece_fits<P: Vector>(points: &[P], piece: Piece<P>, tol: P::Scalar, scratch:
 }
 
 /// Replaces the last part of `parts` (`n + 1` control points) by its part before `t`
-/// (`keep_right`: after `t`), by de Casteljau in `buf`.
+/// (`keep_right`: after `t`).
 fn split_last<P: Vector>(parts: &mut [P], n: usize, t: P::Scalar, keep_right: bool, buf: &mut Vec<P>) {
     let start = parts.len() - (n + 1);
     let part = &mut parts[start..];
     buf.clear();
     buf.extend_from_slice(part);
-    // After round k, buf[0] is the left part's point k and buf[n - k] the right part's
-    // point n - k (the left part's point 0 and the right part's point n are the
-    // part's own).
-    for k in 1..=n {
-        for j in 0..=n - k {
-            buf[j] = buf[j].lerp(buf[j + 1], t);
-        }
-        if keep_right {
-            part[n - k] = buf[n - k];
-        } else {
-            part[k] = buf[0];
-        }
+    if keep_right {
+        split(buf, t, None, Some(part));
+    } else {
+        split(buf, t, Some(part), None);
     }
 }
 
@@ -285,16 +275,32 @@ fn halve_last<P: Vector>(parts: &mut Vec<P>, n: usize, buf: &mut Vec<P>) {
     let start = parts.len() - (n + 1);
     buf.clear();
     buf.extend_from_slice(&parts[start..]);
-    // The right half's points, last first: its point n is the part's.
-    parts.push(buf[n]);
     parts.resize(start + 2 * (n + 1), buf[n]);
-    let half = P::Scalar::from_f64(0.5);
+    let (left, right) = parts[start..].split_at_mut(n + 1);
+    split(buf, P::Scalar::from_f64(0.5), Some(left), Some(right));
+}
+
+/// De Casteljau at `t` on the control points in `buf` (consumed), writing the parts
+/// before and after `t` into `left` and `right` where given: after round `k`, `buf[0]`
+/// is the left part's point `k` and `buf[n - k]` the right part's point `n - k`.
+fn split<P: Vector>(buf: &mut [P], t: P::Scalar, mut left: Option<&mut [P]>, mut right: Option<&mut [P]>) {
+    let n = buf.len() - 1;
+    if let Some(l) = left.as_deref_mut() {
+        l[0] = buf[0];
+    }
+    if let Some(r) = right.as_deref_mut() {
+        r[n] = buf[n];
+    }
     for k in 1..=n {
         for j in 0..=n - k {
-            buf[j] = buf[j].lerp(buf[j + 1], half);
+            buf[j] = buf[j].lerp(buf[j + 1], t);
         }
-        parts[start + k] = buf[0];
-        parts[start + (n + 1) + (n - k)] = buf[n - k];
+        if let Some(l) = left.as_deref_mut() {
+            l[k] = buf[0];
+        }
+        if let Some(r) = right.as_deref_mut() {
+            r[n - k] = buf[n - k];
+        }
     }
 }
 
@@ -309,10 +315,5 @@ fn hull_distance<P: Vector>(part: &[P], a: P, z: P) -> P::Scalar {
 fn eval<P: Vector>(ctrl: &[P], t: P::Scalar, buf: &mut Vec<P>) -> P {
     buf.clear();
     buf.extend_from_slice(ctrl);
-    for k in (1..ctrl.len()).rev() {
-        for j in 0..k {
-            buf[j] = buf[j].lerp(buf[j + 1], t);
-        }
-    }
-    buf[0]
+    de_casteljau_in_place(buf, t)
 }
