@@ -259,7 +259,8 @@ impl<P: Vector> Bezier<P> {
     }
 }
 
-/// Runs de Casteljau's recurrence in place over `buf`, returning the apex.
+/// Runs de Casteljau's recurrence in place over `buf`, returning the apex; `buf` is
+/// left holding the control points of the part after `u` (`buf[0]` the apex).
 #[inline]
 pub(crate) fn de_casteljau_in_place<P: Vector>(buf: &mut [P], u: P::Scalar) -> P {
     let n = buf.len();
@@ -269,6 +270,21 @@ pub(crate) fn de_casteljau_in_place<P: Vector>(buf: &mut [P], u: P::Scalar) -> P
         }
     }
     buf[0]
+}
+
+/// Runs de Casteljau's recurrence in place over `buf` from its far end, returning the
+/// apex; `buf` is left holding the control points of the part before `u` (`buf[n]` the
+/// apex): round `k` writes `buf[j] = lerp(buf[j - 1], buf[j], u)` for `j` from `n` down
+/// to `k`, after which `buf[k]` is final.
+#[inline]
+pub(crate) fn de_casteljau_left_in_place<P: Vector>(buf: &mut [P], u: P::Scalar) -> P {
+    let n = buf.len();
+    for k in 1..n {
+        for j in (k..n).rev() {
+            buf[j] = buf[j - 1].lerp(buf[j], u);
+        }
+    }
+    buf[n - 1]
 }
 
 impl<P: Vector> Curve for Bezier<P> {
@@ -441,6 +457,22 @@ mod tests {
         }
         let r = c.subsegment(0.7, 0.2);
         assert!((r.eval(0.0) - c.eval(0.7)).length() < 1e-14);
+    }
+
+    #[test]
+    fn in_place_recurrences_leave_the_split_parts() {
+        let c = curve();
+        for u in [0.0, 0.3, 0.5, 1.0] {
+            let (left, right) = c.split(u);
+            let mut buf = c.points().to_vec();
+            let apex = de_casteljau_left_in_place(&mut buf, u);
+            assert_eq!(buf, left.points());
+            assert_eq!(apex, *left.points().last().unwrap());
+            let mut buf = c.points().to_vec();
+            let apex = de_casteljau_in_place(&mut buf, u);
+            assert_eq!(buf, right.points());
+            assert_eq!(apex, right.points()[0]);
+        }
     }
 
     #[test]

@@ -3852,7 +3852,8 @@ impl<P: Vector> Flatten for CubicHermite<P> {
 
 impl<P: Vector> Flatten for Bezier<P> {
     /// Degrees up to 3 use the cubic flattener. Higher degrees place their vertices at
-    /// equal steps of the density's integral (64 cells) and prove every piece by the
+    /// equal steps of the density's integral (8 to 64 cells) and prove every piece by a
+    /// bound from its own control points that is exact for a parabola, or else by the
     /// convex hulls of its control polygon and of its de Casteljau halves, cutting the
     /// pieces that fail (`high_degree`): 1.06× to 1.07× the optimum on random curves
     /// of degree 4 to 7.

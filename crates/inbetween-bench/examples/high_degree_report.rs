@@ -1,0 +1,76 @@
+//! Flattening Bezier curves of degree four and more: for 200 random plane curves per
+//! degree (control points uniform in ±500, `SplitMix64(7)`), the segments of
+//! `draw::flatten` against the asymptotic optimum, the worst deviation / tolerance
+//! (`draw::deviation`), and the fastest of a number of rounds (default 20), as µs a
+//! curve and segments per µs; the same for `draw::subdivide_flat`, the subdivision the
+//! flattener replaced, where a fifth argument is `flat`.
+//!
+//! `cargo run --release -p inbetween-bench --example high_degree_report [rounds] [degrees,...] [tols,...]`
+use glam::DVec2;
+use inbetween::Bezier;
+use inbetween::draw::{self, Polyline};
+use inbetween_bench::SplitMix64;
+use std::time::Instant;
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let rounds: usize = args.next().and_then(|a| a.parse().ok()).unwrap_or(20);
+    let list = |a: Option<String>, default: &str| -> Vec<f64> {
+        a.unwrap_or_else(|| default.to_string())
+            .split(',')
+            .filter_map(|s| s.parse().ok())
+            .collect()
+    };
+    let degrees = list(args.next(), "4,5,7");
+    let tols = list(args.next(), "0.1,0.01,0.001");
+    let flat = args.next().is_some_and(|a| a == "flat");
+    println!(
+        "| degree | tolerance | segments | vs optimum | worst deviation / tol | µs a curve | segments/µs |"
+    );
+    println!("|---|---:|---:|---:|---:|---:|---:|");
+    for &degree in &degrees {
+        let degree = degree as usize;
+        let mut rng = SplitMix64(7);
+        let curves: Vec<Bezier<DVec2>> = (0..200)
+            .map(|_| {
+                let points = (0..=degree)
+                    .map(|_| DVec2::new(rng.unit(), rng.unit()) * 500.0)
+                    .collect();
+                Bezier::new(points).expect("finite control points")
+            })
+            .collect();
+        for &tol in &tols {
+            let run = |c: &Bezier<DVec2>| -> Polyline<DVec2> {
+                if flat {
+                    let s = draw::subdivide_flat(c, tol);
+                    s.polyline
+                } else {
+                    draw::flatten(c, tol)
+                }
+            };
+            let (mut segments, mut optimum, mut worst) = (0, 0.0, 0.0f64);
+            for c in &curves {
+                let p = run(c);
+                segments += p.segments();
+                optimum += draw::optimal_segments(c, tol);
+                worst = worst.max(draw::deviation(c, &p).distance / tol);
+            }
+            let mut best = f64::INFINITY;
+            for _ in 0..rounds {
+                let start = Instant::now();
+                let mut n = 0;
+                for c in &curves {
+                    n += std::hint::black_box(run(c)).segments();
+                }
+                assert_eq!(n, segments);
+                best = best.min(start.elapsed().as_secs_f64());
+            }
+            println!(
+                "| {degree} | {tol} | {segments} | {:.3}× | {worst:.3} | {:.2} | {:.2} |",
+                segments as f64 / optimum,
+                best * 1e6 / curves.len() as f64,
+                segments as f64 / (best * 1e6)
+            );
+        }
+    }
+}
