@@ -625,6 +625,51 @@ fn a_path_flattens_as_its_curves_do() {
     assert!(draw::flatten_path::<CubicBez<DVec2>>(&[], 0.1).points.is_empty());
 }
 
+/// Splines whose segments convert exactly to cubics flatten as runs of cubics, to the
+/// same vertices as their segments one by one (segment `i` mapped to its knots): uniform
+/// B-splines of degree 2 and 3 (Bezier segments), a natural cubic spline (Hermite
+/// segments) and a spline of mixed degrees (one by one).
+#[test]
+fn splines_flatten_as_runs_to_their_segments_vertices() {
+    use inbetween::spline::{BSpline, CubicEnd, Spline, cubic_spline};
+    fn one_by_one<C: draw::Flatten<Point = DVec2>>(spline: &Spline<C>, tol: f64) -> Polyline<DVec2> {
+        let (segments, knots) = (spline.segments(), spline.knots());
+        let mut out = Polyline {
+            points: vec![segments[0].eval(0.0)],
+            params: vec![knots[0]],
+        };
+        for (i, c) in segments.iter().enumerate() {
+            c.flatten_into(tol, knots[i], knots[i + 1] - knots[i], &mut out);
+        }
+        out
+    }
+    let mut next = common::uniform(0x0B5E_55ED_5EED_F00D);
+    let points: Vec<DVec2> = (0..40).map(|_| DVec2::new(next(), next()) * 500.0).collect();
+    for tol in [0.1, 0.003] {
+        for degree in [2, 3, 4] {
+            let beziers = BSpline::uniform(degree, points.clone()).unwrap().to_bezier();
+            let whole = draw::flatten(&beziers, tol);
+            let own = one_by_one(&beziers, tol);
+            assert_eq!(whole.points, own.points, "degree {degree} at {tol}");
+            assert_eq!(whole.params, own.params, "degree {degree} at {tol}");
+            assert!(draw::deviation(&beziers, &whole).distance <= tol * (1.0 + 1e-9));
+        }
+        let times: Vec<f64> = (0..points.len()).map(|i| i as f64 * 0.5).collect();
+        let natural = cubic_spline(&times, &points, CubicEnd::Natural).unwrap();
+        let whole = draw::flatten(natural.spline(), tol);
+        let own = one_by_one(natural.spline(), tol);
+        assert_eq!(whole.points, own.points, "natural spline at {tol}");
+        assert_eq!(whole.params, own.params, "natural spline at {tol}");
+        // Mixed degrees (not one B-spline's) take the segments one by one.
+        let mixed = Spline::new(vec![
+            Bezier::new(vec![points[0], points[1], points[2], points[3]]).unwrap(),
+            Bezier::new(points[3..9].to_vec()).unwrap(),
+        ])
+        .unwrap();
+        assert_eq!(draw::flatten(&mixed, tol).points, one_by_one(&mixed, tol).points);
+    }
+}
+
 /// `flatten_sampled` honours tolerances relative to the curve at every scale: circles
 /// from 10⁻²⁰ to 10⁶ across at a tolerance of 10⁻³ of their radius (an absolute floor of
 /// `ε` once left the smallest at eight segments, 10⁷ times the tolerance off), and a

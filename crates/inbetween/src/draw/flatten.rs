@@ -3825,9 +3825,32 @@ fn emit_checked<P: Vector>(
     out.params.push(offset + scale * t1);
 }
 
+/// The cubics `cubics` (the exact cubic forms of a run's curves) flattened as a run of
+/// cubics (the next one planned while this one is drawn; the same vertices as one by
+/// one).
+fn run_as_cubics<P: Vector, F>(
+    cubics: impl Iterator<Item = CubicBez<P>>,
+    tol: P::Scalar,
+    map: F,
+    out: &mut Polyline<P>,
+) where
+    F: Fn(usize) -> (P::Scalar, P::Scalar),
+{
+    let cubics: Vec<CubicBez<P>> = cubics.collect();
+    CubicBez::flatten_run_into(&cubics, tol, map, out);
+}
+
 impl<P: Vector> Flatten for QuadBez<P> {
     fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
         self.elevate().flatten_into(tol, offset, scale, out);
+    }
+
+    /// As a run of the elevated cubics.
+    fn flatten_run_into<F>(segments: &[Self], tol: P::Scalar, map: F, out: &mut Polyline<P>)
+    where
+        F: Fn(usize) -> (P::Scalar, P::Scalar),
+    {
+        run_as_cubics(segments.iter().map(QuadBez::elevate), tol, map, out);
     }
 }
 
@@ -3842,11 +3865,27 @@ impl<P: Vector> Flatten for CubicPoly<P> {
     fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
         CubicBez::from_poly(self).flatten_into(tol, offset, scale, out);
     }
+
+    /// As a run of their Bezier forms.
+    fn flatten_run_into<F>(segments: &[Self], tol: P::Scalar, map: F, out: &mut Polyline<P>)
+    where
+        F: Fn(usize) -> (P::Scalar, P::Scalar),
+    {
+        run_as_cubics(segments.iter().map(CubicBez::from_poly), tol, map, out);
+    }
 }
 
 impl<P: Vector> Flatten for CubicHermite<P> {
     fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
         self.to_bezier().flatten_into(tol, offset, scale, out);
+    }
+
+    /// As a run of their Bezier forms (the interpolating splines' segments).
+    fn flatten_run_into<F>(segments: &[Self], tol: P::Scalar, map: F, out: &mut Polyline<P>)
+    where
+        F: Fn(usize) -> (P::Scalar, P::Scalar),
+    {
+        run_as_cubics(segments.iter().map(CubicHermite::to_bezier), tol, map, out);
     }
 }
 
@@ -3868,6 +3907,27 @@ impl<P: Vector> Flatten for Bezier<P> {
             3 => QuadBez::new(p[0], p[1], p[2]).flatten_into(tol, offset, scale, out),
             4 => CubicBez::new(p[0], p[1], p[2], p[3]).flatten_into(tol, offset, scale, out),
             _ => high_degree::flatten_high_degree(self, tol, offset, scale, out),
+        }
+    }
+
+    /// Quadratic and cubic segments (a B-spline's of degree 2 or 3) as a run of cubics;
+    /// other degrees one by one.
+    fn flatten_run_into<F>(segments: &[Self], tol: P::Scalar, map: F, out: &mut Polyline<P>)
+    where
+        F: Fn(usize) -> (P::Scalar, P::Scalar),
+    {
+        if segments.iter().all(|b| matches!(b.points().len(), 3 | 4)) {
+            let cubic = |b: &Bezier<P>| match *b.points() {
+                [p0, p1, p2] => QuadBez::new(p0, p1, p2).elevate(),
+                [p0, p1, p2, p3] => CubicBez::new(p0, p1, p2, p3),
+                _ => unreachable!("every segment has three or four points"),
+            };
+            run_as_cubics(segments.iter().map(cubic), tol, map, out);
+            return;
+        }
+        for (i, segment) in segments.iter().enumerate() {
+            let (offset, scale) = map(i);
+            segment.flatten_into(tol, offset, scale, out);
         }
     }
 }
