@@ -109,7 +109,12 @@ fn add_sampled<P: Coords>(fig: &mut Figure, c: &Loaded<P>, to_2d: impl Fn(f64, P
         .map_or(1.0, |b| b.size().max_abs_component())
         .max(1e-12);
     let curve = &*c.curve;
-    let poly = inbetween::draw::flatten_sampled(&curve, extent / (samples as f64).max(1000.0));
+    let tol = extent / (samples as f64).max(1000.0);
+    // (A 1-D curve is drawn as its graph, which its own flattening does not follow.)
+    let poly = match &c.flatten {
+        Some(flatten) if P::DIM >= 2 => flatten(tol),
+        _ => inbetween::draw::flatten_sampled(&curve, tol),
+    };
     let points = poly
         .points
         .iter()

@@ -444,6 +444,39 @@ fn length_and_flatten() {
             assert!(dev <= 0.5, "{method}: {dev}");
         }
     }
+    // Circles, NURBS arcs and sines take their own proven flatteners: a circle of radius
+    // 2 at 0.01 takes the fewest equal steps, ⌈π / acos(1 - 0.01/2)⌉ = 32, and a sine of
+    // 2.5 cycles one segment per sweep between its five turns.
+    let arc = r#"{"type": "arc", "center": [0, 0], "radius": 2}"#;
+    let sine = r#"{"type": "sine", "center": [0, 0], "amplitude": [3, 1], "frequency": 2.5}"#;
+    for (name, curve, segments) in [
+        ("circle", circle, Some(32)),
+        ("arc", arc, None),
+        ("sine", sine, Some(6)),
+    ] {
+        let o = run(&["flatten", "--tolerance", "0.01"], Some(curve));
+        assert!(o.status.success(), "{name}: {}", stderr(&o));
+        let err = stderr(&o);
+        let count: usize = err["segments: ".len()..]
+            .split(',')
+            .next()
+            .unwrap()
+            .parse()
+            .unwrap();
+        let dev: f64 = err.trim().rsplit(' ').next().unwrap().parse().unwrap();
+        assert!(dev <= 0.01, "{name}: {dev}");
+        assert_eq!(
+            stdout(&o).lines().count(),
+            count + 2,
+            "{name}: a header and the vertices"
+        );
+        if let Some(segments) = segments {
+            assert_eq!(count, segments, "{name}");
+        }
+    }
+    let o = run(&["flatten", "--tolerance", "1e-15"], Some(circle));
+    assert_eq!(o.status.code(), Some(1));
+    assert!(stderr(&o).contains("more than 5000000"), "{}", stderr(&o));
     let o = run(&["flatten", "--method", "flat"], Some(circle));
     assert_eq!(o.status.code(), Some(1));
     assert!(stderr(&o).contains("needs a curve made of polynomial Bezier pieces"));

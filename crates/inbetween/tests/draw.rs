@@ -825,3 +825,138 @@ fn high_degree_beziers_flatten_hard_curves() {
         );
     }
 }
+
+/// A circle flattens at equal steps of its angle, the fewest with vertices on it: `n =
+/// ⌈π / acos(1 - τ/r)⌉` (one fewer would leave a chord more than `τ` from its arc), at
+/// radii from 10⁻⁹ to 10⁶ and centres up to 10⁶ away; within `τ` of a point it takes
+/// one segment, within `τ` of a diameter two.
+#[test]
+fn circles_flatten_at_the_fewest_equal_steps() {
+    for (r, off) in [(1.0, 0.0), (1e-9, 0.0), (1e6, 0.0), (3.0, 1e6), (250.0, -40.0)] {
+        for rel in [0.3, 1e-2, 1e-4, 1e-7] {
+            let tol = r * rel;
+            let circle = Circle::new(DVec2::new(off, -off), r).unwrap();
+            let p = draw::flatten(&circle, tol);
+            let n = p.segments();
+            let dev = draw::deviation(&circle, &p).distance;
+            assert!(dev <= tol, "r {r} at {rel}: {dev:e} over {tol:e}");
+            // The tolerance less the documented margin for rounding, 8 ε of the size.
+            let room = tol - 8.0 * f64::EPSILON * (off.abs() + r);
+            let fewest = (std::f64::consts::PI / (1.0 - room / r).acos()).ceil() as usize;
+            assert!(
+                n == fewest || n == fewest + 1,
+                "r {r} at {rel}: {n} against {fewest}"
+            );
+            let chord = |m: usize| r * (1.0 - (std::f64::consts::PI / m as f64).cos());
+            assert!(
+                chord(n - 1) > room * (1.0 - 1e-6),
+                "r {r} at {rel}: {n} is not the fewest"
+            );
+            assert_eq!(p.points.last(), Some(&circle.eval(std::f64::consts::TAU)));
+            assert!(p.params.windows(2).all(|w| w[0] < w[1]));
+        }
+    }
+    let c = Circle::new(DVec2::new(5.0, 5.0), 1.0).unwrap();
+    assert_eq!(draw::flatten(&c, 2.5).segments(), 1);
+    assert_eq!(draw::flatten(&c, 1.5).segments(), 2);
+    assert_eq!(
+        draw::flatten(&Circle::new(DVec2::ZERO, 0.0).unwrap(), 0.1).segments(),
+        1
+    );
+}
+
+/// A sine flattens through its turns: its path within rounding (the deviation below
+/// 10⁻⁹ of its amplitude at any tolerance), one segment per sweep, in 1-D and 2-D, for
+/// rising and falling frequencies; one with more turns than are drawn one by one keeps
+/// chords that span its whole path.
+#[test]
+fn sines_flatten_through_their_turns() {
+    let sweeps = |s: &Sine<f64>| -> usize {
+        // Sign changes of the derivative on a fine grid, plus the first sweep.
+        let d: Vec<f64> = (0..=20_000)
+            .map(|i| s.derivative(i as f64 / 20_000.0, 1))
+            .collect();
+        1 + d.windows(2).filter(|w| w[0].signum() != w[1].signum()).count()
+    };
+    for (f, phase) in [
+        (1.0, 0.0),
+        (3.5, 0.3),
+        (-2.25, 1.0),
+        (0.1, 0.2),
+        (40.0, -2.0),
+        (0.0, 0.5),
+    ] {
+        let s = Sine::new(2.0, 3.0, f, phase).unwrap();
+        for tol in [0.5, 1e-6] {
+            let p = draw::flatten(&s, tol);
+            assert_eq!(p.segments(), sweeps(&s), "f {f}, φ {phase}");
+            assert!(draw::deviation(&s, &p).distance <= 3e-9, "f {f}, φ {phase}");
+            assert!(p.params.windows(2).all(|w| w[0] < w[1]));
+        }
+        let plane = Sine::new(DVec2::new(1.0, 2.0), DVec2::new(-4.0, 3.0), f, phase).unwrap();
+        let p = draw::flatten(&plane, 0.01);
+        assert_eq!(p.segments(), sweeps(&s));
+        assert!(draw::deviation(&plane, &p).distance <= 5e-9);
+    }
+    // 10⁷ cycles: five chords at most, still on its path.
+    let fast = Sine::new(DVec2::ZERO, DVec2::new(1.0, 1.0), 1e7, 0.1).unwrap();
+    let p = draw::flatten(&fast, 0.01);
+    assert!(p.segments() <= 5, "{} segments", p.segments());
+    let ends = [p.points[1], p.points[2]];
+    assert!(
+        (ends[0] + ends[1]).length() < 1e-6,
+        "the first two turns are not opposite: {ends:?}"
+    );
+    assert!(p.params.windows(2).all(|w| w[0] < w[1]));
+}
+
+/// NURBS flatten within the tolerance close to the fewest segments, proven piece by
+/// piece: the rational circle (non-uniform speed) and random rational curves of degree
+/// 2 to 5 with weights from 0.2 to 5, in the plane and in space.
+#[test]
+fn nurbs_flatten_within_the_tolerance_close_to_the_fewest() {
+    use inbetween::spline::Nurbs;
+    for tol in [0.1, 1e-3, 1e-5] {
+        let circle = Nurbs::circle(DVec2::new(3.0, -1.0), 100.0).unwrap();
+        let p = draw::flatten(&circle, tol);
+        let dev = draw::deviation(&circle, &p).distance;
+        assert!(dev <= tol * (1.0 + 1e-9), "circle at {tol}: {dev:e}");
+        let fewest = (std::f64::consts::PI / (1.0 - tol / 100.0).acos()).ceil();
+        let ratio = p.segments() as f64 / fewest;
+        assert!(ratio <= 1.15, "circle at {tol}: {ratio} times the fewest");
+    }
+    let mut next = common::uniform(0x7A5E_0F0F_1234_9876);
+    let (mut segments, mut optimum, mut sampled) = (0, 0.0, 0);
+    for round in 0..12 {
+        let degree = 2 + round % 4;
+        let count = degree + 1 + round % 3;
+        let weights: Vec<f64> = (0..count).map(|_| 5f64.powf(next())).collect();
+        let plane: Vec<DVec2> = (0..count).map(|_| DVec2::new(next(), next()) * 500.0).collect();
+        let space: Vec<DVec3> = plane.iter().map(|p| p.extend(next() * 500.0)).collect();
+        let mut knots = vec![0.0; degree + 1];
+        knots.extend((1..count - degree).map(|i| i as f64));
+        knots.extend(vec![(count - degree) as f64; degree + 1]);
+        for tol in [0.1, 0.003] {
+            let n2 = Nurbs::new(degree, plane.clone(), weights.clone(), knots.clone()).unwrap();
+            let p = draw::flatten(&n2, tol);
+            let dev = draw::deviation(&n2, &p).distance;
+            assert!(dev <= tol * (1.0 + 1e-9), "degree {degree} at {tol}: {dev:e}");
+            assert!(p.params.windows(2).all(|w| w[0] < w[1]));
+            assert_eq!(p.points.last(), Some(&n2.eval(n2.domain().1)));
+            segments += p.segments();
+            optimum += draw::optimal_segments(&n2, tol);
+            sampled += draw::flatten_sampled(&n2, tol).segments();
+            let n3 = Nurbs::new(degree, space.clone(), weights.clone(), knots.clone()).unwrap();
+            let p3 = draw::flatten(&n3, tol);
+            let dev3 = draw::deviation(&n3, &p3).distance;
+            assert!(
+                dev3 <= tol * (1.0 + 1e-9),
+                "space, degree {degree} at {tol}: {dev3:e}"
+            );
+        }
+    }
+    let ratio = segments as f64 / optimum;
+    assert!(ratio <= 1.15, "{ratio} times the optimum");
+    // The measured bisection of `flatten_sampled`, no proof, takes about a third more.
+    assert!(segments < sampled, "{segments} against {sampled} by sampling");
+}

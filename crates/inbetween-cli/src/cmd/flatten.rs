@@ -34,8 +34,8 @@ pub struct Args {
 /// The four drawing methods.
 #[derive(Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 enum Method {
-    /// Adaptive flattening with a guaranteed tolerance (sampled check for curves with no
-    /// Bezier form: circles, sines, NURBS).
+    /// Adaptive flattening with a guaranteed tolerance, close to the fewest segments
+    /// (every curve type: polynomial pieces, circles, sines and NURBS).
     Adaptive,
     /// Equal parameter steps.
     Step,
@@ -109,6 +109,7 @@ fn render<P: Coords>(c: &Loaded<P>, args: &Args) -> Result<String, String> {
     let estimate: f64 = match args.method {
         Method::Step => args.segments as f64,
         Method::Subdivide => c.beziers.len().max(1) as f64 * 2f64.powi(args.depth as i32),
+        _ if c.beziers.is_empty() => draw::optimal_segments(&curve, args.tolerance),
         _ => c
             .beziers
             .iter()
@@ -121,12 +122,15 @@ fn render<P: Coords>(c: &Loaded<P>, args: &Args) -> Result<String, String> {
         ));
     }
     let poly = match args.method {
-        Method::Adaptive if !c.beziers.is_empty() => join(
-            c.beziers
-                .iter()
-                .map(|(a, b, bez)| (*a, *b, draw::flatten(bez, args.tolerance))),
-        ),
-        Method::Adaptive => draw::flatten_sampled(&curve, args.tolerance),
+        Method::Adaptive => match &c.flatten {
+            Some(flatten) => flatten(args.tolerance),
+            None if !c.beziers.is_empty() => join(
+                c.beziers
+                    .iter()
+                    .map(|(a, b, bez)| (*a, *b, draw::flatten(bez, args.tolerance))),
+            ),
+            None => draw::flatten_sampled(&curve, args.tolerance),
+        },
         Method::Step => draw::step(&curve, args.segments),
         Method::Subdivide if !c.beziers.is_empty() => join(
             c.beziers

@@ -16,6 +16,7 @@ use std::borrow::Cow;
 use std::fmt;
 
 use glam::{DVec2, DVec3, DVec4};
+use inbetween::draw::{self, Polyline};
 use inbetween::{Bezier, Circle, CubicHermite, Differentiable, Line, Polynomial, Sine, Vector};
 use schemars::{JsonSchema, Schema, SchemaGenerator, json_schema};
 use serde::de::{self, Deserializer, SeqAccess, Visitor};
@@ -396,7 +397,14 @@ pub struct Loaded<P: Coords> {
     pub keys: Vec<f64>,
     /// The power form, for polynomials (the course's `u, u², u³, x(u)` table).
     pub polynomial: Option<Polynomial<P>>,
+    /// `draw::flatten` of the curve (the adaptive flattener with a guaranteed tolerance)
+    /// for the curves that have one but no polynomial Bezier pieces: circles, sines and
+    /// NURBS (the others flatten through `beziers`).
+    pub flatten: Option<Flattener<P>>,
 }
+
+/// A curve's adaptive flattener: the tolerance in, the polyline out.
+pub type Flattener<P> = Box<dyn Fn(f64) -> Polyline<P>>;
 
 /// A validated curve, by dimension.
 pub enum LoadedCurve {
@@ -587,6 +595,7 @@ impl CurveSpec {
                 beziers: bezier.into_iter().map(|b| (0.0, 1.0, b)).collect(),
                 keys: Vec::new(),
                 polynomial,
+                flatten: None,
             };
         match self {
             CurveSpec::Line(l) => {
@@ -659,7 +668,9 @@ impl CurveSpec {
                     };
                     curve_err(path)(e)
                 })?;
-                Ok(loaded(CurveKind::Sine, Box::new(sine), None, None))
+                let mut l = loaded(CurveKind::Sine, Box::new(sine), None, None);
+                l.flatten = Some(Box::new(move |tol| draw::flatten(&sine, tol)));
+                Ok(l)
             }
             CurveSpec::Circle(_) => Err(fail("center", "a circle needs a 2-D centre [a, b]")),
             CurveSpec::Arc(_) => Err(fail("center", "an arc needs a 2-D centre [a, b]")),
@@ -689,6 +700,7 @@ fn build_circle(c: &CircleSpec, file: &str) -> Result<Loaded<DVec2>> {
         beziers: Vec::new(),
         keys: Vec::new(),
         polynomial: None,
+        flatten: Some(Box::new(move |tol| draw::flatten(&circle, tol))),
     })
 }
 

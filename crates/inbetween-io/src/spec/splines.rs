@@ -293,6 +293,7 @@ fn from_path<P: Coords>(kind: CurveKind, s: BezierSpline<P>, control: Option<Vec
         control_polygon: control,
         polynomial: None,
         curve: Box::new(s),
+        flatten: None,
     }
 }
 
@@ -373,6 +374,7 @@ pub(super) fn bspline<P: Coords>(spec: &BSplineSpec, file: &str) -> Result<Loade
         control_polygon: Some(b.control().to_vec()),
         polynomial: None,
         curve: Box::new(b),
+        flatten: None,
     })
 }
 
@@ -384,7 +386,8 @@ fn from_nurbs<P: Coords>(n: Nurbs<P>) -> Loaded<P> {
         keys: distinct(n.knots(), lo, hi),
         control_polygon: Some(n.control()),
         polynomial: None,
-        curve: Box::new(n),
+        curve: Box::new(n.clone()),
+        flatten: Some(Box::new(move |tol| inbetween::draw::flatten(&n, tol))),
     }
 }
 
@@ -506,5 +509,6 @@ pub(super) fn interpolate<P: Coords>(spec: &InterpolateSpec, file: &str) -> Resu
         control_polygon: None,
         polynomial: None,
         curve: Box::new(it),
+        flatten: None,
     })
 }

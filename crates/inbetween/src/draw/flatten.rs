@@ -51,11 +51,17 @@
 //!   `avx2::plane_fronts4` for `f64`, `Parabola::new4` for other plane types), with the
 //!   same operations as one curve's plan, so the same vertices: a parabola's plan is a
 //!   chain of roots and divisions too long for the processor to overlap with the next
-//!   curve's, and in lanes four take the time of one.
+//!   curve's, and in lanes four take the time of one. Splines of quadratics and cubics
+//!   (B-splines, interpolating splines) convert their segments to cubics for the run.
+//! * **Other curve types.** Bezier curves of degree four and more and NURBS (through
+//!   their rational Bezier segments) take the same density placement and a proof from
+//!   each piece's own control points (`high_degree`); circles and sines have closed
+//!   forms (`closed_form`). Only closures ([`FnCurve`](crate::FnCurve)) have no proof:
+//!   [`flatten_sampled`] measures them.
 
 use crate::curve::{Curve, Differentiable};
 use crate::curves::{Bezier, CubicBez, CubicHermite, CubicPoly, Line, Polynomial, QuadBez};
-use crate::spline::{BSpline, Spline};
+use crate::spline::{BSpline, Nurbs, Spline};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
 use crate::vector::{Scalar, Vector};
@@ -2343,6 +2349,8 @@ mod one_pass;
 
 mod high_degree;
 
+mod closed_form;
+
 #[cfg(target_arch = "x86_64")]
 mod avx2 {
     use super::{
@@ -3906,7 +3914,7 @@ impl<P: Vector> Flatten for Bezier<P> {
             2 => Line::new(p[0], p[1]).flatten_into(tol, offset, scale, out),
             3 => QuadBez::new(p[0], p[1], p[2]).flatten_into(tol, offset, scale, out),
             4 => CubicBez::new(p[0], p[1], p[2], p[3]).flatten_into(tol, offset, scale, out),
-            _ => high_degree::flatten_high_degree(self, tol, offset, scale, out),
+            _ => high_degree::flatten_high_degree(p, tol, offset, scale, out),
         }
     }
 
@@ -3968,10 +3976,36 @@ impl<P: Vector> Flatten for BSpline<P> {
     }
 }
 
-/// Flattens any curve (circles, sines, NURBS, closures) by recursive bisection until each
-/// piece's deviation, measured on 32 samples with refinement, is within `tolerance`.
-/// Not a proof like [`flatten`] (a feature narrower than the sampling could hide), but
-/// measured on every piece; use [`flatten`] for curves that implement [`Flatten`].
+impl<P: Vector> Flatten for Nurbs<P> {
+    /// Through its exact rational Bezier segments, each placed by its density and every
+    /// piece proven from its own homogeneous control points, as Bezier curves of degree
+    /// four and more are (`high_degree`): positive weights keep each piece inside the
+    /// convex hull of its projected control points.
+    fn flatten_into(&self, tol: P::Scalar, offset: P::Scalar, scale: P::Scalar, out: &mut Polyline<P>) {
+        let beziers = self.homogeneous().to_bezier();
+        let (a, b) = beziers.domain();
+        let knots = beziers.knots();
+        // Knot k maps to offset + scale (k - a)/(b - a), as a spline's segments do.
+        let at = |k: P::Scalar| offset + scale * (k - a) / (b - a);
+        for (i, segment) in beziers.segments().iter().enumerate() {
+            let (start, end) = (at(knots[i]), at(knots[i + 1]));
+            match segment.points() {
+                // A rational line is its chord (a point where it has one control point).
+                points @ ([_] | [_, _]) => {
+                    out.points.push(points[points.len() - 1].project());
+                    out.params.push(end);
+                }
+                points => high_degree::flatten_high_degree(points, tol, start, end - start, out),
+            }
+        }
+    }
+}
+
+/// Flattens any curve (closures, and any curve type of your own) by recursive bisection
+/// until each piece's deviation, measured on 32 samples with refinement, is within
+/// `tolerance`. Not a proof like [`flatten`] (a feature narrower than the sampling could
+/// hide), but measured on every piece; use [`flatten`] for curves that implement
+/// [`Flatten`] (every curve type of this crate but [`FnCurve`](crate::FnCurve)).
 ///
 /// A tolerance below what the curve's coordinates resolve (`64 ε` of its scalar type
 /// times the largest coordinate of its nine starting points), zero or NaN, is raised to

@@ -1,5 +1,6 @@
 //! The flattener for Bezier curves of degree four and more (and the polynomials and
-//! B-splines that convert to them).
+//! B-splines that convert to them), and for rational Bezier curves of any degree (the
+//! segments of NURBS), through their homogeneous control points (`Control`).
 //!
 //! * **Placement**, as the cubic flattener's cells: the density `ρ = √(|Q''⊥| / 8τ)`
 //!   (from the power form, by Horner) at the ends of 8 to 64 cells, one per segment of
@@ -10,7 +11,9 @@
 //!   from the chord's line vanishes at both ends, so it factors as `s(1 - s) E(s)`, and
 //!   the convex hull of `E`'s Bernstein coefficients bounds the distance across the
 //!   chord by `max n(n - 1) |bᵢ⊥| / (4 i (n - i))`: exact for a parabola, so the
-//!   pieces, nearly parabolas, pass at the first test (`factored_within`). Where it
+//!   pieces, nearly parabolas, pass at the first test (`factored_within`; a rational
+//!   piece's numerator factors the same way, and the bound divides by its least
+//!   weight, so equal weights, as small pieces nearly have, lose nothing). Where it
 //!   cannot decide (4 % of the pieces on random curves), the control points' own
 //!   largest distance from the chord bounds the piece (the distance to a segment is
 //!   convex), and the control polygon is halved by de Casteljau, whose bounds close in
@@ -26,9 +29,9 @@
 
 use super::Polyline;
 use crate::basis::power::bezier_to_power;
-use crate::curves::Bezier;
 use crate::curves::bezier::{de_casteljau_in_place, de_casteljau_left_in_place};
 use crate::measure::distance_to_segment;
+use crate::spline::Homogeneous;
 #[allow(unused_imports)]
 use crate::vector::Float;
 use crate::vector::{Scalar, Vector};
@@ -50,23 +53,78 @@ const PARTS: usize = 64;
 /// whose arithmetic overflows are never proven and stop there.
 const MAX_CUTS: u32 = 24;
 
-/// Appends the vertices after the start of the Bezier `curve` (degree four or more)
-/// within `tol` (positive; raised to `1024 ε` of the scalar type times the largest
-/// coordinate, where the rounding of de Casteljau's points is a small part of it), its
-/// parameter `u` mapped to `offset + scale · u`.
-pub(super) fn flatten_high_degree<P: Vector>(
-    curve: &Bezier<P>,
+/// The control points this flattener takes: the points of a polynomial Bezier curve, or
+/// the homogeneous points `(w·P, w)` of a rational one (a NURBS's segments), whose curve
+/// is the polynomial of those points divided by its weight. Positive weights keep a
+/// rational curve and its pieces in the convex hulls of their projected control points,
+/// as a polynomial one is.
+pub(super) trait Control<P: Vector>: Vector<Scalar = P::Scalar> {
+    /// The point it stands for (`w·P / w`).
+    fn point(self) -> P;
+    /// Its weight (1 for a point).
+    fn weight(self) -> P::Scalar;
+    /// The curve's first and second derivatives from the value `h` and the first two
+    /// derivatives `h1`, `h2` of the polynomial of the control points (for a rational
+    /// curve `R = A/w`: `R' = (A' - w'R)/w`, `R'' = (A'' - 2w'R' - w''R)/w`).
+    fn derivatives(h: Self, h1: Self, h2: Self) -> (P, P);
+}
+
+impl<P: Vector> Control<P> for P {
+    #[inline]
+    fn point(self) -> P {
+        self
+    }
+
+    #[inline]
+    fn weight(self) -> P::Scalar {
+        P::Scalar::ONE
+    }
+
+    #[inline]
+    fn derivatives(_: P, h1: P, h2: P) -> (P, P) {
+        (h1, h2)
+    }
+}
+
+impl<P: Vector> Control<P> for Homogeneous<P> {
+    #[inline]
+    fn point(self) -> P {
+        self.project()
+    }
+
+    #[inline]
+    fn weight(self) -> P::Scalar {
+        self.w
+    }
+
+    #[inline]
+    fn derivatives(h: Self, h1: Self, h2: Self) -> (P, P) {
+        let inv = h.w.recip();
+        let r = h.wp * inv;
+        let r1 = (h1.wp - r * h1.w) * inv;
+        let r2 = (h2.wp - r1 * (h1.w + h1.w) - r * h2.w) * inv;
+        (r1, r2)
+    }
+}
+
+/// Appends the vertices after the start of the Bezier curve (degree two or more; four or
+/// more for polynomial curves, which take the cubic flattener below that) with control
+/// points `points` within `tol` (positive; raised to `1024 ε` of the scalar type times
+/// the largest coordinate, where the rounding of de Casteljau's points is a small part
+/// of it), its parameter `u` mapped to `offset + scale · u`.
+pub(super) fn flatten_high_degree<P: Vector, H: Control<P>>(
+    points: &[H],
     tol: P::Scalar,
     offset: P::Scalar,
     scale: P::Scalar,
     out: &mut Polyline<P>,
 ) {
     let zero = P::Scalar::ZERO;
-    let points = curve.points();
     let n = points.len() - 1;
-    debug_assert!(n >= 4);
-    let (first, last) = (points[0], points[n]);
-    let size = points.iter().fold(zero, |m, p| {
+    debug_assert!(n >= 2);
+    let (first, last) = (points[0].point(), points[n].point());
+    let size = points.iter().fold(zero, |m, &h| {
+        let p = h.point();
         (0..P::DIM).fold(m, |m, d| m.max(p.component(d).abs()))
     });
     let tol = tol.max(P::Scalar::from_f64(1024.0) * P::Scalar::epsilon() * size);
@@ -93,7 +151,7 @@ pub(super) fn flatten_high_degree<P: Vector>(
             continue;
         }
         // The piece's control points, and its end from them.
-        let p = piece_polygon(points, before.0, t, &mut scratch.parts);
+        let p = piece_polygon(points, before.0, t, &mut scratch.parts).point();
         let piece = Piece {
             t0: before.0,
             t1: t,
@@ -119,7 +177,7 @@ struct Scratch<P> {
     parts: Vec<P>,
 }
 
-impl<P: Vector> Scratch<P> {
+impl<H: Vector> Scratch<H> {
     fn new(n: usize) -> Self {
         Scratch {
             eval: Vec::with_capacity(n + 1),
@@ -154,7 +212,7 @@ impl Density {
     /// The density of the Bezier curve with control points `points` at the tolerance
     /// `tol`, from its power form (the density only places the vertices, which are then
     /// proven, so the power form's rounding at high degrees costs at most a few pieces).
-    fn new<P: Vector>(points: &[P], tol: P::Scalar) -> Self {
+    fn new<P: Vector, H: Control<P>>(points: &[H], tol: P::Scalar) -> Self {
         let s = |v: f64| P::Scalar::from_f64(v);
         let power = bezier_to_power(points);
         let inv = (s(AIM * 8.0) * tol).sqrt().recip();
@@ -162,7 +220,8 @@ impl Density {
         // least MIN_CELLS (64 cells cost a curve of six pieces half its time).
         let n = points.len() - 1;
         let second = points.windows(3).fold(P::Scalar::ZERO, |m, w| {
-            m.max((w[2] - w[1] - (w[1] - w[0])).length())
+            let [p0, p1, p2] = [w[0].point(), w[1].point(), w[2].point()];
+            m.max((p2 - p1 - (p1 - p0)).length())
         });
         let wang = (s((n * (n - 1)) as f64) * second / (s(8.0) * tol))
             .sqrt()
@@ -173,15 +232,20 @@ impl Density {
         let mut rho = [0.0; CELLS + 1];
         for (k, r) in rho.iter_mut().enumerate().take(cells + 1) {
             let t = s(k as f64 * width);
-            // Q' and Q'' by Horner on the power form Σ cⱼ tʲ.
-            let (mut v, mut a) = (P::ZERO, P::ZERO);
-            for (j, &c) in power.iter().enumerate().skip(1).rev() {
+            // The polynomial and its first two derivatives by Horner on the power form
+            // Σ cⱼ tʲ, then the curve's.
+            let (mut h, mut h1, mut h2) = (H::ZERO, H::ZERO, H::ZERO);
+            for (j, &c) in power.iter().enumerate().rev() {
                 let fj = s(j as f64);
-                v = v * t + c * fj;
+                h = h * t + c;
+                if j >= 1 {
+                    h1 = h1 * t + c * fj;
+                }
                 if j >= 2 {
-                    a = a * t + c * (fj * (fj - P::Scalar::ONE));
+                    h2 = h2 * t + c * (fj * (fj - P::Scalar::ONE));
                 }
             }
+            let (v, a) = H::derivatives(h, h1, h2);
             let (s2, a2, dot) = (v.length_squared(), a.length_squared(), v.dot(a));
             // |Q''⊥|² = |Q''|² - (Q'·Q'')²/|Q'|² (all of Q'' where the curve stops).
             let across2 = if s2 > P::Scalar::ZERO {
@@ -235,15 +299,15 @@ impl Density {
 /// Writes the control points of the curve over `[t0, t1]` (`0 <= t0 < t1 <= 1`) into
 /// `parts` (cleared), returning the curve's point at `t1`: de Casteljau at `t1` keeping
 /// the part before it, then at `t0 / t1` keeping the part after (both in place).
-fn piece_polygon<P: Vector>(points: &[P], t0: P::Scalar, t1: P::Scalar, parts: &mut Vec<P>) -> P {
+fn piece_polygon<H: Vector>(points: &[H], t0: H::Scalar, t1: H::Scalar, parts: &mut Vec<H>) -> H {
     parts.clear();
     parts.extend_from_slice(points);
-    let z = if t1 < P::Scalar::ONE {
+    let z = if t1 < H::Scalar::ONE {
         de_casteljau_left_in_place(parts, t1)
     } else {
         points[points.len() - 1]
     };
-    if t0 > P::Scalar::ZERO {
+    if t0 > H::Scalar::ZERO {
         de_casteljau_in_place(parts, t0 / t1);
     }
     z
@@ -252,17 +316,17 @@ fn piece_polygon<P: Vector>(points: &[P], t0: P::Scalar, t1: P::Scalar, parts: &
 /// Cuts `piece`, which failed its proof, in two at the middle and proves both halves
 /// the same way, cutting again where they fail (`cuts` deep already; at `MAX_CUTS` a
 /// piece is taken as it is).
-fn cut<P: Vector>(
-    points: &[P],
+fn cut<P: Vector, H: Control<P>>(
+    points: &[H],
     piece: Piece<P>,
     tol: P::Scalar,
     cuts: u32,
     (offset, scale): (P::Scalar, P::Scalar),
     out: &mut Polyline<P>,
-    scratch: &mut Scratch<P>,
+    scratch: &mut Scratch<H>,
 ) {
     let tm = (piece.t0 + piece.t1) * P::Scalar::from_f64(0.5);
-    let m = eval(points, tm, &mut scratch.eval);
+    let m = eval(points, tm, &mut scratch.eval).point();
     let halves = [
         Piece {
             t1: tm,
@@ -291,7 +355,12 @@ fn cut<P: Vector>(
 /// factored bound or by the convex hulls of its control polygon and of their de
 /// Casteljau halves (see the module's notes). A piece whose bound is not a number
 /// (overflowing coordinates) is taken as it is: no cut can prove it.
-fn polygon_fits<P: Vector>(n: usize, piece: Piece<P>, tol: P::Scalar, scratch: &mut Scratch<P>) -> bool {
+fn polygon_fits<P: Vector, H: Control<P>>(
+    n: usize,
+    piece: Piece<P>,
+    tol: P::Scalar,
+    scratch: &mut Scratch<H>,
+) -> bool {
     let Piece { t0, t1, a, z } = piece;
     if !(t1 > t0) {
         return true;
@@ -312,7 +381,11 @@ fn polygon_fits<P: Vector>(n: usize, piece: Piece<P>, tol: P::Scalar, scratch: &
             return true;
         }
         // A point of the curve outside: the piece really exceeds the tolerance.
-        let ends = distance_to_segment(parts[start], a, z).max(distance_to_segment(parts[start + n], a, z));
+        let ends = distance_to_segment(parts[start].point(), a, z).max(distance_to_segment(
+            parts[start + n].point(),
+            a,
+            z,
+        ));
         examined += 1;
         if ends > tol || examined >= PARTS {
             return false;
@@ -325,9 +398,9 @@ fn polygon_fits<P: Vector>(n: usize, piece: Piece<P>, tol: P::Scalar, scratch: &
 
 /// Replaces the last part of `parts` (`n + 1` control points) by its halves at `t =
 /// 1/2`, the left one first.
-fn halve_last<P: Vector>(parts: &mut Vec<P>, n: usize, buf: &mut Vec<P>) {
+fn halve_last<H: Vector>(parts: &mut Vec<H>, n: usize, buf: &mut Vec<H>) {
     let start = parts.len() - (n + 1);
-    let half = P::Scalar::from_f64(0.5);
+    let half = H::Scalar::from_f64(0.5);
     buf.clear();
     buf.extend_from_slice(&parts[start..]);
     de_casteljau_left_in_place(&mut parts[start..], half);
@@ -335,36 +408,40 @@ fn halve_last<P: Vector>(parts: &mut Vec<P>, n: usize, buf: &mut Vec<P>) {
     parts.extend_from_slice(buf);
 }
 
-/// Whether the Bezier curve with control points `part` (degree `n`) stays within `tol`
-/// of the segment `a z` of its ends, by a bound exact for a parabola; `false` also
-/// where the chord is empty or the curve's projection on it may leave it.
+/// Whether the Bezier curve with control points `part` (degree `n`; homogeneous points
+/// `(wᵢbᵢ, wᵢ)` for a rational curve) stays within `tol` of the segment `a z` of its
+/// ends, by a bound exact for a parabola; `false` also where the chord is empty or the
+/// curve's projection on it may leave it.
 ///
-/// With `δᵢ = bᵢ - a - (i/n)(z - a)` the Bernstein coefficients of the curve's offset
-/// from the chord's line, the interior terms factor as `s(1 - s) E(s)`, `E` of degree
-/// `n - 2` with coefficients `δᵢ C(n, i) / C(n - 2, i - 1)`, so (by the convex hull of
-/// `E`'s coefficients, and `s(1 - s) <= 1/4`) the distance across the chord is at most
-/// `max n(n - 1) |δᵢ⊥| / (4 i (n - i))` over the interior `i`, plus the ends' rounding
-/// (`δ₀` and `δₙ`, counted twice: across and past the chord's ends). `δᵢ⊥ = (bᵢ - a)⊥`,
-/// as the chord has no part across itself. Where every `(bᵢ - a)·(z - a)` lies in
-/// `[0, |z - a|²]` the curve projects within the chord, so that is its distance from
+/// The curve's offset across the chord's line is `F(s) / w(s)` with `F(s) = Σ wᵢ Bᵢ(s)
+/// (bᵢ - a)⊥` (`w = 1` for a polynomial curve). `F` vanishes at both ends (up to the
+/// rounding of `b₀` and `bₙ`, counted twice below: across and past the chord's ends),
+/// so its interior terms factor as `s(1 - s) E(s)`, `E` of degree `n - 2` with
+/// coefficients `fᵢ C(n, i) / C(n - 2, i - 1)`; by the convex hull of `E`'s
+/// coefficients, `s(1 - s) <= 1/4` and `w(s) >= min wᵢ`, the distance across the chord
+/// is at most `max n(n - 1) wᵢ |(bᵢ - a)⊥| / (4 i (n - i) min w)` over the interior `i`.
+/// Where every `(bᵢ - a)·(z - a)` lies in `[0, |z - a|²]` the curve projects within the
+/// chord (its projection is a weighted mean of theirs), so that is its distance from
 /// the segment. The control points' own distances (`hull_distance`) overstate a
 /// parabola's by up to `4·max i(n - i)/(n(n - 1))`, 4/3 for a quartic.
-fn factored_within<P: Vector>(part: &[P], a: P, z: P, tol: P::Scalar) -> bool {
+fn factored_within<P: Vector, H: Control<P>>(part: &[H], a: P, z: P, tol: P::Scalar) -> bool {
     let zero = P::Scalar::ZERO;
     let n = part.len() - 1;
     let c = z - a;
     let l2 = c.length_squared();
-    let room = tol - P::Scalar::from_f64(2.0) * ((part[0] - a).length() + (part[n] - z).length());
+    let ends = (part[0].point() - a).length() + (part[n].point() - z).length();
+    let room = tol - P::Scalar::from_f64(2.0) * ends;
     if !(l2 > zero && room > zero) {
         return false;
     }
+    let least = part.iter().fold(part[0].weight(), |m, h| m.min(h.weight()));
     let inv_l2 = l2.recip();
-    // The test for point i, squared and times |c|²: |δᵢ⊥|² |c|² n²(n - 1)² <= (4 i (n -
-    // i))² room² |c|².
+    // The test for point i, squared and times |c|²: wᵢ² |(bᵢ - a)⊥|² |c|² n²(n - 1)² <=
+    // (4 i (n - i))² room² (min w)² |c|².
     let nn = P::Scalar::from_f64((n * (n - 1)) as f64);
-    let room2 = room * room * l2;
-    for (i, &b) in part.iter().enumerate().take(n).skip(1) {
-        let v = b - a;
+    let room2 = room * room * l2 * least * least;
+    for (i, &h) in part.iter().enumerate().take(n).skip(1) {
+        let v = h.point() - a;
         let along = v.dot(c);
         if !(along >= zero && along <= l2) {
             return false;
@@ -375,8 +452,8 @@ fn factored_within<P: Vector>(part: &[P], a: P, z: P, tol: P::Scalar) -> bool {
         } else {
             (v - c * (along * inv_l2)).length_squared() * l2
         };
-        let w = P::Scalar::from_f64((4 * i * (n - i)) as f64);
-        if !(across2 * nn * nn <= w * w * room2) {
+        let (w, weight) = (P::Scalar::from_f64((4 * i * (n - i)) as f64), h.weight());
+        if !(across2 * weight * weight * nn * nn <= w * w * room2) {
             return false;
         }
     }
@@ -385,13 +462,14 @@ fn factored_within<P: Vector>(part: &[P], a: P, z: P, tol: P::Scalar) -> bool {
 
 /// The largest distance of the control points `part` from the segment `a z`: a bound on
 /// the distance of the curve they control (inside their convex hull) from it.
-fn hull_distance<P: Vector>(part: &[P], a: P, z: P) -> P::Scalar {
-    part.iter()
-        .fold(P::Scalar::ZERO, |m, &p| m.max(distance_to_segment(p, a, z)))
+fn hull_distance<P: Vector, H: Control<P>>(part: &[H], a: P, z: P) -> P::Scalar {
+    part.iter().fold(P::Scalar::ZERO, |m, &h| {
+        m.max(distance_to_segment(h.point(), a, z))
+    })
 }
 
 /// The Bezier curve with control points `ctrl` at `t`, by de Casteljau in `buf`.
-fn eval<P: Vector>(ctrl: &[P], t: P::Scalar, buf: &mut Vec<P>) -> P {
+fn eval<H: Vector>(ctrl: &[H], t: H::Scalar, buf: &mut Vec<H>) -> H {
     buf.clear();
     buf.extend_from_slice(ctrl);
     de_casteljau_in_place(buf, t)
@@ -401,20 +479,49 @@ fn eval<P: Vector>(ctrl: &[P], t: P::Scalar, buf: &mut Vec<P>) -> P {
 mod tests {
     use super::*;
     use crate::Curve;
+    use crate::curves::Bezier;
     use glam::{DVec2, DVec3};
 
     /// The control points of the curve `points` over `[t0, t1]`, its ends there, and
     /// its largest distance from the segment of those ends by 1,001 samples (at most
     /// the true distance).
-    fn piece_and_deviation<P: Vector<Scalar = f64>>(points: &[P], t0: f64, t1: f64) -> (Vec<P>, P, P, f64) {
+    fn piece_and_deviation<P: Vector<Scalar = f64>, H: Control<P>>(
+        points: &[H],
+        t0: f64,
+        t1: f64,
+    ) -> (Vec<H>, P, P, f64) {
         let curve = Bezier::new(points.to_vec()).unwrap();
         let mut parts = Vec::new();
-        let z = piece_polygon(points, t0, t1, &mut parts);
-        let a = curve.eval(t0);
+        let z = piece_polygon(points, t0, t1, &mut parts).point();
+        let a = curve.eval(t0).point();
         let exact = (0..=1000)
-            .map(|i| distance_to_segment(curve.eval(t0 + (t1 - t0) * i as f64 / 1000.0), a, z))
+            .map(|i| distance_to_segment(curve.eval(t0 + (t1 - t0) * i as f64 / 1000.0).point(), a, z))
             .fold(0.0, f64::max);
         (parts, a, z, exact)
+    }
+
+    /// A random piece `[t0, t1]` of `[0, 1]`, up to 0.02 long where `short` (else 0.5),
+    /// or `None` where it is empty.
+    fn piece_range(next: &mut impl FnMut() -> f64, short: bool) -> Option<(f64, f64)> {
+        let t0 = (next() + 1.0) * 0.5;
+        let length = if short { 0.02 } else { 0.5 };
+        let t1 = (t0 + (next() + 1.0) * 0.5 * length).min(1.0);
+        (t1 > t0).then_some((t0, t1))
+    }
+
+    /// Asserts that the factored bound refuses the piece just below its sampled
+    /// deviation `exact` (at most its true deviation).
+    fn refuses_below<P: Vector<Scalar = f64>, H: Control<P>>(
+        parts: &[H],
+        a: P,
+        z: P,
+        exact: f64,
+        what: &str,
+    ) {
+        assert!(
+            !factored_within(parts, a, z, exact * (1.0 - 1e-6)),
+            "{what}: accepted below {exact}"
+        );
     }
 
     /// The factored bound is a proof: on random pieces of random curves of degree 4 to
@@ -432,17 +539,11 @@ mod tests {
                 .map(|_| DVec3::new(next(), next(), next()) * 500.0)
                 .collect();
             let plane: Vec<DVec2> = space.iter().map(|p| p.truncate()).collect();
-            let t0 = (next() + 1.0) * 0.5;
-            let length = if round % 2 == 0 { 0.02 } else { 0.5 };
-            let t1 = (t0 + (next() + 1.0) * 0.5 * length).min(1.0);
-            if !(t1 > t0) {
+            let Some((t0, t1)) = piece_range(&mut next, round % 2 == 0) else {
                 continue;
-            }
+            };
             let (parts, a, z, exact) = piece_and_deviation(&plane, t0, t1);
-            assert!(
-                !factored_within(&parts, a, z, exact * (1.0 - 1e-6)),
-                "plane, degree {degree}: accepted below {exact}"
-            );
+            refuses_below(&parts, a, z, exact, &format!("plane, degree {degree}"));
             if round % 2 == 0 {
                 short += 1;
                 accepted += factored_within(&parts, a, z, exact * 1.3) as usize;
@@ -450,10 +551,7 @@ mod tests {
                 hull_close += (hull_distance(&parts, a, z) <= exact * 1.1) as usize;
             }
             let (parts, a, z, exact) = piece_and_deviation(&space, t0, t1);
-            assert!(
-                !factored_within(&parts, a, z, exact * (1.0 - 1e-6)),
-                "space, degree {degree}: accepted below {exact}"
-            );
+            refuses_below(&parts, a, z, exact, &format!("space, degree {degree}"));
         }
         assert!(
             accepted * 100 >= short * 95,
@@ -462,6 +560,34 @@ mod tests {
         assert!(
             close * 10 >= short * 9 && hull_close * 10 <= short,
             "at 1.1 times, {close} against the hull's {hull_close} of {short}"
+        );
+    }
+
+    /// The same for rational curves (homogeneous control points, weights from 0.2 to
+    /// 5), whose bound divides by the least weight: never accepted just below the
+    /// sampled deviation, and most short pieces accepted at 1.3 times it.
+    #[test]
+    fn factored_bound_holds_for_rational_pieces() {
+        let mut next = crate::testing::uniform(0x0DDB_A11C_AFE0_F00Du64);
+        let (mut short, mut accepted) = (0, 0);
+        for round in 0..400 {
+            let degree = 2 + round % 5;
+            let points: Vec<Homogeneous<DVec2>> = (0..=degree)
+                .map(|_| Homogeneous::new(DVec2::new(next(), next()) * 500.0, 5f64.powf(next())))
+                .collect();
+            let Some((t0, t1)) = piece_range(&mut next, round % 2 == 0) else {
+                continue;
+            };
+            let (parts, a, z, exact): (_, DVec2, _, _) = piece_and_deviation(&points, t0, t1);
+            refuses_below(&parts, a, z, exact, &format!("rational, degree {degree}"));
+            if round % 2 == 0 {
+                short += 1;
+                accepted += factored_within(&parts, a, z, exact * 1.3) as usize;
+            }
+        }
+        assert!(
+            accepted * 10 >= short * 9,
+            "{accepted} of {short} short pieces accepted"
         );
     }
 
