@@ -11,8 +11,8 @@
 //! `cargo run --release -p inbetween-bench --example high_degree_report [rounds] [degrees,...] [tols,...] [flat|rational]`
 use glam::DVec2;
 use inbetween::Bezier;
-use inbetween::spline::Nurbs;
 use inbetween::draw::{self, Polyline};
+use inbetween::spline::Nurbs;
 use inbetween_bench::SplitMix64;
 use std::time::Instant;
 

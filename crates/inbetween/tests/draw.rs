@@ -898,16 +898,21 @@ fn sines_flatten_through_their_turns() {
         assert_eq!(p.segments(), sweeps(&s));
         assert!(draw::deviation(&plane, &p).distance <= 5e-9);
     }
-    // 10⁷ cycles: five chords at most, still on its path.
-    let fast = Sine::new(DVec2::ZERO, DVec2::new(1.0, 1.0), 1e7, 0.1).unwrap();
-    let p = draw::flatten(&fast, 0.01);
-    assert!(p.segments() <= 5, "{} segments", p.segments());
-    let ends = [p.points[1], p.points[2]];
-    assert!(
-        (ends[0] + ends[1]).length() < 1e-6,
-        "the first two turns are not opposite: {ends:?}"
-    );
-    assert!(p.params.windows(2).all(|w| w[0] < w[1]));
+    // 10⁷ cycles (an even and an odd count of turns, rising and falling): five chords at
+    // most, still on its path.
+    for (f, phase) in [(1e7, 0.1), (1e7 + 0.5, 0.1), (-1e7, 0.3), (-1e7 - 0.5, 2.0)] {
+        let fast = Sine::new(DVec2::ZERO, DVec2::new(1.0, 1.0), f, phase).unwrap();
+        let p = draw::flatten(&fast, 0.01);
+        assert!(p.segments() <= 5, "{} segments", p.segments());
+        let ends = [p.points[1], p.points[2]];
+        assert!(
+            (ends[0] + ends[1]).length() < 1e-6,
+            "the first two turns are not opposite: {ends:?}"
+        );
+        assert!(p.params.windows(2).all(|w| w[0] < w[1]));
+        let dev = draw::deviation(&fast, &p).distance;
+        assert!(dev <= 0.01, "f {f}: {dev}");
+    }
 }
 
 /// NURBS flatten within the tolerance close to the fewest segments, proven piece by

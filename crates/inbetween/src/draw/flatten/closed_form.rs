@@ -97,17 +97,17 @@ impl<P: Vector> Flatten for Sine<P> {
                 }
             } else {
                 // The first turn, the next (the other way), and the last turn, or the
-                // one before it where the last goes the same way as the first: a
-                // chord from one extreme to the other spans the whole path.
-                let count = turns as u64;
-                let back = if count % 2 == 1 { 1 } else { 2 };
-                for i in [0, 1] {
-                    push(at(from + step * P::Scalar::from_usize(i)), out);
+                // one before it where the last goes the same way as the next: a chord
+                // from one extreme to the other spans the whole path. (In floats: the
+                // count may exceed the integers.)
+                let to = if w > P::Scalar::ZERO { last } else { first };
+                let odd = (last - first) % P::Scalar::from_f64(2.0) != P::Scalar::ZERO;
+                let end = if odd { to - step } else { to };
+                for k in [from, from + step, end] {
+                    push(at(k), out);
                 }
-                let end = from + step * (P::Scalar::from_f64((count - back) as f64));
-                push(at(end), out);
-                if back == 2 {
-                    push(at(end + step), out);
+                if odd {
+                    push(at(to), out);
                 }
             }
         }
