@@ -965,3 +965,38 @@ fn nurbs_flatten_within_the_tolerance_close_to_the_fewest() {
     // The measured bisection of `flatten_sampled`, no proof, takes about a third more.
     assert!(segments < sampled, "{segments} against {sampled} by sampling");
 }
+
+/// Hard NURBS: conics with middle weights from 10⁻⁶ (nearly the chord) to 10⁶ (nearly
+/// the control polygon's corner), coincident control points (a point, and a cubic that
+/// is a straight segment with uneven weights), and a conic 10⁶ from the origin at a
+/// tolerance of 10⁻⁶: always within the tolerance, never NaN.
+#[test]
+fn nurbs_flatten_hard_curves() {
+    use inbetween::spline::Nurbs;
+    let k2 = vec![0.0, 0.0, 0.0, 1.0, 1.0, 1.0];
+    let conic = vec![
+        DVec2::new(0.0, 0.0),
+        DVec2::new(50.0, 100.0),
+        DVec2::new(100.0, 0.0),
+    ];
+    for w in [1e-6, 1e-3, 1.0, 1e3, 1e6] {
+        let n = Nurbs::new(2, conic.clone(), vec![1.0, w, 1.0], k2.clone()).unwrap();
+        for tol in [0.1, 1e-4] {
+            let p = draw::flatten(&n, tol);
+            let d = draw::deviation(&n, &p).distance;
+            assert!(d <= tol * (1.0 + 1e-9), "w {w} at {tol}: {d:e}");
+            assert!(p.points.iter().all(|q| q.is_finite()));
+        }
+    }
+    let point = Nurbs::new(2, vec![DVec2::ONE; 3], vec![1.0, 2.0, 1.0], k2.clone()).unwrap();
+    assert_eq!(draw::flatten(&point, 0.1).points, vec![DVec2::ONE; 2]);
+    let (a, b) = (DVec2::ZERO, DVec2::new(10.0, 0.0));
+    let k3 = vec![0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0];
+    let straight = Nurbs::new(3, vec![a, a, b, b], vec![1.0, 3.0, 0.5, 1.0], k3).unwrap();
+    let p = draw::flatten(&straight, 0.1);
+    assert_eq!(p.points, vec![a, b]);
+    let far: Vec<DVec2> = conic.iter().map(|p| *p + DVec2::splat(1e6)).collect();
+    let far = Nurbs::new(2, far, vec![1.0, 5.0, 1.0], k2).unwrap();
+    let p = draw::flatten(&far, 1e-6);
+    assert!(draw::deviation(&far, &p).distance <= 1e-6);
+}
