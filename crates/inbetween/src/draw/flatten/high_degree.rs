@@ -19,7 +19,9 @@
 //!   convex), and the control polygon is halved by de Casteljau, whose bounds close in
 //!   on the true deviation, until every part is within it; the piece fails where a
 //!   point of the curve (a part's end) lies outside, or after 64 parts. A piece that
-//!   fails is cut in two and both halves are proven the same way.
+//!   fails is cut in two and both halves are proven the same way. Interior pieces take
+//!   their recurrences two at a time, interleaved (`piece_polygons2`), as each is a
+//!   chain of `n` dependent rounds.
 //!
 //! Measured on 200 random plane curves each of degree 4, 5 and 7 in a 1000-unit box
 //! (`examples/high_degree_report.rs`): 1.058× to 1.070× the asymptotic optimum at
@@ -136,36 +138,101 @@ pub(super) fn flatten_high_degree<P: Vector, H: Control<P>>(
     }
     let mut scratch = Scratch::new(n);
     let density = Density::new(points, tol);
-    let mut before = (zero, first);
+    // The vertices' parameters, strictly increasing, the last 1. (A vertex that rounding
+    // placed on the one before, or on the end, is dropped: its neighbours' piece is
+    // proven, and cut where it needs to be.)
+    let mut ts = Vec::with_capacity(density.count + 1);
+    ts.push(zero);
     let mut k = 0;
-    for i in 1..=density.count {
-        let end = i == density.count;
-        let t = if end {
-            P::Scalar::ONE
-        } else {
-            P::Scalar::from_f64(density.vertex(i, &mut k))
-        };
-        // (A vertex that rounding placed on the one before, or on the end, is dropped:
-        // its neighbours' piece is proven, and cut where it needs to be.)
-        if !(end || (t > before.0 && t < P::Scalar::ONE)) {
-            continue;
+    for i in 1..density.count {
+        let t = P::Scalar::from_f64(density.vertex(i, &mut k));
+        if t > ts[ts.len() - 1] && t < P::Scalar::ONE {
+            ts.push(t);
         }
-        // The piece's control points, and its end from them.
-        let p = piece_polygon(points, before.0, t, &mut scratch.parts).point();
-        let piece = Piece {
-            t0: before.0,
-            t1: t,
-            a: before.1,
-            z: if end { last } else { p },
-        };
-        if polygon_fits(n, piece, tol, &mut scratch) {
+    }
+    ts.push(P::Scalar::ONE);
+    let mut emit = |piece: Piece<P>, scratch: &mut Scratch<H>| {
+        if polygon_fits(n, piece, tol, scratch) {
             out.points.push(piece.z);
             out.params.push(offset + scale * piece.t1);
         } else {
-            cut(points, piece, tol, 0, (offset, scale), out, &mut scratch);
+            cut(points, piece, tol, 0, (offset, scale), out, scratch);
         }
-        before = (t, piece.z);
+    };
+    let pieces = ts.len() - 1;
+    let (mut j, mut before) = (0, first);
+    while j < pieces {
+        let (t0, t1) = (ts[j], ts[j + 1]);
+        // Two interior pieces at once, their recurrences interleaved: two chains of
+        // latencies in flight instead of one (1.3-1.4× faster).
+        if j > 0 && j + 2 < pieces {
+            let t2 = ts[j + 2];
+            let (p1, p2) = piece_polygons2(points, (t0, t1), (t1, t2), &mut scratch.parts, &mut scratch.pair);
+            let (p1, p2) = (p1.point(), p2.point());
+            emit(
+                Piece {
+                    t0,
+                    t1,
+                    a: before,
+                    z: p1,
+                },
+                &mut scratch,
+            );
+            std::mem::swap(&mut scratch.parts, &mut scratch.pair);
+            emit(
+                Piece {
+                    t0: t1,
+                    t1: t2,
+                    a: p1,
+                    z: p2,
+                },
+                &mut scratch,
+            );
+            before = p2;
+            j += 2;
+            continue;
+        }
+        let p = piece_polygon(points, t0, t1, &mut scratch.parts).point();
+        let z = if j + 1 == pieces { last } else { p };
+        emit(Piece { t0, t1, a: before, z }, &mut scratch);
+        before = z;
+        j += 1;
     }
+}
+
+/// `piece_polygon` for two pieces `(a0, a1)` and `(b0, b1)` (`0 < a0`, `b1 < 1`) at
+/// once, into `pa` and `pb`, their recurrences interleaved; returns the curve's points
+/// at `a1` and `b1`.
+fn piece_polygons2<H: Vector>(
+    points: &[H],
+    (a0, a1): (H::Scalar, H::Scalar),
+    (b0, b1): (H::Scalar, H::Scalar),
+    pa: &mut Vec<H>,
+    pb: &mut Vec<H>,
+) -> (H, H) {
+    let len = points.len();
+    pa.clear();
+    pa.extend_from_slice(points);
+    pb.clear();
+    pb.extend_from_slice(points);
+    let (pa, pb) = (&mut pa[..len], &mut pb[..len]);
+    // As `de_casteljau_left_in_place` at a1 and b1, then `de_casteljau_in_place` at
+    // a0/a1 and b0/b1.
+    for k in 1..len {
+        for j in (k..len).rev() {
+            pa[j] = pa[j - 1].lerp(pa[j], a1);
+            pb[j] = pb[j - 1].lerp(pb[j], b1);
+        }
+    }
+    let (za, zb) = (pa[len - 1], pb[len - 1]);
+    let (ua, ub) = (a0 / a1, b0 / b1);
+    for k in 1..len {
+        for i in 0..len - k {
+            pa[i] = pa[i].lerp(pa[i + 1], ua);
+            pb[i] = pb[i].lerp(pb[i + 1], ub);
+        }
+    }
+    (za, zb)
 }
 
 /// Buffers reused across a curve's pieces.
@@ -175,6 +242,8 @@ struct Scratch<P> {
     /// The parts of a piece's control polygon waiting to be examined, `n + 1` points
     /// each.
     parts: Vec<P>,
+    /// The next piece's control points, computed with this one's.
+    pair: Vec<P>,
 }
 
 impl<H: Vector> Scratch<H> {
@@ -183,6 +252,7 @@ impl<H: Vector> Scratch<H> {
             eval: Vec::with_capacity(n + 1),
             split: Vec::with_capacity(n + 1),
             parts: Vec::with_capacity(8 * (n + 1)),
+            pair: Vec::with_capacity(8 * (n + 1)),
         }
     }
 }
@@ -589,6 +659,25 @@ mod tests {
             accepted * 10 >= short * 9,
             "{accepted} of {short} short pieces accepted"
         );
+    }
+
+    /// Two pieces' control points at once are each piece's own, to the bit.
+    #[test]
+    fn paired_pieces_are_each_pieces_own() {
+        let mut next = crate::testing::uniform(0x9A12_5EED_0001_0002u64);
+        for degree in 2..=9 {
+            let points: Vec<DVec3> = (0..=degree)
+                .map(|_| DVec3::new(next(), next(), next()) * 500.0)
+                .collect();
+            let mut ts: Vec<f64> = (0..3).map(|_| (next() + 1.0) * 0.45 + 0.05).collect();
+            ts.sort_by(f64::total_cmp);
+            let (mut pa, mut pb, mut one) = (Vec::new(), Vec::new(), Vec::new());
+            let (za, zb) = piece_polygons2(&points, (ts[0], ts[1]), (ts[1], ts[2]), &mut pa, &mut pb);
+            assert_eq!(za, piece_polygon(&points, ts[0], ts[1], &mut one));
+            assert_eq!(pa, one);
+            assert_eq!(zb, piece_polygon(&points, ts[1], ts[2], &mut one));
+            assert_eq!(pb, one);
+        }
     }
 
     /// Exact for a parabola: a quadratic elevated to degrees 4 to 8 is accepted at its
