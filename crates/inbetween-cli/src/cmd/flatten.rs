@@ -2,7 +2,9 @@
 
 use std::path::PathBuf;
 
+use inbetween::Bezier;
 use inbetween::draw::{self, Polyline};
+use inbetween::spline::Spline;
 use inbetween_io::samples::{self, Sample};
 use inbetween_io::spec::{Coords, Loaded, LoadedCurve};
 
@@ -81,6 +83,17 @@ pub fn run(args: Args) -> Result<(), String> {
     crate::input::write_output(args.output.as_ref(), &text)
 }
 
+/// The pieces as one spline, where each starts at the parameter where the one before
+/// ends (and the knots increase).
+fn as_spline<P: Coords>(pieces: &[(f64, f64, Bezier<P>)]) -> Option<Spline<Bezier<P>>> {
+    let joined = pieces.windows(2).all(|w| w[0].1 == w[1].0);
+    let knots = std::iter::once(pieces.first()?.0)
+        .chain(pieces.iter().map(|p| p.1))
+        .collect();
+    let segments = pieces.iter().map(|p| p.2.clone()).collect();
+    joined.then(|| Spline::with_knots(segments, knots).ok()).flatten()
+}
+
 /// Joins per-piece polylines into one, mapping each piece's `[0, 1]` to its range.
 fn join<P: Coords>(pieces: impl Iterator<Item = (f64, f64, Polyline<P>)>) -> Polyline<P> {
     let mut out = Polyline {
@@ -124,11 +137,16 @@ fn render<P: Coords>(c: &Loaded<P>, args: &Args) -> Result<String, String> {
     let poly = match args.method {
         Method::Adaptive => match &c.flatten {
             Some(flatten) => flatten(args.tolerance),
-            None if !c.beziers.is_empty() => join(
-                c.beziers
-                    .iter()
-                    .map(|(a, b, bez)| (*a, *b, draw::flatten(bez, args.tolerance))),
-            ),
+            None if !c.beziers.is_empty() => match as_spline(&c.beziers) {
+                // A spline's pieces flatten as a run (the next one planned while this
+                // one is drawn).
+                Some(spline) => draw::flatten(&spline, args.tolerance),
+                None => join(
+                    c.beziers
+                        .iter()
+                        .map(|(a, b, bez)| (*a, *b, draw::flatten(bez, args.tolerance))),
+                ),
+            },
             None => draw::flatten_sampled(&curve, args.tolerance),
         },
         Method::Step => draw::step(&curve, args.segments),
