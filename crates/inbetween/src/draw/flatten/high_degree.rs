@@ -164,7 +164,7 @@ pub(super) fn flatten_high_degree<P: Vector, H: Control<P>>(
     while j < pieces {
         let (t0, t1) = (ts[j], ts[j + 1]);
         // Two interior pieces at once, their recurrences interleaved: two chains of
-        // latencies in flight instead of one (1.3-1.4× faster).
+        // latencies in flight instead of one (1.3-1.5× faster).
         if j > 0 && j + 2 < pieces {
             let t2 = ts[j + 2];
             let (p1, p2) = piece_polygons2(points, (t0, t1), (t1, t2), &mut scratch.parts, &mut scratch.pair);
