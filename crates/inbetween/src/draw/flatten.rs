@@ -383,6 +383,9 @@ fn plan_in_run<P: Vector>(
     group: &mut [Option<Front<P>>; 4],
     cells: &mut Cells,
 ) -> Front<P> {
+    // (The lanes exist only on x86-64; elsewhere every curve takes `plan_cubic`.)
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = (i, &group);
     #[cfg(target_arch = "x86_64")]
     if simd && !wide && P::DIM == 2 {
         if i.is_multiple_of(4) {
@@ -498,6 +501,9 @@ fn plan_cubic<P: Vector>(
 /// `plan_cubic` short of the cells.
 #[inline(always)]
 fn plan_front<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool, wide: bool) -> Front<P> {
+    // (The flags choose x86-64 kernels; elsewhere the portable plan runs.)
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = (simd, wide);
     let tol = match plan_flat(this, tol) {
         Ok(front) => return front,
         Err(tol) => tol,
@@ -736,6 +742,8 @@ impl Cells {
 /// per four of Wang's segments), `ρ` at their ends and its integral.
 #[inline(always)]
 fn plan_cells<P: Vector>(this: &CubicBez<P>, tol: P::Scalar, simd: bool, cells: &mut Cells) {
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = simd;
     let zero = P::Scalar::ZERO;
     let Parts { q, a3, b2, a6, .. } = cubic_parts(this, tol, P::Scalar::ZERO, P::Scalar::ONE);
     let eight_tol = P::Scalar::from_f64(8.0) * tol;

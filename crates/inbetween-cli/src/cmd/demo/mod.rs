@@ -78,7 +78,8 @@ pub fn run(args: Args) -> Result<(), String> {
         }
     }
     let index = args.out.join("index.html");
-    write(&index, page(&entries).as_bytes())?;
+    let editor = args.out.join("editor").join("index.html").is_file();
+    write(&index, page(&entries, editor).as_bytes())?;
     let shown = std::fs::canonicalize(&index).unwrap_or(index);
     println!("{}", shown.display());
     Ok(())
@@ -623,7 +624,14 @@ fn affine_figure() -> Entry {
     }
 }
 
-fn page(entries: &[Entry]) -> String {
+/// The page; `editor`: the browser editor (`scripts/web`) is in the folder's `editor/`,
+/// and the page links to it.
+fn page(entries: &[Entry], editor: bool) -> String {
+    let editor = if editor {
+        r#"<p class="lead">Drag the curves and keys yourself in the <a href="editor/index.html">browser editor</a>: the library compiled to WebAssembly.</p>"#
+    } else {
+        r#"<p class="lead">The browser editor is not in this folder: <code>scripts/demo</code> (or <code>scripts/web DIR/editor</code>) builds it.</p>"#
+    };
     let mut cards = String::new();
     for e in entries {
         cards.push_str(&format!(
@@ -653,6 +661,7 @@ td, th {{ border: 1px solid #e5e7eb; padding: 2px 8px; text-align: right; }}
 </style></head><body>
 <h1>inbetween: the curves</h1>
 <p class="lead">Every figure is computed by the library; regenerate with <code>inbetween demo</code>.</p>
+{editor}
 <main>
 {cards}</main>
 </body></html>
@@ -684,10 +693,12 @@ mod tests {
             }
             assert!(e.caption.len() > 40, "{}", e.file);
         }
-        let html = page(&entries);
+        let html = page(&entries, false);
         for e in &entries {
             assert!(html.contains(e.file));
         }
         assert!(html.contains("<td>2.685</td>"));
+        assert!(!html.contains("href=\"editor/index.html\""));
+        assert!(page(&entries, true).contains("<a href=\"editor/index.html\">browser editor</a>"));
     }
 }

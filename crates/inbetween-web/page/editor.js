@@ -1,0 +1,355 @@
+// The inbetween editor: the page's drawing and pointer handling. Every number shown
+// comes from the library, compiled to WebAssembly (crates/inbetween-web/src); this file
+// only draws what it returns and passes the pointer's positions to it.
+"use strict";
+
+(() => {
+  const errorLine = document.getElementById("error");
+
+  // --- The module and its C ABI (crates/inbetween-web/src/ffi.rs) -----------------
+  function wrap(x) {
+    const out = () => new Float64Array(x.memory.buffer, x.ib_out_ptr(), x.ib_out_len()).slice();
+    const message = () =>
+      new TextDecoder().decode(new Uint8Array(x.memory.buffer, x.ib_error_ptr(), x.ib_error_len()));
+    const pairs = (a, from = 0) => {
+      const p = [];
+      for (let i = from; i + 1 < a.length; i += 2) p.push([a[i], a[i + 1]]);
+      return p;
+    };
+    // An edit: null on success, the library's message on refusal (nothing changed).
+    const edit = (code) => (code === 0 ? null : message());
+    return {
+      reset: () => x.ib_reset(),
+      points: () => (x.ib_points(), pairs(out())),
+      setMode: (m) => edit(x.ib_set_mode(m)),
+      drag: (i, px, py) => edit(x.ib_drag(i, px, py)),
+      insertJointNear: (px, py) => edit(x.ib_insert_joint_near(px, py)),
+      removeJoint: (j) => edit(x.ib_remove_joint(j)),
+      continuity: () => {
+        x.ib_continuity();
+        return Array.from(out(), (c) => ["none", "C0", "G1", "C1", "G2", "C2"][c]);
+      },
+      flatten: (tol) => {
+        const failed = edit(x.ib_flatten(tol));
+        if (failed) throw new Error(failed);
+        const a = out();
+        return { deviation: a[0], points: pairs(a, 1) };
+      },
+      length: () => x.ib_length(),
+      dots: (n, equalLength) => (x.ib_dots(n, equalLength ? 1 : 0), pairs(out())),
+      keys: () => (x.ib_keys(), pairs(out())),
+      setKeyMode: (m) => edit(x.ib_set_key_mode(m)),
+      moveKey: (i, t, v) => edit(x.ib_move_key(i, t, v)),
+      insertKey: (t) => edit(x.ib_insert_key(t)),
+      removeKey: (i) => edit(x.ib_remove_key(i)),
+      sampleTrack: (n) => (x.ib_sample_track(n), pairs(out())),
+      trackValue: (t) => x.ib_track_value(t),
+      marker: (t) => (x.ib_marker(t), pairs(out())[0]),
+    };
+  }
+
+  function start(ib) {
+    const curve = document.getElementById("curve");
+    const track = document.getElementById("track");
+    const ui = {
+      mode: document.getElementById("mode"),
+      tolerance: document.getElementById("tolerance"),
+      toleranceValue: document.getElementById("tolerance-value"),
+      dots: document.getElementById("dots"),
+      vertices: document.getElementById("vertices"),
+      keyMode: document.getElementById("key-mode"),
+      time: document.getElementById("time"),
+      timeValue: document.getElementById("time-value"),
+      play: document.getElementById("play"),
+      curveStatus: document.getElementById("curve-status"),
+      trackStatus: document.getElementById("track-status"),
+    };
+    const state = { time: Number(ui.time.value), playing: false, dragPoint: null, dragKey: null, last: null };
+
+    const tolerance = () => Math.pow(10, Number(ui.tolerance.value));
+    const report = (message) => {
+      errorLine.textContent = message || "";
+    };
+
+    // Canvas pixels from a pointer event (the canvas may be drawn scaled).
+    function at(canvas, event) {
+      const r = canvas.getBoundingClientRect();
+      return [
+        ((event.clientX - r.left - canvas.clientLeft) * canvas.width) / canvas.clientWidth,
+        ((event.clientY - r.top - canvas.clientTop) * canvas.height) / canvas.clientHeight,
+      ];
+    }
+
+    // The inverse of `at`: page coordinates of canvas pixels.
+    function toPage(canvas, [x, y]) {
+      const r = canvas.getBoundingClientRect();
+      return [
+        r.left + canvas.clientLeft + (x * canvas.clientWidth) / canvas.width,
+        r.top + canvas.clientTop + (y * canvas.clientHeight) / canvas.height,
+      ];
+    }
+
+    // The track's frame: time across, progress up (with room for overshoot).
+    const frame = { left: 44, right: 784, top: 14, bottom: 196, v0: -0.2, v1: 1.2 };
+    const span = () => {
+      const k = ib.keys();
+      return [k[0][0], k[k.length - 1][0]];
+    };
+    const toTrack = ([t, v]) => {
+      const [t0, t1] = span();
+      return [
+        frame.left + ((t - t0) / (t1 - t0)) * (frame.right - frame.left),
+        frame.bottom - ((v - frame.v0) / (frame.v1 - frame.v0)) * (frame.bottom - frame.top),
+      ];
+    };
+    const fromTrack = ([px, py]) => {
+      const [t0, t1] = span();
+      return [
+        t0 + ((px - frame.left) / (frame.right - frame.left)) * (t1 - t0),
+        frame.v0 + ((frame.bottom - py) / (frame.bottom - frame.top)) * (frame.v1 - frame.v0),
+      ];
+    };
+
+    function nearestIndex(list, p, radius) {
+      let best = -1;
+      let bestD = radius;
+      list.forEach((q, i) => {
+        const d = Math.hypot(q[0] - p[0], q[1] - p[1]);
+        if (d <= bestD) [best, bestD] = [i, d];
+      });
+      return best;
+    }
+
+    function dot(g, [x, y], r, fill, stroke) {
+      g.beginPath();
+      g.arc(x, y, r, 0, 2 * Math.PI);
+      if (fill) (g.fillStyle = fill), g.fill();
+      if (stroke) (g.strokeStyle = stroke), g.stroke();
+    }
+
+    function path(g, points, color, width) {
+      g.beginPath();
+      points.forEach(([x, y], i) => (i ? g.lineTo(x, y) : g.moveTo(x, y)));
+      g.strokeStyle = color;
+      g.lineWidth = width;
+      g.stroke();
+    }
+
+    function drawCurve() {
+      const g = curve.getContext("2d");
+      g.clearRect(0, 0, curve.width, curve.height);
+      const points = ib.points();
+      const tol = tolerance();
+      const flat = ib.flatten(tol);
+      // Handle lines: each joint to its handles.
+      g.setLineDash([4, 4]);
+      for (let j = 0; j + 3 < points.length; j += 3) {
+        path(g, [points[j], points[j + 1]], "#9aa3b5", 1);
+        path(g, [points[j + 3], points[j + 2]], "#9aa3b5", 1);
+      }
+      g.setLineDash([]);
+      path(g, flat.points, "#1f5fbf", 2);
+      if (ui.vertices.checked) flat.points.forEach((p) => dot(g, p, 2.2, "#12336b"));
+      const n = 24;
+      const mode = ui.dots.value;
+      if (mode === "param" || mode === "both") ib.dots(n, false).forEach((p) => dot(g, p, 5, null, "#6b7280"));
+      if (mode === "length" || mode === "both") ib.dots(n, true).forEach((p) => dot(g, p, 3.5, "#e8741a"));
+      dot(g, ib.marker(state.time), 7, "#d0312d", "#fff");
+      points.forEach((p, i) => {
+        g.lineWidth = 1.5;
+        const hot = i === state.dragPoint;
+        if (i % 3 === 0) {
+          g.fillStyle = hot ? "#ffd966" : "#fff";
+          g.strokeStyle = "#1d2330";
+          g.fillRect(p[0] - 5, p[1] - 5, 10, 10);
+          g.strokeRect(p[0] - 5, p[1] - 5, 10, 10);
+        } else {
+          dot(g, p, 5, hot ? "#ffd966" : "#fff", "#1d2330");
+        }
+      });
+      const joints = ib.continuity();
+      ui.toleranceValue.textContent = `${tol.toPrecision(2)} px`;
+      ui.curveStatus.textContent =
+        `${flat.points.length - 1} segments · measured deviation ${flat.deviation.toFixed(4)} px ` +
+        `(tolerance ${tol.toPrecision(2)}) · length ${ib.length().toFixed(2)} px · ` +
+        `inner joints: ${joints.length ? joints.join(", ") : "none"}`;
+      state.last = { points, flat, tolerance: tol, continuity: joints };
+    }
+
+    function drawTrack() {
+      const g = track.getContext("2d");
+      g.clearRect(0, 0, track.width, track.height);
+      const [t0, t1] = span();
+      g.font = "12px system-ui, sans-serif";
+      g.fillStyle = "#475063";
+      g.setLineDash([3, 4]);
+      for (const v of [0, 1]) {
+        const [, y] = toTrack([t0, v]);
+        path(g, [[frame.left, y], [frame.right, y]], "#c3c9d4", 1);
+        g.fillText(v.toFixed(0), 20, y + 4);
+      }
+      g.setLineDash([]);
+      for (let s = Math.ceil(t0); s <= t1; s += 1) {
+        const [x] = toTrack([s, 0]);
+        g.fillText(`${s} s`, x - 8, frame.bottom + 16);
+      }
+      path(g, ib.sampleTrack(400).map(toTrack), "#1f5fbf", 2);
+      const [hx] = toTrack([state.time, 0]);
+      path(g, [[hx, frame.top], [hx, frame.bottom]], "#d0312d", 1);
+      const keys = ib.keys();
+      keys.forEach((k, i) => {
+        const [x, y] = toTrack(k);
+        g.beginPath();
+        g.moveTo(x, y - 7);
+        g.lineTo(x + 7, y);
+        g.lineTo(x, y + 7);
+        g.lineTo(x - 7, y);
+        g.closePath();
+        g.fillStyle = i === state.dragKey ? "#ffd966" : "#fff";
+        g.strokeStyle = "#1d2330";
+        g.lineWidth = 1.5;
+        g.fill();
+        g.stroke();
+      });
+      ui.time.min = t0;
+      ui.time.max = t1;
+      ui.timeValue.textContent = `${state.time.toFixed(2)} s`;
+      const progress = ib.trackValue(state.time);
+      ui.trackStatus.textContent =
+        `${keys.length} keys · ${ui.keyMode.selectedOptions[0].text} · progress ${progress.toFixed(3)}` +
+        (progress < 0 || progress > 1 ? " (the marker stops at the curve's end)" : "");
+    }
+
+    function render() {
+      drawCurve();
+      drawTrack();
+    }
+
+    // --- Curve pointer handling ---------------------------------------------------
+    curve.addEventListener("pointerdown", (e) => {
+      const p = at(curve, e);
+      const i = nearestIndex(ib.points(), p, 9);
+      if (i < 0) return;
+      if (e.shiftKey) {
+        if (i % 3 === 0) report(ib.removeJoint(i / 3));
+        render();
+        return;
+      }
+      state.dragPoint = i;
+      curve.setPointerCapture(e.pointerId);
+      render();
+    });
+    curve.addEventListener("pointermove", (e) => {
+      if (state.dragPoint === null) return;
+      const [x, y] = at(curve, e);
+      report(ib.drag(state.dragPoint, x, y));
+      render();
+    });
+    const endDrag = () => {
+      state.dragPoint = null;
+      render();
+    };
+    curve.addEventListener("pointerup", endDrag);
+    curve.addEventListener("pointercancel", endDrag);
+    curve.addEventListener("dblclick", (e) => {
+      const p = at(curve, e);
+      if (nearestIndex(ib.points(), p, 9) >= 0) return;
+      report(ib.insertJointNear(p[0], p[1]));
+      render();
+    });
+
+    // --- Track pointer handling ---------------------------------------------------
+    track.addEventListener("pointerdown", (e) => {
+      const p = at(track, e);
+      const i = nearestIndex(ib.keys().map(toTrack), p, 9);
+      if (i < 0) return;
+      if (e.shiftKey) {
+        report(ib.removeKey(i));
+        render();
+        return;
+      }
+      state.dragKey = { index: i, span: span() };
+      track.setPointerCapture(e.pointerId);
+      render();
+    });
+    track.addEventListener("pointermove", (e) => {
+      if (state.dragKey === null) return;
+      // The frame stays as it was when the drag began, so moving an end key does not
+      // slide the axis under the pointer.
+      const [t0, t1] = state.dragKey.span;
+      const [px, py] = at(track, e);
+      const t = t0 + ((px - frame.left) / (frame.right - frame.left)) * (t1 - t0);
+      const [, v] = fromTrack([px, py]);
+      report(ib.moveKey(state.dragKey.index, t, v));
+      render();
+    });
+    const endKeyDrag = () => {
+      state.dragKey = null;
+      render();
+    };
+    track.addEventListener("pointerup", endKeyDrag);
+    track.addEventListener("pointercancel", endKeyDrag);
+    track.addEventListener("dblclick", (e) => {
+      const p = at(track, e);
+      if (nearestIndex(ib.keys().map(toTrack), p, 9) >= 0) return;
+      report(ib.insertKey(fromTrack(p)[0]));
+      render();
+    });
+
+    // --- Controls -----------------------------------------------------------------
+    ui.mode.addEventListener("change", () => (report(ib.setMode(Number(ui.mode.value))), render()));
+    ui.keyMode.addEventListener("change", () => (report(ib.setKeyMode(Number(ui.keyMode.value))), render()));
+    for (const input of [ui.tolerance, ui.dots, ui.vertices]) input.addEventListener("input", render);
+    ui.time.addEventListener("input", () => {
+      state.time = Number(ui.time.value);
+      render();
+    });
+    let previous = null;
+    function tick(now) {
+      if (!state.playing) return;
+      const [t0, t1] = span();
+      if (previous !== null) {
+        state.time += (now - previous) / 1000;
+        if (state.time > t1) state.time = t0;
+      }
+      previous = now;
+      ui.time.value = state.time;
+      render();
+      requestAnimationFrame(tick);
+    }
+    ui.play.addEventListener("click", () => {
+      state.playing = !state.playing;
+      ui.play.textContent = state.playing ? "Pause" : "Play";
+      previous = null;
+      if (state.playing) requestAnimationFrame(tick);
+    });
+
+    render();
+    // For the browser tests: the editor's state as the page last drew it.
+    window.inbetween = {
+      ready: true,
+      state: () => ({
+        ...state.last,
+        keys: ib.keys(),
+        marker: ib.marker(state.time),
+        time: state.time,
+        error: errorLine.textContent,
+      }),
+      api: ib,
+      // Page coordinates of a point of the curve canvas and of the track.
+      curveToPage: (x, y) => toPage(curve, [x, y]),
+      trackToPage: (t, v) => toPage(track, toTrack([t, v])),
+    };
+  }
+
+  try {
+    const bytes = Uint8Array.from(atob(window.INBETWEEN_WASM), (c) => c.charCodeAt(0));
+    WebAssembly.instantiate(bytes, {})
+      .then(({ instance }) => start(wrap(instance.exports)))
+      .catch((e) => {
+        errorLine.textContent = `the WebAssembly module failed to start: ${e.message}`;
+      });
+  } catch (e) {
+    errorLine.textContent = `the WebAssembly module is missing (run scripts/web): ${e.message}`;
+  }
+})();

@@ -1,0 +1,227 @@
+//! The C ABI the page calls (`page/editor.js`), without a bindings generator: one
+//! [`Editor`] per module instance, numbers in as arguments, arrays out through one
+//! `f64` buffer and messages through one byte buffer.
+//!
+//! * A call that fills the buffer returns how many items it wrote; the page reads
+//!   `ib_out_len()` numbers at `ib_out_ptr()` before its next call.
+//! * A call that can fail returns `0` on success and `1` on failure, with the
+//!   library's message at `ib_error_ptr()` (`ib_error_len()` bytes of UTF-8). Nothing
+//!   changes on failure.
+//! * Indices are those of the editor: control points `P0, H, H, P1, …`, joints `0..=n`,
+//!   keys in time order.
+//!
+//! The functions take `f64` and `u32` only; they never panic on any input (a wrong
+//! index or a NaN is an error the page shows).
+
+use std::cell::RefCell;
+
+use glam::DVec2;
+
+use crate::editor::{Editor, KeyMode, handle_mode};
+
+thread_local! {
+    static EDITOR: RefCell<Editor> = RefCell::new(Editor::new());
+    static OUT: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
+    static ERROR: RefCell<String> = const { RefCell::new(String::new()) };
+}
+
+fn with_editor<R>(f: impl FnOnce(&mut Editor) -> R) -> R {
+    EDITOR.with(|e| f(&mut e.borrow_mut()))
+}
+
+fn fill(values: impl IntoIterator<Item = f64>) {
+    OUT.with(|o| {
+        let mut o = o.borrow_mut();
+        o.clear();
+        o.extend(values);
+    });
+}
+
+fn points_out(points: &[DVec2]) -> u32 {
+    fill(points.iter().flat_map(|p| [p.x, p.y]));
+    points.len() as u32
+}
+
+fn status(result: Result<(), String>) -> i32 {
+    match result {
+        Ok(()) => 0,
+        Err(message) => {
+            ERROR.with(|e| *e.borrow_mut() = message);
+            1
+        }
+    }
+}
+
+fn index(i: u32) -> usize {
+    i as usize
+}
+
+/// Back to the starting scene.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_reset() {
+    with_editor(|e| *e = Editor::new());
+}
+
+/// The buffer the last filling call wrote.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_out_ptr() -> *const f64 {
+    OUT.with(|o| o.borrow().as_ptr())
+}
+
+/// How many numbers the buffer holds.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_out_len() -> u32 {
+    OUT.with(|o| o.borrow().len() as u32)
+}
+
+/// The last failure's message (UTF-8).
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_error_ptr() -> *const u8 {
+    ERROR.with(|e| e.borrow().as_ptr())
+}
+
+/// The message's length in bytes.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_error_len() -> u32 {
+    ERROR.with(|e| e.borrow().len() as u32)
+}
+
+/// The control points as `x, y` pairs; returns their count.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_points() -> u32 {
+    with_editor(|e| points_out(&e.points()))
+}
+
+/// The handle mode: 0 free (C0), 1 aligned (G1), 2 mirrored (C1).
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_set_mode(mode: u32) -> i32 {
+    status(match handle_mode(mode) {
+        Some(mode) => {
+            with_editor(|e| e.set_mode(mode));
+            Ok(())
+        }
+        None => Err(format!("no handle mode {mode}: 0 free, 1 aligned, 2 mirrored")),
+    })
+}
+
+/// Drags control point `i` to `(x, y)`.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_drag(i: u32, x: f64, y: f64) -> i32 {
+    status(with_editor(|e| e.drag(index(i), DVec2::new(x, y))))
+}
+
+/// Splits the spline at its point nearest to `(x, y)`.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_insert_joint_near(x: f64, y: f64) -> i32 {
+    status(with_editor(|e| e.insert_joint_near(DVec2::new(x, y)).map(|_| ())))
+}
+
+/// Removes inner joint `j`.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_remove_joint(j: u32) -> i32 {
+    status(with_editor(|e| e.remove_joint(index(j))))
+}
+
+/// The inner joints' continuity as codes: 0 none, 1 C0, 2 G1, 3 C1, 4 G2, 5 C2; returns
+/// their count.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_continuity() -> u32 {
+    let labels = with_editor(|e| e.continuity());
+    let code = |label: &str| match label {
+        "C0" => 1.0,
+        "G1" => 2.0,
+        "C1" => 3.0,
+        "G2" => 4.0,
+        "C2" => 5.0,
+        _ => 0.0,
+    };
+    fill(labels.iter().map(|l| code(l)));
+    labels.len() as u32
+}
+
+/// Flattens the spline within `tolerance`: the buffer holds the measured deviation,
+/// then the vertices as `x, y` pairs. Returns 0, or 1 for a tolerance that is not a
+/// positive number.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_flatten(tolerance: f64) -> i32 {
+    status(with_editor(|e| e.flatten(tolerance)).map(|f| {
+        fill(std::iter::once(f.deviation).chain(f.points.iter().flat_map(|p| [p.x, p.y])));
+    }))
+}
+
+/// The spline's arc length.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_length() -> f64 {
+    with_editor(|e| e.length())
+}
+
+/// `n + 1` dots at equal arc length (`equal_length` non-zero) or equal parameter steps,
+/// as `x, y` pairs; returns their count.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_dots(n: u32, equal_length: u32) -> u32 {
+    let dots = with_editor(|e| e.dots(index(n).min(10_000), equal_length != 0));
+    points_out(&dots)
+}
+
+/// The keys as `time, progress` pairs; returns their count.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_keys() -> u32 {
+    with_editor(|e| {
+        fill(e.keys().iter().flat_map(|&(t, v)| [t, v]));
+        e.keys().len() as u32
+    })
+}
+
+/// The keys' interpolation: 0 constant, 1 linear, 2 Bezier (auto clamped), 3
+/// Catmull-Rom, 4 ease in-out.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_set_key_mode(mode: u32) -> i32 {
+    status(match KeyMode::from_index(mode) {
+        Some(mode) => {
+            with_editor(|e| e.set_key_mode(mode));
+            Ok(())
+        }
+        None => Err(format!(
+            "no interpolation {mode}: 0 constant, 1 linear, 2 Bezier, 3 Catmull-Rom, 4 ease in-out"
+        )),
+    })
+}
+
+/// Moves key `i` to `(time, value)`.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_move_key(i: u32, time: f64, value: f64) -> i32 {
+    status(with_editor(|e| e.move_key(index(i), time, value)))
+}
+
+/// Inserts a key at `time` on the current curve.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_insert_key(time: f64) -> i32 {
+    status(with_editor(|e| e.insert_key(time).map(|_| ())))
+}
+
+/// Removes key `i`.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_remove_key(i: u32) -> i32 {
+    status(with_editor(|e| e.remove_key(index(i))))
+}
+
+/// The track at `n + 1` equal time steps as `time, progress` pairs; returns their count.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_sample_track(n: u32) -> u32 {
+    let samples = with_editor(|e| e.sample_track(index(n).min(10_000)));
+    fill(samples.iter().flat_map(|&(t, v)| [t, v]));
+    samples.len() as u32
+}
+
+/// The track's value (progress along the spline, unclamped) at `time`.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_track_value(time: f64) -> f64 {
+    with_editor(|e| e.track_value(time))
+}
+
+/// The marker's position at `time` as one `x, y` pair.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_marker(time: f64) -> u32 {
+    let p = with_editor(|e| e.marker(time));
+    points_out(&[p])
+}

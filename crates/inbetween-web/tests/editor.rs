@@ -1,0 +1,269 @@
+//! The editor's edits and queries, checked against computations of their own (de
+//! Casteljau written out here, dense sampling for distances and lengths).
+
+use glam::DVec2;
+use inbetween::spline::HandleMode;
+use inbetween_web::editor::{Editor, KeyMode};
+use inbetween_web::ffi;
+
+/// A cubic Bezier by de Casteljau, independent of the library.
+fn bezier(p: &[DVec2], u: f64) -> DVec2 {
+    let l = |a: DVec2, b: DVec2| a + (b - a) * u;
+    let (a, b, c) = (l(p[0], p[1]), l(p[1], p[2]), l(p[2], p[3]));
+    let (d, e) = (l(a, b), l(b, c));
+    l(d, e)
+}
+
+/// Dense samples of the spline through its control points `P0, H, H, P1, …`.
+fn samples(points: &[DVec2], per_segment: usize) -> Vec<DVec2> {
+    let mut out = vec![points[0]];
+    for seg in points.windows(4).step_by(3) {
+        out.extend((1..=per_segment).map(|i| bezier(seg, i as f64 / per_segment as f64)));
+    }
+    out
+}
+
+fn distance_to_polyline(p: DVec2, poly: &[DVec2]) -> f64 {
+    poly.windows(2)
+        .map(|w| {
+            let (a, b) = (w[0], w[1]);
+            let ab = b - a;
+            let u = if ab.length_squared() > 0.0 {
+                ((p - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            p.distance(a + ab * u)
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+fn polyline_length(p: &[DVec2]) -> f64 {
+    p.windows(2).map(|w| w[0].distance(w[1])).sum()
+}
+
+#[test]
+fn aligned_handles_keep_the_joint_g1_and_the_other_handle_length() {
+    let mut e = Editor::new();
+    assert_eq!(e.mode(), HandleMode::Aligned);
+    let before = e.points();
+    let other = before[4].distance(before[3]);
+    e.drag(2, DVec2::new(250.0, 40.0)).unwrap();
+    let p = e.points();
+    assert_eq!(p[2], DVec2::new(250.0, 40.0));
+    let (a, b) = (p[3] - p[2], p[4] - p[3]);
+    assert!(
+        a.perp_dot(b).abs() < 1e-9 * a.length() * b.length(),
+        "not collinear"
+    );
+    assert!(a.dot(b) > 0.0, "the handles point the same way through the joint");
+    assert!((b.length() - other).abs() < 1e-9);
+    assert_eq!(e.continuity(), ["G1"]);
+}
+
+#[test]
+fn mirrored_handles_keep_the_joint_c1_and_free_ones_break_it() {
+    let mut e = Editor::new();
+    e.set_mode(HandleMode::Mirrored);
+    assert_eq!(e.continuity(), ["C1"]);
+    e.drag(4, DVec2::new(520.0, 300.0)).unwrap();
+    let p = e.points();
+    assert!(
+        (p[3] - p[2] - (p[4] - p[3])).length() < 1e-9,
+        "the handles mirror each other"
+    );
+    assert_eq!(e.continuity(), ["C1"]);
+    e.set_mode(HandleMode::Free);
+    e.drag(4, DVec2::new(600.0, 200.0)).unwrap();
+    assert_eq!(e.points()[2], p[2], "a free handle moves alone");
+    assert_eq!(e.continuity(), ["C0"]);
+}
+
+#[test]
+fn a_joint_carries_its_handles() {
+    let mut e = Editor::new();
+    let before = e.points();
+    let delta = DVec2::new(-30.0, 17.5);
+    e.drag(3, before[3] + delta).unwrap();
+    let after = e.points();
+    for i in 0..before.len() {
+        let moved = (2..=4).contains(&i);
+        let expect = if moved { before[i] + delta } else { before[i] };
+        assert!((after[i] - expect).length() < 1e-12, "point {i}");
+    }
+}
+
+#[test]
+fn bad_drags_are_refused_and_change_nothing() {
+    let mut e = Editor::new();
+    let before = e.points();
+    assert!(e.drag(7, DVec2::ZERO).unwrap_err().contains("no control point 7"));
+    assert!(e.drag(1, DVec2::new(f64::NAN, 0.0)).is_err());
+    assert!(e.drag(3, DVec2::new(0.0, f64::INFINITY)).is_err());
+    assert_eq!(e.points(), before);
+}
+
+#[test]
+fn the_polyline_is_within_the_tolerance_of_the_curve() {
+    let mut e = Editor::new();
+    e.drag(5, DVec2::new(200.0, 480.0)).unwrap();
+    for tol in [5.0, 0.5, 0.05] {
+        let flat = e.flatten(tol).unwrap();
+        assert!(flat.deviation <= tol, "measured {} over {tol}", flat.deviation);
+        let worst = samples(&e.points(), 4000)
+            .iter()
+            .map(|&p| distance_to_polyline(p, &flat.points))
+            .fold(0.0, f64::max);
+        assert!(worst <= tol, "sampled {worst} over {tol}");
+        // Not trivially many segments: at least half the tolerance is used somewhere.
+        assert!(worst > 0.5 * tol, "sampled {worst} at {tol}");
+    }
+    assert!(e.flatten(0.0).is_err());
+    assert!(e.flatten(f64::NAN).is_err());
+}
+
+#[test]
+fn equal_length_dots_are_evenly_spaced_and_equal_parameter_ones_are_not() {
+    let mut e = Editor::new();
+    let dense = samples(&e.points(), 20_000);
+    let length = polyline_length(&dense);
+    assert!(
+        (e.length() - length).abs() < 1e-3,
+        "{} against {length}",
+        e.length()
+    );
+    let n = 40;
+    let spacing = |dots: &[DVec2]| {
+        let d: Vec<f64> = dots.windows(2).map(|w| w[0].distance(w[1])).collect();
+        let (lo, hi) = d
+            .iter()
+            .fold((f64::INFINITY, 0.0f64), |(lo, hi), &x| (lo.min(x), hi.max(x)));
+        hi / lo
+    };
+    let even = e.dots(n, true);
+    assert_eq!(even.len(), n + 1);
+    // Chords of equal arcs differ only by the curvature's sagitta.
+    assert!(spacing(&even) < 1.01, "{}", spacing(&even));
+    let by_u = e.dots(n, false);
+    assert!(spacing(&by_u) > 1.3, "{}", spacing(&by_u));
+    assert_eq!(even[0], by_u[0]);
+    assert!(even[n].distance(by_u[n]) < 1e-9);
+}
+
+#[test]
+fn splitting_at_a_click_keeps_the_shape_and_merging_undoes_it() {
+    let mut e = Editor::new();
+    let before = e.points();
+    let spline = e.spline().clone();
+    let joint = e.insert_joint_near(DVec2::new(200.0, 100.0)).unwrap();
+    assert_eq!(joint, 1);
+    assert_eq!(e.points().len(), before.len() + 3);
+    let after = samples(&e.points(), 200);
+    for p in samples(&before, 200) {
+        assert!(distance_to_polyline(p, &after) < 0.05, "{p}");
+    }
+    let knots = e.spline().knots().to_vec();
+    for i in 0..=100 {
+        let t = knots[knots.len() - 1] * i as f64 / 100.0;
+        use inbetween::Curve;
+        assert!(e.spline().eval(t).distance(spline.eval(t)) < 1e-9);
+    }
+    e.remove_joint(joint).unwrap();
+    for (a, b) in e.points().iter().zip(&before) {
+        assert!(a.distance(*b) < 1e-9, "{a} against {b}");
+    }
+    assert!(e.remove_joint(0).is_err());
+    assert!(e.insert_joint_near(DVec2::new(f64::NAN, 0.0)).is_err());
+}
+
+#[test]
+fn keys_move_within_their_neighbours_only() {
+    let mut e = Editor::new();
+    let keys = e.keys().to_vec();
+    e.move_key(1, 1.5, 0.2).unwrap();
+    assert_eq!(e.keys()[1], (1.5, 0.2));
+    let moved = e.keys().to_vec();
+    let err = e.move_key(1, 3.0, 0.2).unwrap_err();
+    assert!(!err.is_empty());
+    assert!(e.move_key(2, 2.0, f64::NAN).is_err());
+    assert!(e.move_key(9, 2.0, 0.0).is_err());
+    assert_eq!(e.keys(), moved);
+    assert_ne!(e.keys(), keys);
+}
+
+#[test]
+fn linear_keys_sample_as_straight_lines_and_inserting_keeps_the_curve() {
+    let mut e = Editor::new();
+    e.set_key_mode(KeyMode::Linear);
+    assert_eq!(e.key_mode(), KeyMode::Linear);
+    let keys = e.keys().to_vec();
+    for (t, v) in e.sample_track(400) {
+        let i = keys.partition_point(|k| k.0 <= t).clamp(1, keys.len() - 1);
+        let ((t0, v0), (t1, v1)) = (keys[i - 1], keys[i]);
+        let expect = v0 + (v1 - v0) * (t - t0) / (t1 - t0);
+        assert!((v - expect).abs() < 1e-12, "at {t}: {v} against {expect}");
+    }
+    let before = e.sample_track(400);
+    assert_eq!(e.insert_key(2.0).unwrap(), 2);
+    for ((_, a), (_, b)) in before.iter().zip(e.sample_track(400)) {
+        assert!((a - b).abs() < 1e-12);
+    }
+    assert!(e.insert_key(2.0).is_err(), "already a key");
+    assert!(e.insert_key(9.0).is_err(), "outside the span");
+    e.remove_key(2).unwrap();
+    e.remove_key(2).unwrap();
+    e.remove_key(1).unwrap();
+    assert_eq!(e.remove_key(0).unwrap_err(), "a track needs at least two keys");
+}
+
+#[test]
+fn the_marker_travels_the_fraction_of_the_length_the_track_gives() {
+    let mut e = Editor::new();
+    let p = e.points();
+    assert!(e.marker(0.0).distance(p[0]) < 1e-9);
+    assert!(e.marker(4.0).distance(p[6]) < 1e-6);
+    let dense = samples(&p, 20_000);
+    let total = polyline_length(&dense);
+    for (time, progress) in e.sample_track(8) {
+        let m = e.marker(time);
+        // The arc length from the start to the dense sample nearest the marker.
+        let nearest = (0..dense.len())
+            .min_by(|&a, &b| dense[a].distance(m).total_cmp(&dense[b].distance(m)))
+            .unwrap();
+        let s = polyline_length(&dense[..=nearest]);
+        assert!((s / total - progress.clamp(0.0, 1.0)).abs() < 1e-3, "at {time}");
+    }
+}
+
+#[test]
+fn the_c_abi_reports_every_refusal_with_a_message() {
+    let message = || {
+        let bytes = unsafe { std::slice::from_raw_parts(ffi::ib_error_ptr(), ffi::ib_error_len() as usize) };
+        String::from_utf8(bytes.to_vec()).unwrap()
+    };
+    let out =
+        || unsafe { std::slice::from_raw_parts(ffi::ib_out_ptr(), ffi::ib_out_len() as usize) }.to_vec();
+    ffi::ib_reset();
+    assert_eq!(ffi::ib_points(), 7);
+    assert_eq!(out().len(), 14);
+    assert_eq!(ffi::ib_drag(99, 0.0, 0.0), 1);
+    assert!(message().contains("no control point 99"));
+    assert_eq!(ffi::ib_set_mode(7), 1);
+    assert!(message().contains("no handle mode 7"));
+    assert_eq!(ffi::ib_flatten(-1.0), 1);
+    assert!(message().contains("positive"));
+    assert_eq!(ffi::ib_flatten(0.5), 0);
+    let flat = out();
+    assert!(flat[0] <= 0.5 && flat.len() % 2 == 1 && flat.len() > 10);
+    assert_eq!(ffi::ib_move_key(1, f64::NAN, 0.0), 1);
+    assert_eq!(ffi::ib_set_key_mode(5), 1);
+    assert_eq!(ffi::ib_continuity(), 1);
+    assert_eq!(out(), [3.0], "the starting joint's handles mirror each other: C1");
+    assert_eq!(ffi::ib_dots(10, 1), 11);
+    assert_eq!(ffi::ib_marker(0.0), 1);
+    assert_eq!(out(), [90.0, 380.0]);
+    assert_eq!(ffi::ib_insert_joint_near(400.0, 250.0), 1, "the joint itself");
+    assert_eq!(ffi::ib_remove_joint(0), 1);
+    assert_eq!(ffi::ib_keys(), 4);
+    assert_eq!(ffi::ib_sample_track(4), 5);
+}
