@@ -10,7 +10,9 @@
 // browser (/usr/bin/chromium). scripts/web-test builds the page and runs this.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { mkdirSync } from "node:fs";
+import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { execFileSync } from "node:child_process";
 import { join, resolve, dirname } from "node:path";
 import { fileURLToPath, pathToFileURL } from "node:url";
 import { chromium } from "playwright-core";
@@ -18,6 +20,7 @@ import { chromium } from "playwright-core";
 const root = resolve(dirname(fileURLToPath(import.meta.url)), "../../..");
 const editorDir = resolve(root, process.env.EDITOR_DIR ?? "target/editor-test");
 const screenshotDir = resolve(root, process.env.SCREENSHOT_DIR ?? "target/editor-screenshots");
+const inbetween = resolve(root, process.env.INBETWEEN_BIN ?? "target/debug/inbetween");
 
 let browser;
 let page;
@@ -37,18 +40,18 @@ before(async () => {
       "--no-first-run",
     ],
   });
-  page = await browser.newPage({ viewport: { width: 900, height: 1150 } });
+  page = await browser.newPage({ viewport: { width: 900, height: 1600 } });
   page.on("pageerror", (e) => problems.push(`page error: ${e.message}`));
   page.on("console", (m) => m.type() === "error" && problems.push(`console: ${m.text()}`));
   await page.goto(pathToFileURL(join(editorDir, "index.html")).href);
   await page.waitForFunction(() => window.inbetween && window.inbetween.ready, null, { timeout: 15000 });
   mkdirSync(screenshotDir, { recursive: true });
-  await page.screenshot({ path: join(screenshotDir, "editor-start.png"), fullPage: true });
+  await page.locator("body").screenshot({ path: join(screenshotDir, "editor-start.png") });
 });
 
 after(async () => {
   if (page) {
-    await page.screenshot({ path: join(screenshotDir, "editor.png"), fullPage: true });
+    await page.locator("body").screenshot({ path: join(screenshotDir, "editor.png") });
   }
   await browser?.close();
 });
@@ -222,6 +225,69 @@ test("bad input through the module is refused with a message and changes nothing
   assert.match(messages[0], /no control point 99/);
   const after = await page.evaluate(() => [window.inbetween.api.points(), window.inbetween.api.keys()]);
   assert.deepEqual(after, [before.points, before.keys]);
+});
+
+test("the JSON the page shows is read by the native command, which measures the same length", async () => {
+  const json = await page.inputValue("#json");
+  const dir = mkdtempSync(join(tmpdir(), "inbetween-editor-"));
+  try {
+    const file = join(dir, "editor.json");
+    writeFileSync(file, json);
+    const native = Number(execFileSync(inbetween, ["length", file], { encoding: "utf8" }).trim());
+    const inPage = await page.evaluate(() => window.inbetween.api.length());
+    // Both to 1e-9: the x86-64 build and the WebAssembly one agree.
+    assert.ok(Math.abs(native - inPage) < 1e-7, `native ${native}, page ${inPage}`);
+  } finally {
+    rmSync(dir, { recursive: true, force: true });
+  }
+  const d = await page.textContent("#svg-path");
+  assert.match(d, /^M [-\d.e]+ [-\d.e]+( C( [-\d.e]+){6})+$/);
+});
+
+test("a spline typed into the text area loads; a malformed one is refused and stays to be mended", async () => {
+  const points = [[100, 400], [150, 100], [300, 100], [400, 250], [500, 400], [650, 400], [700, 150]];
+  await page.fill("#json", JSON.stringify({ type: "spline", points, knots: [0, 1, 3] }));
+  await page.click("#load");
+  let s = await state();
+  assert.deepEqual(s.points, points);
+  assert.equal(s.error, "");
+  // Its joint is G1 (collinear handles of unequal length at uneven knots), and the
+  // handle menu says so.
+  assert.deepEqual(s.continuity, ["G1"]);
+  assert.equal(await page.inputValue("#mode"), "1");
+  assert.match(await page.inputValue("#json"), /"knots": \[0, 1, 3\]/, "the text shows the loaded spline");
+  const five = JSON.stringify({ type: "spline", points: points.slice(0, 5) });
+  await page.fill("#json", five);
+  await page.click("#load");
+  s = await state();
+  assert.match(s.error, /3n \+ 1/, s.error);
+  assert.equal(await page.inputValue("#json"), five, "the refused text is kept");
+  assert.deepEqual(s.points, points, "nothing loaded");
+  await page.fill("#json", "{ not json");
+  await page.click("#load");
+  assert.match((await state()).error, /not JSON/);
+  await page.fill("#json", JSON.stringify({ type: "spline", points, knots: [0, 2, 1] }));
+  await page.click("#load");
+  assert.notEqual((await state()).error, "", "knots out of order are refused by the library");
+});
+
+test("Ctrl+Z undoes edits one by one, and refused edits leave nothing to undo", async () => {
+  const s0 = await state();
+  await dragCurvePoint(s0.points[1], [180, 160]);
+  const s1 = await state();
+  assert.notDeepEqual(s1.points, s0.points);
+  // A refused load is not an edit.
+  await page.fill("#json", "[]");
+  await page.click("#load");
+  assert.notEqual((await state()).error, "");
+  const on = s1.flat.points[Math.floor((3 * s1.flat.points.length) / 4)];
+  const [x, y] = await page.evaluate((p) => window.inbetween.curveToPage(...p), on);
+  await page.mouse.dblclick(x, y);
+  assert.equal((await state()).points.length, s1.points.length + 3);
+  await page.keyboard.press("Control+z");
+  assert.deepEqual((await state()).points, s1.points, "the split undone");
+  await page.keyboard.press("Control+z");
+  assert.deepEqual((await state()).points, s0.points, "the drag undone");
 });
 
 test("nothing went to the console as an error", () => {

@@ -9,8 +9,9 @@
   // --- The module and its C ABI (crates/inbetween-web/src/ffi.rs) -----------------
   function wrap(x) {
     const out = () => new Float64Array(x.memory.buffer, x.ib_out_ptr(), x.ib_out_len()).slice();
-    const message = () =>
-      new TextDecoder().decode(new Uint8Array(x.memory.buffer, x.ib_error_ptr(), x.ib_error_len()));
+    const utf8 = (ptr, len) => new TextDecoder().decode(new Uint8Array(x.memory.buffer, ptr, len));
+    const message = () => utf8(x.ib_error_ptr(), x.ib_error_len());
+    const text = (len) => utf8(x.ib_text_ptr(), len);
     const pairs = (a, from = 0) => {
       const p = [];
       for (let i = from; i + 1 < a.length; i += 2) p.push([a[i], a[i + 1]]);
@@ -20,6 +21,9 @@
     const edit = (code) => (code === 0 ? null : message());
     return {
       reset: () => x.ib_reset(),
+      checkpoint: () => x.ib_checkpoint(),
+      forget: () => x.ib_forget(),
+      undo: () => edit(x.ib_undo()),
       points: () => (x.ib_points(), pairs(out())),
       setMode: (m) => edit(x.ib_set_mode(m)),
       drag: (i, px, py) => edit(x.ib_drag(i, px, py)),
@@ -45,6 +49,14 @@
       sampleTrack: (n) => (x.ib_sample_track(n), pairs(out())),
       trackValue: (t) => x.ib_track_value(t),
       marker: (t) => (x.ib_marker(t), pairs(out())[0]),
+      exportJson: () => text(x.ib_export_json()),
+      exportSvgPath: () => text(x.ib_export_svg_path()),
+      // Points `[[x, y], …]` and knots (or none) into the module, then loaded.
+      load: (points, knots) => {
+        const numbers = points.flat().concat(knots ?? []);
+        new Float64Array(x.memory.buffer, x.ib_input(numbers.length), numbers.length).set(numbers);
+        return edit(x.ib_load(points.length, knots ? knots.length : 0));
+      },
     };
   }
 
@@ -58,15 +70,27 @@
       dots: document.getElementById("dots"),
       vertices: document.getElementById("vertices"),
       keyMode: document.getElementById("key-mode"),
+      json: document.getElementById("json"),
+      load: document.getElementById("load"),
+      svgPath: document.getElementById("svg-path"),
+      undo: document.getElementById("undo"),
       time: document.getElementById("time"),
       timeValue: document.getElementById("time-value"),
       play: document.getElementById("play"),
       curveStatus: document.getElementById("curve-status"),
       trackStatus: document.getElementById("track-status"),
     };
-    const state = { time: Number(ui.time.value), playing: false, dragPoint: null, dragKey: null, last: null };
+    const state = { time: Number(ui.time.value), playing: false, dragPoint: null, dragKey: null, last: null, typed: false, changed: false };
 
     const tolerance = () => Math.pow(10, Number(ui.tolerance.value));
+    // A discrete edit that Ctrl+Z can take back (`run` returns the refusal, or null).
+    const undoable = (run) => {
+      ib.checkpoint();
+      const failed = run();
+      if (failed) ib.forget();
+      report(failed);
+      render();
+    };
     const report = (message) => {
       errorLine.textContent = message || "";
     };
@@ -223,6 +247,34 @@
     function render() {
       drawCurve();
       drawTrack();
+      // (Not over text the user has typed and not loaded yet.)
+      if (!state.typed) ui.json.value = ib.exportJson();
+      ui.svgPath.textContent = ib.exportSvgPath();
+    }
+
+    // A spline of the curve format from the text area: checked for shape here, for
+    // counts, knots and numbers by the library.
+    function loadJson() {
+      let spec;
+      try {
+        spec = JSON.parse(ui.json.value);
+      } catch (e) {
+        return `the text is not JSON: ${e.message}`;
+      }
+      if (!spec || spec.type !== "spline") return 'the editor loads a {"type": "spline", …} curve';
+      const pair = (p) => Array.isArray(p) && p.length === 2 && p.every((v) => typeof v === "number");
+      if (!Array.isArray(spec.points) || !spec.points.every(pair)) return "points: a list of [x, y] pairs";
+      if (spec.knots !== undefined && !(Array.isArray(spec.knots) && spec.knots.every((k) => typeof k === "number"))) {
+        return "knots: a list of numbers";
+      }
+      const failed = ib.load(spec.points, spec.knots);
+      if (failed) return failed;
+      // The strongest handle mode the loaded joints already satisfy, so the first drag
+      // keeps what they have instead of changing it.
+      const joints = ib.continuity();
+      const mode = joints.every((c) => c === "C1" || c === "C2") ? 2 : joints.every((c) => c !== "C0" && c !== "none") ? 1 : 0;
+      ui.mode.value = String(mode);
+      return ib.setMode(mode);
     }
 
     // --- Curve pointer handling ---------------------------------------------------
@@ -231,10 +283,11 @@
       const i = nearestIndex(ib.points(), p, 9);
       if (i < 0) return;
       if (e.shiftKey) {
-        if (i % 3 === 0) report(ib.removeJoint(i / 3));
-        render();
+        if (i % 3 === 0) undoable(() => ib.removeJoint(i / 3));
         return;
       }
+      ib.checkpoint();
+      state.changed = false;
       state.dragPoint = i;
       curve.setPointerCapture(e.pointerId);
       render();
@@ -242,10 +295,13 @@
     curve.addEventListener("pointermove", (e) => {
       if (state.dragPoint === null) return;
       const [x, y] = at(curve, e);
-      report(ib.drag(state.dragPoint, x, y));
+      const failed = ib.drag(state.dragPoint, x, y);
+      state.changed ||= !failed;
+      report(failed);
       render();
     });
     const endDrag = () => {
+      if (state.dragPoint !== null && !state.changed) ib.forget();
       state.dragPoint = null;
       render();
     };
@@ -254,8 +310,7 @@
     curve.addEventListener("dblclick", (e) => {
       const p = at(curve, e);
       if (nearestIndex(ib.points(), p, 9) >= 0) return;
-      report(ib.insertJointNear(p[0], p[1]));
-      render();
+      undoable(() => ib.insertJointNear(p[0], p[1]));
     });
 
     // --- Track pointer handling ---------------------------------------------------
@@ -264,10 +319,11 @@
       const i = nearestIndex(ib.keys().map(toTrack), p, 9);
       if (i < 0) return;
       if (e.shiftKey) {
-        report(ib.removeKey(i));
-        render();
+        undoable(() => ib.removeKey(i));
         return;
       }
+      ib.checkpoint();
+      state.changed = false;
       state.dragKey = { index: i, span: span() };
       track.setPointerCapture(e.pointerId);
       render();
@@ -280,10 +336,13 @@
       const [px, py] = at(track, e);
       const t = t0 + ((px - frame.left) / (frame.right - frame.left)) * (t1 - t0);
       const [, v] = fromTrack([px, py]);
-      report(ib.moveKey(state.dragKey.index, t, v));
+      const failed = ib.moveKey(state.dragKey.index, t, v);
+      state.changed ||= !failed;
+      report(failed);
       render();
     });
     const endKeyDrag = () => {
+      if (state.dragKey !== null && !state.changed) ib.forget();
       state.dragKey = null;
       render();
     };
@@ -292,13 +351,32 @@
     track.addEventListener("dblclick", (e) => {
       const p = at(track, e);
       if (nearestIndex(ib.keys().map(toTrack), p, 9) >= 0) return;
-      report(ib.insertKey(fromTrack(p)[0]));
-      render();
+      undoable(() => ib.insertKey(fromTrack(p)[0]));
     });
 
     // --- Controls -----------------------------------------------------------------
-    ui.mode.addEventListener("change", () => (report(ib.setMode(Number(ui.mode.value))), render()));
-    ui.keyMode.addEventListener("change", () => (report(ib.setKeyMode(Number(ui.keyMode.value))), render()));
+    ui.json.addEventListener("input", () => (state.typed = true));
+    ui.load.addEventListener("click", () =>
+      undoable(() => {
+        const failed = loadJson();
+        // A refused text stays for the user to mend; a loaded one is shown as exported.
+        if (!failed) state.typed = false;
+        return failed;
+      }),
+    );
+    ui.mode.addEventListener("change", () => undoable(() => ib.setMode(Number(ui.mode.value))));
+    ui.keyMode.addEventListener("change", () => undoable(() => ib.setKeyMode(Number(ui.keyMode.value))));
+    const undo = () => {
+      report(ib.undo());
+      render();
+    };
+    ui.undo.addEventListener("click", undo);
+    document.addEventListener("keydown", (e) => {
+      if ((e.ctrlKey || e.metaKey) && e.key.toLowerCase() === "z" && document.activeElement !== ui.json) {
+        e.preventDefault();
+        undo();
+      }
+    });
     for (const input of [ui.tolerance, ui.dots, ui.vertices]) input.addEventListener("input", render);
     ui.time.addEventListener("input", () => {
       state.time = Number(ui.time.value);

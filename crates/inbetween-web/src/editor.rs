@@ -146,18 +146,21 @@ impl Editor {
         self.mode
     }
 
-    /// Sets the handle mode; `Aligned` and `Mirrored` first make every inner joint G1 or
-    /// C1 (the library's `make_g1` / `make_c1`), so the spline has the continuity the
-    /// mode keeps from then on.
+    /// Sets the handle mode; `Aligned` and `Mirrored` first make every inner joint that
+    /// is not G1 or C1 already so (the library's `make_g1` / `make_c1`; a joint that is
+    /// keeps its handles to the bit), so the spline has the continuity the mode keeps
+    /// from then on.
     pub fn set_mode(&mut self, mode: HandleMode) {
         self.mode = mode;
-        for j in 1..self.spline.len() {
+        let report = self.spline.continuity_report(CONTINUITY_TOLERANCE);
+        for joint in report {
+            let j = joint.joint;
             let made = match mode {
-                HandleMode::Free => Ok(()),
-                HandleMode::Aligned => self.spline.make_g1(j),
-                HandleMode::Mirrored => self.spline.make_c1(j),
+                HandleMode::Aligned if !joint.g1 => self.spline.make_g1(j),
+                HandleMode::Mirrored if !joint.c1 => self.spline.make_c1(j),
+                _ => Ok(()),
             };
-            made.expect("inner joints 1..n are in range");
+            made.expect("the report names inner joints 1..n");
         }
         self.by_length = None;
     }
@@ -380,6 +383,63 @@ impl Editor {
     /// The spline itself.
     pub fn spline(&self) -> &Spline<CubicBez<DVec2>> {
         &self.spline
+    }
+
+    /// The spline in the curve format the `inbetween` command reads (a `spline` entry
+    /// with its knots), every number written so it reads back to the same `f64`.
+    ///
+    /// ```
+    /// let e = inbetween_web::editor::Editor::new();
+    /// assert!(e.to_json().starts_with(r#"{"type": "spline", "points": [[90, 380], [160, 90]"#));
+    /// ```
+    pub fn to_json(&self) -> String {
+        let number = |x: f64| format!("{x}");
+        let points: Vec<String> = self
+            .points()
+            .iter()
+            .map(|p| format!("[{}, {}]", number(p.x), number(p.y)))
+            .collect();
+        let knots: Vec<String> = self.spline.knots().iter().map(|&k| number(k)).collect();
+        format!(
+            r#"{{"type": "spline", "points": [{}], "knots": [{}]}}"#,
+            points.join(", "),
+            knots.join(", ")
+        )
+    }
+
+    /// The spline as SVG path data, exactly: `M P0 C H H P1 C …` (canvas pixels, y down,
+    /// as SVG's own coordinates).
+    pub fn to_svg_path(&self) -> String {
+        let p = self.points();
+        let mut d = format!("M {} {}", p[0].x, p[0].y);
+        for s in p[1..].chunks(3) {
+            d.push_str(&format!(
+                " C {} {} {} {} {} {}",
+                s[0].x, s[0].y, s[1].x, s[1].y, s[2].x, s[2].y
+            ));
+        }
+        d
+    }
+
+    /// Replaces the spline by one through `points` (`P0, H, H, P1, …`) at `knots` (one
+    /// per joint, increasing; `None`: `0, 1, …, n`), keeping the handle mode without
+    /// applying it (a loaded corner stays a corner until the mode is chosen again).
+    ///
+    /// # Errors
+    /// The library's message for fewer than 4 points, a count other than 3n + 1, a
+    /// non-finite point, or knots of the wrong count, not increasing or not finite; the
+    /// spline is unchanged then.
+    pub fn load(&mut self, points: &[DVec2], knots: Option<&[f64]>) -> Result<(), String> {
+        let spline = BezierSpline::from_points(points).map_err(|e| e.to_string())?;
+        let spline = match knots {
+            Some(knots) => {
+                Spline::with_knots(spline.segments().to_vec(), knots.to_vec()).map_err(|e| e.to_string())?
+            }
+            None => spline,
+        };
+        self.spline = spline;
+        self.by_length = None;
+        Ok(())
     }
 }
 

@@ -23,7 +23,13 @@ thread_local! {
     static EDITOR: RefCell<Editor> = RefCell::new(Editor::new());
     static OUT: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
     static ERROR: RefCell<String> = const { RefCell::new(String::new()) };
+    static TEXT: RefCell<String> = const { RefCell::new(String::new()) };
+    static INPUT: RefCell<Vec<f64>> = const { RefCell::new(Vec::new()) };
+    static HISTORY: RefCell<Vec<Editor>> = const { RefCell::new(Vec::new()) };
 }
+
+/// The most states `ib_checkpoint` keeps (the oldest go first).
+pub const HISTORY_LIMIT: usize = 200;
 
 fn with_editor<R>(f: impl FnOnce(&mut Editor) -> R) -> R {
     EDITOR.with(|e| f(&mut e.borrow_mut()))
@@ -56,10 +62,44 @@ fn index(i: u32) -> usize {
     i as usize
 }
 
-/// Back to the starting scene.
+/// Back to the starting scene, with no history.
 #[unsafe(no_mangle)]
 pub extern "C" fn ib_reset() {
     with_editor(|e| *e = Editor::new());
+    HISTORY.with(|h| h.borrow_mut().clear());
+}
+
+/// Remembers the current state for `ib_undo` (the page calls it as an edit begins: a
+/// press on a point or key, a split, a merge, a menu, a load).
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_checkpoint() {
+    let now = with_editor(|e| e.clone());
+    HISTORY.with(|h| {
+        let mut h = h.borrow_mut();
+        if h.len() == HISTORY_LIMIT {
+            h.remove(0);
+        }
+        h.push(now);
+    });
+}
+
+/// Drops the last remembered state without going back to it (the edit it was taken for
+/// was refused, or changed nothing).
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_forget() {
+    HISTORY.with(|h| h.borrow_mut().pop());
+}
+
+/// Goes back to the last remembered state; 1 when there is none.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_undo() -> i32 {
+    status(match HISTORY.with(|h| h.borrow_mut().pop()) {
+        Some(state) => {
+            with_editor(|e| *e = state);
+            Ok(())
+        }
+        None => Err("nothing to undo".into()),
+    })
 }
 
 /// The buffer the last filling call wrote.
@@ -84,6 +124,65 @@ pub extern "C" fn ib_error_ptr() -> *const u8 {
 #[unsafe(no_mangle)]
 pub extern "C" fn ib_error_len() -> u32 {
     ERROR.with(|e| e.borrow().len() as u32)
+}
+
+/// The last text a call wrote (UTF-8): the JSON or SVG export.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_text_ptr() -> *const u8 {
+    TEXT.with(|t| t.borrow().as_ptr())
+}
+
+/// The text's length in bytes.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_text_len() -> u32 {
+    TEXT.with(|t| t.borrow().len() as u32)
+}
+
+/// Room for `n` numbers the page writes before `ib_load`; returns where (valid until the
+/// next call).
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_input(n: u32) -> *mut f64 {
+    INPUT.with(|i| {
+        let mut i = i.borrow_mut();
+        i.clear();
+        i.resize(n as usize, 0.0);
+        i.as_mut_ptr()
+    })
+}
+
+/// Loads a spline from the input: `points` pairs `x, y`, then `knots` knots (`0`: the
+/// knots `0, 1, …, n`).
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_load(points: u32, knots: u32) -> i32 {
+    let input = INPUT.with(|i| i.borrow().clone());
+    let (points, knots) = (points as usize, knots as usize);
+    if input.len() != 2 * points + knots {
+        return status(Err(format!(
+            "the input holds {} numbers, not 2 × {points} coordinates and {knots} knots",
+            input.len()
+        )));
+    }
+    let (coords, knots_in) = input.split_at(2 * points);
+    let pts: Vec<DVec2> = coords.chunks(2).map(|c| DVec2::new(c[0], c[1])).collect();
+    let knots_in = (knots > 0).then_some(knots_in);
+    status(with_editor(|e| e.load(&pts, knots_in)))
+}
+
+/// The spline in the `inbetween` command's curve format into the text buffer; returns
+/// its length in bytes.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_export_json() -> u32 {
+    let json = with_editor(|e| e.to_json());
+    TEXT.with(|t| *t.borrow_mut() = json);
+    ib_text_len()
+}
+
+/// The spline as SVG path data into the text buffer; returns its length in bytes.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_export_svg_path() -> u32 {
+    let d = with_editor(|e| e.to_svg_path());
+    TEXT.with(|t| *t.borrow_mut() = d);
+    ib_text_len()
 }
 
 /// The control points as `x, y` pairs; returns their count.

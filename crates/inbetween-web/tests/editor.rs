@@ -267,3 +267,113 @@ fn the_c_abi_reports_every_refusal_with_a_message() {
     assert_eq!(ffi::ib_keys(), 4);
     assert_eq!(ffi::ib_sample_track(4), 5);
 }
+
+#[test]
+fn undo_goes_back_through_the_checkpoints_and_stops_at_the_first() {
+    let points = || {
+        ffi::ib_points();
+        unsafe { std::slice::from_raw_parts(ffi::ib_out_ptr(), ffi::ib_out_len() as usize) }.to_vec()
+    };
+    ffi::ib_reset();
+    let start = points();
+    ffi::ib_checkpoint();
+    assert_eq!(ffi::ib_drag(3, 420.0, 260.0), 0);
+    let moved = points();
+    ffi::ib_checkpoint();
+    assert_eq!(ffi::ib_insert_joint_near(200.0, 100.0), 0);
+    assert_eq!(points().len(), start.len() + 6);
+    assert_eq!(ffi::ib_undo(), 0);
+    assert_eq!(points(), moved);
+    assert_eq!(ffi::ib_undo(), 0);
+    assert_eq!(points(), start);
+    assert_eq!(ffi::ib_undo(), 1, "nothing left to undo");
+    assert_eq!(points(), start);
+    for _ in 0..ffi::HISTORY_LIMIT + 5 {
+        ffi::ib_checkpoint();
+    }
+    let undone = (0..).take_while(|_| ffi::ib_undo() == 0).count();
+    assert_eq!(undone, ffi::HISTORY_LIMIT);
+}
+
+#[test]
+fn the_json_export_reads_back_through_the_command_line_reader() {
+    use inbetween::Curve;
+    use inbetween_io::spec::{LoadedCurve, load};
+    let mut e = Editor::new();
+    e.drag(2, DVec2::new(301.25, 61.0625)).unwrap();
+    e.insert_joint_near(DVec2::new(600.0, 420.0)).unwrap();
+    let LoadedCurve::D2(loaded) = load(&e.to_json(), "editor.json").unwrap() else {
+        panic!("a plane curve")
+    };
+    assert_eq!(
+        loaded.control_polygon.as_deref(),
+        Some(&e.points()[..]),
+        "every number exact"
+    );
+    let (t0, t1) = e.spline().domain();
+    assert_eq!(loaded.curve.domain(), (t0, t1));
+    for i in 0..=50 {
+        let t = t0 + (t1 - t0) * i as f64 / 50.0;
+        assert!(
+            loaded.curve.eval(t).distance(e.spline().eval(t)) < 1e-12,
+            "at {t}"
+        );
+    }
+}
+
+#[test]
+fn the_svg_path_is_the_control_points_exactly() {
+    let e = Editor::new();
+    let contours = inbetween_io::outline::svg_path(&e.to_svg_path(), "editor.svg").unwrap();
+    assert_eq!(contours.len(), 1);
+    let pieces: Vec<Vec<DVec2>> = contours[0].pieces.iter().map(|b| b.points().to_vec()).collect();
+    let expect: Vec<Vec<DVec2>> = e.points().windows(4).step_by(3).map(|w| w.to_vec()).collect();
+    assert_eq!(pieces, expect);
+}
+
+#[test]
+fn loading_validates_counts_knots_and_numbers() {
+    let mut e = Editor::new();
+    let before = e.points();
+    let p = |x: f64| DVec2::new(x, x * 0.5);
+    assert!(e.load(&[p(0.0), p(1.0), p(2.0)], None).unwrap_err().contains("4"));
+    assert!(
+        e.load(&[p(0.0), p(1.0), p(2.0), p(3.0), p(4.0)], None).is_err(),
+        "not 3n + 1"
+    );
+    assert!(e.load(&[p(0.0), p(f64::NAN), p(2.0), p(3.0)], None).is_err());
+    let seven: Vec<DVec2> = (0..7).map(|i| p(i as f64)).collect();
+    assert!(
+        e.load(&seven, Some(&[0.0, 2.0, 1.0])).is_err(),
+        "knots not increasing"
+    );
+    assert!(e.load(&seven, Some(&[0.0, 1.0])).is_err(), "one knot short");
+    assert_eq!(e.points(), before, "nothing loaded");
+    e.load(&seven, Some(&[0.0, 0.5, 2.0])).unwrap();
+    assert_eq!(e.points(), seven);
+    assert_eq!(e.spline().knots(), [0.0, 0.5, 2.0]);
+}
+
+#[test]
+fn choosing_a_mode_leaves_joints_that_have_its_continuity_alone() {
+    let mut e = Editor::new();
+    // G1 with unequal handle lengths at uneven knots: aligned keeps it to the bit,
+    // mirrored makes it C1.
+    let p = [
+        (100.0, 400.0),
+        (150.0, 100.0),
+        (300.0, 100.0),
+        (400.0, 250.0),
+        (500.0, 400.0),
+        (650.0, 400.0),
+        (700.0, 150.0),
+    ]
+    .map(|(x, y)| DVec2::new(x, y));
+    e.load(&p, Some(&[0.0, 1.0, 3.0])).unwrap();
+    assert_eq!(e.continuity(), ["G1"]);
+    e.set_mode(HandleMode::Aligned);
+    assert_eq!(e.points(), p);
+    e.set_mode(HandleMode::Mirrored);
+    assert_eq!(e.continuity(), ["C1"]);
+    assert_ne!(e.points(), p);
+}
