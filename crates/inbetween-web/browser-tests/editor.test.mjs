@@ -219,7 +219,7 @@ test("bad input through the module is refused with a message and changes nothing
     } catch (e) {
       flatten = e.message;
     }
-    return [ib.drag(99, 0, 0), ib.drag(2, NaN, 0), ib.setMode(9), ib.moveKey(0, NaN, 0), ib.removeJoint(0), ib.insertKey(1e9), flatten];
+    return [ib.drag(99, 0, 0), ib.drag(2, NaN, 0), ib.setMode(9), ib.moveKey(0, NaN, 0), ib.removePoint(0), ib.insertKey(1e9), flatten];
   });
   for (const m of messages) assert.ok(typeof m === "string" && m.length > 0, `message ${JSON.stringify(m)}`);
   assert.match(messages[0], /no control point 99/);
@@ -227,16 +227,20 @@ test("bad input through the module is refused with a message and changes nothing
   assert.deepEqual(after, [before.points, before.keys]);
 });
 
-test("the JSON the page shows is read by the native command, which measures the same length", async () => {
-  const json = await page.inputValue("#json");
+test("for every kind, the JSON the page shows is read by the native command, which measures the same length", async () => {
   const dir = mkdtempSync(join(tmpdir(), "inbetween-editor-"));
   try {
-    const file = join(dir, "editor.json");
-    writeFileSync(file, json);
-    const native = Number(execFileSync(inbetween, ["length", file], { encoding: "utf8" }).trim());
-    const inPage = await page.evaluate(() => window.inbetween.api.length());
-    // Both to 1e-9: the x86-64 build and the WebAssembly one agree.
-    assert.ok(Math.abs(native - inPage) < 1e-7, `native ${native}, page ${inPage}`);
+    for (const kind of ["1", "2", "0"]) {
+      await page.selectOption("#kind", kind);
+      const json = await page.inputValue("#json");
+      const file = join(dir, `editor-${kind}.json`);
+      writeFileSync(file, json);
+      const native = Number(execFileSync(inbetween, ["length", file], { encoding: "utf8" }).trim());
+      const inPage = await page.evaluate(() => window.inbetween.api.length());
+      // Both to 1e-9: the x86-64 build and the WebAssembly one agree.
+      assert.ok(Math.abs(native - inPage) < 1e-7, `kind ${kind}: native ${native}, page ${inPage}`);
+      assert.match(json, [/"type": "spline"/, /"type": "catmull_rom"/, /"type": "nurbs"/][Number(kind)]);
+    }
   } finally {
     rmSync(dir, { recursive: true, force: true });
   }
@@ -271,7 +275,46 @@ test("a spline typed into the text area loads; a malformed one is refused and st
   assert.notEqual((await state()).error, "", "knots out of order are refused by the library");
 });
 
+test("a Catmull-Rom spline passes through the points dragged", async () => {
+  await page.selectOption("#kind", "1");
+  const before = await state();
+  assert.equal(before.kind, 1);
+  assert.equal(await page.isDisabled("#mode"), true, "handles belong to Bezier splines");
+  await dragCurvePoint(before.points[2], [430, 300]);
+  const s = await state();
+  assert.ok(Math.hypot(s.points[2][0] - 430, s.points[2][1] - 300) < 1e-6);
+  for (const p of s.points) {
+    assert.ok(distanceToPolyline(p, s.flat.points) <= s.tolerance, `${p} is passed through`);
+  }
+  assert.ok(s.continuity.every((c) => c === "C1" || c === "C2"), s.continuity.join());
+  assert.match(await page.textContent("#curve-status"), /points: C1/);
+});
+
+test("a B-spline point's weight turns it into a NURBS that bends towards the point", async () => {
+  await page.selectOption("#kind", "2");
+  let s = await state();
+  assert.deepEqual(s.continuity, ["C2", "C2", "C2"], "a cubic B-spline is C2 at its knots");
+  const p = s.points[2];
+  // (The polyline's vertices lie on the curve.)
+  const gap = (st) => Math.min(...st.flat.points.map((q) => Math.hypot(q[0] - p[0], q[1] - p[1])));
+  const plain = gap(s);
+  // Select point 2 with a click, then the weight slider.
+  const [x, y] = await page.evaluate((q) => window.inbetween.curveToPage(...q), p);
+  await page.mouse.click(x, y);
+  assert.match(await page.textContent("#weight-label"), /point 2/);
+  await setRange("weight", Math.log10(4));
+  s = await state();
+  assert.ok(Math.abs(s.weights[2] - 4) < 1e-9, `weight ${s.weights[2]}`);
+  assert.ok(gap(s) < 0.6 * plain, `${gap(s)} against ${plain}`);
+  assert.ok(s.flat.deviation <= s.tolerance);
+  assert.match(await page.textContent("#curve-status"), /rational/);
+  const exported = JSON.parse(await page.inputValue("#json"));
+  assert.equal(exported.type, "nurbs");
+  assert.deepEqual(exported.weights.map((w) => Math.round(w * 1e9) / 1e9), [1, 1, 4, 1, 1, 1, 1]);
+});
+
 test("Ctrl+Z undoes edits one by one, and refused edits leave nothing to undo", async () => {
+  await page.selectOption("#kind", "0");
   const s0 = await state();
   await dragCurvePoint(s0.points[1], [180, 160]);
   const s1 = await state();

@@ -28,7 +28,11 @@
       setMode: (m) => edit(x.ib_set_mode(m)),
       drag: (i, px, py) => edit(x.ib_drag(i, px, py)),
       insertJointNear: (px, py) => edit(x.ib_insert_joint_near(px, py)),
-      removeJoint: (j) => edit(x.ib_remove_joint(j)),
+      removePoint: (i) => edit(x.ib_remove_point(i)),
+      kind: () => x.ib_kind(),
+      setKind: (k) => edit(x.ib_set_kind(k)),
+      weights: () => (x.ib_weights(), Array.from(out())),
+      setWeight: (i, w) => edit(x.ib_set_weight(i, w)),
       continuity: () => {
         x.ib_continuity();
         return Array.from(out(), (c) => ["none", "C0", "G1", "C1", "G2", "C2"][c]);
@@ -51,11 +55,12 @@
       marker: (t) => (x.ib_marker(t), pairs(out())[0]),
       exportJson: () => text(x.ib_export_json()),
       exportSvgPath: () => text(x.ib_export_svg_path()),
-      // Points `[[x, y], …]` and knots (or none) into the module, then loaded.
-      load: (points, knots) => {
-        const numbers = points.flat().concat(knots ?? []);
+      // A curve of `kind` from points `[[x, y], …]`, weights and knots (or none) into the
+      // module, then loaded.
+      load: (kind, points, weights, knots) => {
+        const numbers = points.flat().concat(weights ?? [], knots ?? []);
         new Float64Array(x.memory.buffer, x.ib_input(numbers.length), numbers.length).set(numbers);
-        return edit(x.ib_load(points.length, knots ? knots.length : 0));
+        return edit(x.ib_load(kind, points.length, weights ? weights.length : 0, knots ? knots.length : 0));
       },
     };
   }
@@ -64,7 +69,12 @@
     const curve = document.getElementById("curve");
     const track = document.getElementById("track");
     const ui = {
+      kind: document.getElementById("kind"),
       mode: document.getElementById("mode"),
+      weight: document.getElementById("weight"),
+      weightValue: document.getElementById("weight-value"),
+      weightLabel: document.getElementById("weight-label"),
+      weightControl: document.getElementById("weight-control"),
       tolerance: document.getElementById("tolerance"),
       toleranceValue: document.getElementById("tolerance-value"),
       dots: document.getElementById("dots"),
@@ -80,7 +90,7 @@
       curveStatus: document.getElementById("curve-status"),
       trackStatus: document.getElementById("track-status"),
     };
-    const state = { time: Number(ui.time.value), playing: false, dragPoint: null, dragKey: null, last: null, typed: false, changed: false };
+    const state = { time: Number(ui.time.value), playing: false, dragPoint: null, dragKey: null, last: null, typed: false, changed: false, selected: 3 };
 
     const tolerance = () => Math.pow(10, Number(ui.tolerance.value));
     // A discrete edit that Ctrl+Z can take back (`run` returns the refusal, or null).
@@ -88,6 +98,7 @@
       ib.checkpoint();
       const failed = run();
       if (failed) ib.forget();
+      else state.typed = false; // an edit that took replaces any unloaded text
       report(failed);
       render();
     };
@@ -159,17 +170,26 @@
       g.stroke();
     }
 
+    const BEZIER = 0;
+    const NURBS = 2;
+
     function drawCurve() {
       const g = curve.getContext("2d");
       g.clearRect(0, 0, curve.width, curve.height);
+      const kind = ib.kind();
       const points = ib.points();
+      const weights = ib.weights();
       const tol = tolerance();
       const flat = ib.flatten(tol);
-      // Handle lines: each joint to its handles.
       g.setLineDash([4, 4]);
-      for (let j = 0; j + 3 < points.length; j += 3) {
-        path(g, [points[j], points[j + 1]], "#9aa3b5", 1);
-        path(g, [points[j + 3], points[j + 2]], "#9aa3b5", 1);
+      if (kind === BEZIER) {
+        // Handle lines: each joint to its handles.
+        for (let j = 0; j + 3 < points.length; j += 3) {
+          path(g, [points[j], points[j + 1]], "#9aa3b5", 1);
+          path(g, [points[j + 3], points[j + 2]], "#9aa3b5", 1);
+        }
+      } else if (kind === NURBS) {
+        path(g, points, "#9aa3b5", 1); // the control polygon (the curve lies in its hull)
       }
       g.setLineDash([]);
       path(g, flat.points, "#1f5fbf", 2);
@@ -181,23 +201,37 @@
       dot(g, ib.marker(state.time), 7, "#d0312d", "#fff");
       points.forEach((p, i) => {
         g.lineWidth = 1.5;
-        const hot = i === state.dragPoint;
-        if (i % 3 === 0) {
-          g.fillStyle = hot ? "#ffd966" : "#fff";
+        const fill = i === state.dragPoint ? "#ffd966" : kind !== BEZIER && i === state.selected ? "#cfe0ff" : "#fff";
+        if (kind === BEZIER && i % 3 === 0) {
+          g.fillStyle = fill;
           g.strokeStyle = "#1d2330";
           g.fillRect(p[0] - 5, p[1] - 5, 10, 10);
           g.strokeRect(p[0] - 5, p[1] - 5, 10, 10);
         } else {
-          dot(g, p, 5, hot ? "#ffd966" : "#fff", "#1d2330");
+          // A NURBS point's ring grows with its weight.
+          const r = kind === NURBS ? 5 * Math.min(2.2, Math.max(0.6, Math.sqrt(weights[i]))) : 5;
+          dot(g, p, r, fill, "#1d2330");
         }
       });
       const joints = ib.continuity();
+      const rational = weights.some((w) => w !== 1);
+      const where = ["inner joints", "points", "inner knots"][kind];
+      const smooth = rational
+        ? "rational (weights ≠ 1): smooth in homogeneous space"
+        : `${where}: ${joints.length ? joints.join(", ") : "none"}`;
       ui.toleranceValue.textContent = `${tol.toPrecision(2)} px`;
       ui.curveStatus.textContent =
         `${flat.points.length - 1} segments · measured deviation ${flat.deviation.toFixed(4)} px ` +
-        `(tolerance ${tol.toPrecision(2)}) · length ${ib.length().toFixed(2)} px · ` +
-        `inner joints: ${joints.length ? joints.join(", ") : "none"}`;
-      state.last = { points, flat, tolerance: tol, continuity: joints };
+        `(tolerance ${tol.toPrecision(2)}) · length ${ib.length().toFixed(2)} px · ${smooth}`;
+      // The controls that apply to this kind.
+      ui.kind.value = String(kind);
+      ui.mode.disabled = kind !== BEZIER;
+      const selected = Math.min(state.selected, points.length - 1);
+      ui.weightControl.hidden = kind !== NURBS;
+      ui.weightLabel.textContent = kind === NURBS ? `Weight of point ${selected}` : "Weight";
+      if (kind === NURBS && document.activeElement !== ui.weight) ui.weight.value = Math.log10(weights[selected]);
+      ui.weightValue.textContent = kind === NURBS ? weights[selected].toPrecision(3) : "";
+      state.last = { kind, points, weights, flat, tolerance: tol, continuity: joints };
     }
 
     function drawTrack() {
@@ -252,8 +286,9 @@
       ui.svgPath.textContent = ib.exportSvgPath();
     }
 
-    // A spline of the curve format from the text area: checked for shape here, for
-    // counts, knots and numbers by the library.
+    // A curve of the command line's format from the text area: its shape checked here
+    // (the entries the editor draws: a `spline`, a centripetal `catmull_rom`, a cubic
+    // `bspline` or `nurbs`), its counts, weights, knots and numbers by the library.
     function loadJson() {
       let spec;
       try {
@@ -261,14 +296,27 @@
       } catch (e) {
         return `the text is not JSON: ${e.message}`;
       }
-      if (!spec || spec.type !== "spline") return 'the editor loads a {"type": "spline", …} curve';
-      const pair = (p) => Array.isArray(p) && p.length === 2 && p.every((v) => typeof v === "number");
-      if (!Array.isArray(spec.points) || !spec.points.every(pair)) return "points: a list of [x, y] pairs";
-      if (spec.knots !== undefined && !(Array.isArray(spec.knots) && spec.knots.every((k) => typeof k === "number"))) {
-        return "knots: a list of numbers";
+      const kinds = { spline: 0, catmull_rom: 1, bspline: 2, nurbs: 2 };
+      if (!spec || !(spec.type in kinds)) {
+        return 'the editor loads a "spline", "catmull_rom", "bspline" or "nurbs" curve';
       }
-      const failed = ib.load(spec.points, spec.knots);
+      const kind = kinds[spec.type];
+      const numbers = (v) => Array.isArray(v) && v.every((x) => typeof x === "number");
+      const pair = (p) => numbers(p) && p.length === 2;
+      if (!Array.isArray(spec.points) || !spec.points.every(pair)) return "points: a list of [x, y] pairs";
+      for (const field of ["weights", "knots"]) {
+        if (spec[field] !== undefined && !numbers(spec[field])) return `${field}: a list of numbers`;
+      }
+      if (kind === 1 && (spec.parameterization ?? "centripetal") !== "centripetal") {
+        return "the editor draws centripetal Catmull-Rom splines";
+      }
+      if (kind === 1 && spec.closed) return "the editor draws open Catmull-Rom splines";
+      if (kind === 2 && (spec.degree ?? 3) !== 3) return "the editor draws cubic B-splines (degree 3)";
+      if (kind === 2 && (spec.knots_kind ?? "clamped") !== "clamped") return "the editor draws clamped B-splines";
+      if (spec.type === "bspline" && spec.weights !== undefined) return 'weights belong to a "nurbs"';
+      const failed = ib.load(kind, spec.points, spec.weights, spec.knots);
       if (failed) return failed;
+      if (kind !== BEZIER) return null;
       // The strongest handle mode the loaded joints already satisfy, so the first drag
       // keeps what they have instead of changing it.
       const joints = ib.continuity();
@@ -283,12 +331,13 @@
       const i = nearestIndex(ib.points(), p, 9);
       if (i < 0) return;
       if (e.shiftKey) {
-        if (i % 3 === 0) undoable(() => ib.removeJoint(i / 3));
+        undoable(() => ib.removePoint(i));
         return;
       }
       ib.checkpoint();
       state.changed = false;
       state.dragPoint = i;
+      state.selected = i;
       curve.setPointerCapture(e.pointerId);
       render();
     });
@@ -297,6 +346,7 @@
       const [x, y] = at(curve, e);
       const failed = ib.drag(state.dragPoint, x, y);
       state.changed ||= !failed;
+      state.typed &&= !!failed;
       report(failed);
       render();
     });
@@ -356,15 +406,19 @@
 
     // --- Controls -----------------------------------------------------------------
     ui.json.addEventListener("input", () => (state.typed = true));
-    ui.load.addEventListener("click", () =>
-      undoable(() => {
-        const failed = loadJson();
-        // A refused text stays for the user to mend; a loaded one is shown as exported.
-        if (!failed) state.typed = false;
-        return failed;
-      }),
-    );
+    // A refused text stays for the user to mend; a loaded one is shown as exported.
+    ui.load.addEventListener("click", () => undoable(loadJson));
     ui.mode.addEventListener("change", () => undoable(() => ib.setMode(Number(ui.mode.value))));
+    ui.kind.addEventListener("change", () => undoable(() => ib.setKind(Number(ui.kind.value))));
+    // A weight drag is one edit: remembered as it starts, forgotten if it changed nothing.
+    ui.weight.addEventListener("pointerdown", () => ib.checkpoint());
+    ui.weight.addEventListener("input", () => {
+      const selected = Math.min(state.selected, ib.points().length - 1);
+      const failed = ib.setWeight(selected, Math.pow(10, Number(ui.weight.value)));
+      state.typed &&= !!failed;
+      report(failed);
+      render();
+    });
     ui.keyMode.addEventListener("change", () => undoable(() => ib.setKeyMode(Number(ui.keyMode.value))));
     const undo = () => {
       report(ib.undo());

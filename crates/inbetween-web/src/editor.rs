@@ -4,9 +4,12 @@
 //! time.
 
 use glam::DVec2;
-use inbetween::draw::{self, Polyline};
-use inbetween::measure::{ArcLengthParam, Nearest};
-use inbetween::spline::{BezierSpline, HandleMode, Side, Spline};
+use inbetween::draw::{self, Flatten, Polyline};
+use inbetween::measure::{ArcLengthParam, Nearest, nearest_sampled};
+use inbetween::spline::{
+    BSpline, BezierSpline, EndCondition, HandleMode, Homogeneous, Nurbs, Parameterization, Side, Spline,
+    catmull_rom,
+};
 use inbetween::{CubicBez, Curve};
 use inbetween_anim::easing::{Easing, Penner, PennerFamily, PennerMode};
 use inbetween_anim::{HandleType, Interpolation, Key, Track};
@@ -21,6 +24,33 @@ const CONTINUITY_TOLERANCE: f64 = 1e-9;
 
 /// The closest a new joint may be to an existing one (canvas pixels).
 pub const JOINT_SPACING: f64 = 2.0;
+
+/// The B-spline's degree (cubic: C2 at every simple knot).
+pub const DEGREE: usize = 3;
+
+/// What the dragged points define.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CurveKind {
+    /// Joined cubic Bezier segments: joints and their handles.
+    Bezier,
+    /// A centripetal Catmull-Rom spline through the points (clamped ends).
+    CatmullRom,
+    /// A clamped cubic B-spline of the control points, rational (a NURBS) once a weight
+    /// is not 1.
+    Nurbs,
+}
+
+impl CurveKind {
+    /// The kind from its number in the page's menu (the order of the variants).
+    pub fn from_index(i: u32) -> Option<CurveKind> {
+        Some(match i {
+            0 => CurveKind::Bezier,
+            1 => CurveKind::CatmullRom,
+            2 => CurveKind::Nurbs,
+            _ => return None,
+        })
+    }
+}
 
 /// The interpolation every key of the track takes (one mode for the whole track, as a
 /// menu sets it).
@@ -89,16 +119,157 @@ pub struct Flattened {
     pub deviation: f64,
 }
 
-/// The editor: a spline, how its handles move, and a track of progress along it.
+/// A clamped cubic B-spline's control points, weights and knots (the NURBS form; every
+/// weight 1 is the plain B-spline).
+#[derive(Clone, Debug)]
+struct Rational {
+    control: Vec<DVec2>,
+    weights: Vec<f64>,
+    knots: Vec<f64>,
+}
+
+impl Rational {
+    /// Clamped uniform knots for `control`.
+    fn clamped(control: Vec<DVec2>) -> Result<Rational, String> {
+        let b = BSpline::clamped(DEGREE, control).map_err(|e| e.to_string())?;
+        Ok(Rational {
+            weights: vec![1.0; b.control().len()],
+            knots: b.knots().to_vec(),
+            control: b.control().to_vec(),
+        })
+    }
+
+    fn is_polynomial(&self) -> bool {
+        self.weights.iter().all(|&w| w == 1.0)
+    }
+
+    /// The curve: a B-spline while every weight is 1 (the polynomial flattener and
+    /// arc length), a NURBS otherwise.
+    fn curve(&self) -> Result<Drawn, String> {
+        if self.weights.len() != self.control.len() {
+            return Err(format!(
+                "{} weights for {} control points: one weight per point",
+                self.weights.len(),
+                self.control.len()
+            ));
+        }
+        if self.is_polynomial() {
+            BSpline::new(DEGREE, self.control.clone(), self.knots.clone()).map(Drawn::BSpline)
+        } else {
+            Nurbs::new(
+                DEGREE,
+                self.control.clone(),
+                self.weights.clone(),
+                self.knots.clone(),
+            )
+            .map(Drawn::Nurbs)
+        }
+        .map_err(|e| e.to_string())
+    }
+
+    /// The same with a knot inserted at `u` (Boehm's algorithm on the weighted points):
+    /// one more control point, the same curve.
+    fn with_knot(&self, u: f64) -> Result<Rational, String> {
+        let h = self
+            .control
+            .iter()
+            .zip(&self.weights)
+            .map(|(&p, &w)| Homogeneous::new(p, w))
+            .collect();
+        let mut b = BSpline::new(DEGREE, h, self.knots.clone()).map_err(|e| e.to_string())?;
+        b.insert_knot(u).map_err(|e| e.to_string())?;
+        Ok(Rational {
+            control: b.control().iter().map(|h| h.project()).collect(),
+            weights: b.control().iter().map(|h| h.w).collect(),
+            knots: b.knots().to_vec(),
+        })
+    }
+}
+
+/// The curve being drawn, whatever the kind.
+#[derive(Clone, Debug)]
+enum Drawn {
+    Spline(BezierSpline<DVec2>),
+    BSpline(BSpline<DVec2>),
+    Nurbs(Nurbs<DVec2>),
+}
+
+/// The curve by arc length.
+#[derive(Clone, Debug)]
+enum ByLength {
+    Spline(ArcLengthParam<BezierSpline<DVec2>>),
+    BSpline(ArcLengthParam<BSpline<DVec2>>),
+    Nurbs(ArcLengthParam<Nurbs<DVec2>>),
+}
+
+impl ByLength {
+    fn new(drawn: Drawn) -> ByLength {
+        match drawn {
+            Drawn::Spline(c) => ByLength::Spline(ArcLengthParam::new(c, LENGTH_ACCURACY)),
+            Drawn::BSpline(c) => ByLength::BSpline(ArcLengthParam::new(c, LENGTH_ACCURACY)),
+            Drawn::Nurbs(c) => ByLength::Nurbs(ArcLengthParam::new(c, LENGTH_ACCURACY)),
+        }
+    }
+
+    fn length(&self) -> f64 {
+        match self {
+            ByLength::Spline(p) => p.length(),
+            ByLength::BSpline(p) => p.length(),
+            ByLength::Nurbs(p) => p.length(),
+        }
+    }
+
+    /// The point at arc length `s` from the start.
+    fn at(&self, s: f64) -> DVec2 {
+        match self {
+            ByLength::Spline(p) => p.eval(s),
+            ByLength::BSpline(p) => p.eval(s),
+            ByLength::Nurbs(p) => p.eval(s),
+        }
+    }
+}
+
+fn flatten_measured<C: Flatten<Point = DVec2>>(curve: &C, tolerance: f64) -> Flattened {
+    let polyline: Polyline<DVec2> = draw::flatten(curve, tolerance);
+    let deviation = draw::deviation(curve, &polyline).distance;
+    Flattened {
+        points: polyline.points,
+        deviation,
+    }
+}
+
+fn equal_u<C: Curve<Point = DVec2>>(curve: &C, n: usize) -> Vec<DVec2> {
+    let (t0, t1) = curve.domain();
+    (0..=n)
+        .map(|i| curve.eval(t0 + (t1 - t0) * i as f64 / n as f64))
+        .collect()
+}
+
+/// Whether `p` is within [`JOINT_SPACING`] of one of `points`.
+fn too_close(mut points: impl Iterator<Item = DVec2>, p: DVec2) -> bool {
+    points.any(|q| q.distance(p) < JOINT_SPACING)
+}
+
+fn centripetal(points: &[DVec2]) -> Result<BezierSpline<DVec2>, String> {
+    catmull_rom(points, Parameterization::Centripetal, EndCondition::Clamped).map_err(|e| e.to_string())
+}
+
+/// The editor: a curve of one of three kinds, how Bezier handles move, and a track of
+/// progress along the curve.
 #[derive(Clone, Debug)]
 pub struct Editor {
+    kind: CurveKind,
     spline: BezierSpline<DVec2>,
     mode: HandleMode,
+    /// The Catmull-Rom spline's points and the spline through them.
+    through: Vec<DVec2>,
+    through_spline: BezierSpline<DVec2>,
+    rational: Rational,
     keys: Vec<(f64, f64)>,
     key_mode: KeyMode,
     track: Track<f64>,
-    /// The spline by arc length, built on first use after an edit.
-    by_length: Option<ArcLengthParam<BezierSpline<DVec2>>>,
+    /// The curve by arc length, built on first use after an edit.
+    by_length: Option<ByLength>,
 }
 
 impl Default for Editor {
@@ -108,11 +279,13 @@ impl Default for Editor {
 }
 
 impl Editor {
-    /// The starting scene: an S-shaped spline of two segments in an 800 × 500 canvas
-    /// (y down), G1 at its joint, and four keys easing a marker along it over four
-    /// seconds.
+    /// The starting scene: an S-shaped Bezier spline of two segments in an 800 × 500
+    /// canvas (y down), C1 at its joint, and four keys easing a marker along it over four
+    /// seconds; the Catmull-Rom points and the B-spline's control points trace a similar
+    /// S.
     pub fn new() -> Editor {
-        let points = [
+        let v = |p: &[(f64, f64)]| p.iter().map(|&(x, y)| DVec2::new(x, y)).collect::<Vec<_>>();
+        let points = v(&[
             (90.0, 380.0),
             (160.0, 90.0),
             (330.0, 80.0),
@@ -120,15 +293,36 @@ impl Editor {
             (470.0, 420.0),
             (640.0, 430.0),
             (710.0, 120.0),
-        ]
-        .map(|(x, y)| DVec2::new(x, y));
+        ]);
         let spline = BezierSpline::from_points(&points).expect("seven finite points");
+        let through = v(&[
+            (90.0, 380.0),
+            (230.0, 160.0),
+            (400.0, 250.0),
+            (560.0, 390.0),
+            (710.0, 120.0),
+        ]);
+        let through_spline = centripetal(&through).expect("distinct points");
+        let control = v(&[
+            (90.0, 380.0),
+            (140.0, 100.0),
+            (320.0, 90.0),
+            (400.0, 250.0),
+            (480.0, 420.0),
+            (660.0, 430.0),
+            (710.0, 120.0),
+        ]);
+        let rational = Rational::clamped(control).expect("seven finite points");
         let keys = vec![(0.0, 0.0), (1.2, 0.35), (2.6, 0.55), (4.0, 1.0)];
         let key_mode = KeyMode::Bezier;
         let track = build_track(&keys, key_mode).expect("sorted finite keys");
         Editor {
+            kind: CurveKind::Bezier,
             spline,
             mode: HandleMode::Aligned,
+            through,
+            through_spline,
+            rational,
             keys,
             key_mode,
             track,
@@ -136,9 +330,67 @@ impl Editor {
         }
     }
 
-    /// The control points `P0, H, H, P1, H, H, P2, …` (3n + 1 for n segments).
+    /// The kind of curve the points define.
+    pub fn kind(&self) -> CurveKind {
+        self.kind
+    }
+
+    /// Switches to drawing and editing `kind` (each kind keeps its own points).
+    pub fn set_kind(&mut self, kind: CurveKind) {
+        self.kind = kind;
+        self.by_length = None;
+    }
+
+    fn drawn(&self) -> Drawn {
+        match self.kind {
+            CurveKind::Bezier => Drawn::Spline(self.spline.clone()),
+            CurveKind::CatmullRom => Drawn::Spline(self.through_spline.clone()),
+            CurveKind::Nurbs => self
+                .rational
+                .curve()
+                .expect("the control points and weights were checked when they were set"),
+        }
+    }
+
+    /// The weights of the B-spline's control points (all 1 for the other kinds).
+    pub fn weights(&self) -> Vec<f64> {
+        match self.kind {
+            CurveKind::Nurbs => self.rational.weights.clone(),
+            _ => vec![1.0; self.points().len()],
+        }
+    }
+
+    /// Sets the weight of the B-spline's control point `index` (a weight other than 1
+    /// makes it a NURBS: the curve is pulled towards a point of larger weight).
+    ///
+    /// # Errors
+    /// For the other kinds, an index past the last point, or the library's message for
+    /// a weight that is not a positive finite number; nothing changes then.
+    pub fn set_weight(&mut self, index: usize, weight: f64) -> Result<(), String> {
+        if self.kind != CurveKind::Nurbs {
+            return Err("only the B-spline's control points have weights".into());
+        }
+        let mut rational = self.rational.clone();
+        let count = rational.weights.len();
+        let Some(w) = rational.weights.get_mut(index) else {
+            return Err(format!("no control point {index}: the B-spline has {count}"));
+        };
+        *w = weight;
+        rational.curve()?;
+        self.rational = rational;
+        self.by_length = None;
+        Ok(())
+    }
+
+    /// The points the user drags: for a Bezier spline its control points `P0, H, H, P1,
+    /// …` (3n + 1 for n segments), for Catmull-Rom the points it passes through, for the
+    /// B-spline its control points.
     pub fn points(&self) -> Vec<DVec2> {
-        self.spline.points()
+        match self.kind {
+            CurveKind::Bezier => self.spline.points(),
+            CurveKind::CatmullRom => self.through.clone(),
+            CurveKind::Nurbs => self.rational.control.clone(),
+        }
     }
 
     /// The handle mode drags use.
@@ -165,73 +417,166 @@ impl Editor {
         self.by_length = None;
     }
 
-    /// Drags control point `index` of [`points`](Editor::points) to `to`: a joint
-    /// carries its handles; a handle moves as the mode says (the opposite handle rotates
-    /// with it for `Aligned`, mirrors it for `Mirrored`).
+    /// Drags point `index` of [`points`](Editor::points) to `to`. On a Bezier spline a
+    /// joint carries its handles and a handle moves as the mode says (the opposite
+    /// handle rotates with it for `Aligned`, mirrors it for `Mirrored`); a Catmull-Rom
+    /// point or a B-spline control point moves alone and the curve follows.
     ///
     /// # Errors
-    /// The library's message for an index past the last point or a non-finite target;
-    /// the spline is unchanged then.
+    /// For an index past the last point, or the library's message for a non-finite
+    /// target or a Catmull-Rom point on its neighbour; nothing changes then.
     pub fn drag(&mut self, index: usize, to: DVec2) -> Result<(), String> {
-        let count = 3 * self.spline.len() + 1;
+        let count = self.points().len();
         if index >= count {
-            return Err(format!("no control point {index}: the spline has {count}"));
+            return Err(format!("no control point {index}: the curve has {count}"));
         }
-        let done = match index % 3 {
-            0 => self.spline.move_joint(index / 3, to),
-            1 => self.spline.move_handle(index / 3, Side::Out, to, self.mode),
-            _ => self.spline.move_handle(index / 3 + 1, Side::In, to, self.mode),
-        };
-        done.map_err(|e| e.to_string())?;
+        if !to.is_finite() {
+            return Err(format!("point {index} cannot move to a non-finite position"));
+        }
+        match self.kind {
+            CurveKind::Bezier => {
+                let done = match index % 3 {
+                    0 => self.spline.move_joint(index / 3, to),
+                    1 => self.spline.move_handle(index / 3, Side::Out, to, self.mode),
+                    _ => self.spline.move_handle(index / 3 + 1, Side::In, to, self.mode),
+                };
+                done.map_err(|e| e.to_string())?;
+            }
+            CurveKind::CatmullRom => {
+                let mut through = self.through.clone();
+                through[index] = to;
+                self.through_spline = centripetal(&through)?;
+                self.through = through;
+            }
+            CurveKind::Nurbs => {
+                let mut rational = self.rational.clone();
+                rational.control[index] = to;
+                rational.curve()?;
+                self.rational = rational;
+            }
+        }
         self.by_length = None;
         Ok(())
     }
 
-    /// Splits the segment nearest to `at` at its nearest point (the shape does not
-    /// change), returning the new joint's index.
+    /// Adds a point where the curve is nearest to `at`, and returns its index: a Bezier
+    /// spline is split there (the shape does not change), a Catmull-Rom spline takes
+    /// the curve's point there as a new point to pass through (the curve changes only
+    /// near it), a B-spline takes a knot there (Boehm's insertion: one more control
+    /// point, the same curve).
     ///
     /// # Errors
     /// When `at` is not finite or the nearest point is within [`JOINT_SPACING`] of an
-    /// existing joint (a split there would leave a segment too short to drag).
+    /// existing joint or point (a split there would leave a piece too short to drag).
     pub fn insert_joint_near(&mut self, at: DVec2) -> Result<usize, String> {
         if !at.is_finite() {
             return Err("the point to split at is not finite".into());
         }
-        let near = self.spline.nearest(at);
-        let joints = (0..=self.spline.len()).filter_map(|j| self.spline.joint(j));
-        if joints.into_iter().any(|j| j.distance(near.point) < JOINT_SPACING) {
-            return Err("the nearest point of the curve is a joint already".into());
-        }
-        let joint = self
-            .spline
-            .insert_joint(near.t)
-            .ok_or_else(|| "the nearest point of the curve is a joint already".to_string())?;
+        let added = match self.kind {
+            CurveKind::Bezier => {
+                let near = self.spline.nearest(at);
+                let joints = (0..=self.spline.len()).filter_map(|j| self.spline.joint(j));
+                if too_close(joints, near.point) {
+                    return Err("the nearest point of the curve is a joint already".into());
+                }
+                self.spline
+                    .insert_joint(near.t)
+                    .ok_or_else(|| "the nearest point of the curve is a joint already".to_string())?
+                    * 3
+            }
+            CurveKind::CatmullRom => {
+                let near = self.through_spline.nearest(at);
+                if too_close(self.through.iter().copied(), near.point) {
+                    return Err("the nearest point of the curve is one of its points already".into());
+                }
+                // Segment i runs from point i to point i + 1.
+                let (segment, _) = self.through_spline.locate(near.t);
+                let mut through = self.through.clone();
+                through.insert(segment + 1, near.point);
+                self.through_spline = centripetal(&through)?;
+                self.through = through;
+                segment + 1
+            }
+            CurveKind::Nurbs => {
+                let curve = self.rational.curve()?;
+                let near = match &curve {
+                    Drawn::BSpline(c) => nearest_sampled(c, at, 256),
+                    Drawn::Nurbs(c) => nearest_sampled(c, at, 256),
+                    Drawn::Spline(_) => unreachable!("a B-spline draws as a B-spline or a NURBS"),
+                };
+                let rational = self.rational.with_knot(near.t)?;
+                // The new control point is the one whose neighbours both moved.
+                let index = rational
+                    .control
+                    .iter()
+                    .zip(&self.rational.control)
+                    .take_while(|(a, b)| a == b)
+                    .count();
+                self.rational = rational;
+                index
+            }
+        };
         self.by_length = None;
-        Ok(joint)
+        Ok(added)
     }
 
-    /// Removes inner joint `j`, merging its two segments into one cubic with the same
-    /// ends and end tangents.
+    /// Removes point `index` of [`points`](Editor::points): an inner joint of a Bezier
+    /// spline merges its two segments into one cubic with the same ends and end
+    /// tangents; a Catmull-Rom point is no longer passed through; a B-spline control
+    /// point goes with one knot (the curve is rebuilt on clamped uniform knots).
     ///
     /// # Errors
-    /// The library's message unless `1 ≤ j ≤ n - 1`.
-    pub fn remove_joint(&mut self, j: usize) -> Result<(), String> {
-        self.spline.remove_joint(j).map_err(|e| e.to_string())?;
+    /// The library's message for an index that is not an inner joint of a Bezier spline,
+    /// past the last point, or that would leave too few points (2 for Catmull-Rom, 4
+    /// for the cubic B-spline).
+    pub fn remove_point(&mut self, index: usize) -> Result<(), String> {
+        let count = self.points().len();
+        if index >= count {
+            return Err(format!("no control point {index}: the curve has {count}"));
+        }
+        match self.kind {
+            CurveKind::Bezier => {
+                if !index.is_multiple_of(3) {
+                    return Err("only a joint can be removed from a Bezier spline".into());
+                }
+                self.spline.remove_joint(index / 3).map_err(|e| e.to_string())?;
+            }
+            CurveKind::CatmullRom => {
+                let mut through = self.through.clone();
+                through.remove(index);
+                self.through_spline = centripetal(&through)?;
+                self.through = through;
+            }
+            CurveKind::Nurbs => {
+                let mut control = self.rational.control.clone();
+                let mut weights = self.rational.weights.clone();
+                control.remove(index);
+                weights.remove(index);
+                let mut rational = Rational::clamped(control)?;
+                rational.weights = weights;
+                rational.curve()?;
+                self.rational = rational;
+            }
+        }
         self.by_length = None;
         Ok(())
     }
 
     /// The strongest continuity of each inner joint, as the library labels it (`C2`,
-    /// `C1`, `G2`, `G1`, `C0` or `none`).
+    /// `C1`, `G2`, `G1`, `C0` or `none`): the Bezier spline's joints, the Catmull-Rom
+    /// spline's points, the B-spline's inner knots (of its Bezier pieces). Empty for a
+    /// NURBS, whose joints are smooth in homogeneous space rather than in the plane.
     pub fn continuity(&self) -> Vec<&'static str> {
-        self.spline
-            .continuity_report(CONTINUITY_TOLERANCE)
-            .iter()
-            .map(|c| c.label())
-            .collect()
+        let labels =
+            |report: Vec<inbetween::spline::JointContinuity<f64>>| report.iter().map(|c| c.label()).collect();
+        match self.drawn() {
+            Drawn::Spline(s) => labels(s.continuity_report(CONTINUITY_TOLERANCE)),
+            Drawn::BSpline(b) => labels(b.to_bezier().continuity_report(CONTINUITY_TOLERANCE)),
+            Drawn::Nurbs(_) => Vec::new(),
+        }
     }
 
-    /// The spline flattened within `tolerance` by the proven adaptive flattener, with
+    /// The curve flattened within `tolerance` by the proven adaptive flattener, with
     /// the deviation measured.
     ///
     /// # Errors
@@ -242,37 +587,39 @@ impl Editor {
                 "the tolerance must be a positive number, not {tolerance}"
             ));
         }
-        let polyline: Polyline<DVec2> = draw::flatten(&self.spline, tolerance);
-        let deviation = draw::deviation(&self.spline, &polyline).distance;
-        Ok(Flattened {
-            points: polyline.points,
-            deviation,
+        Ok(match self.drawn() {
+            Drawn::Spline(c) => flatten_measured(&c, tolerance),
+            Drawn::BSpline(c) => flatten_measured(&c, tolerance),
+            Drawn::Nurbs(c) => flatten_measured(&c, tolerance),
         })
     }
 
-    fn by_length(&mut self) -> &ArcLengthParam<BezierSpline<DVec2>> {
-        self.by_length
-            .get_or_insert_with(|| ArcLengthParam::new(self.spline.clone(), LENGTH_ACCURACY))
+    fn by_length(&mut self) -> &ByLength {
+        if self.by_length.is_none() {
+            self.by_length = Some(ByLength::new(self.drawn()));
+        }
+        self.by_length.as_ref().expect("just built")
     }
 
-    /// The spline's arc length.
+    /// The curve's arc length.
     pub fn length(&mut self) -> f64 {
         self.by_length().length()
     }
 
-    /// `n + 1` dots along the spline: at equal steps of arc length (`equal_length`) or
+    /// `n + 1` dots along the curve: at equal steps of arc length (`equal_length`) or
     /// of the parameter, the course's comparison of the two.
     pub fn dots(&mut self, n: usize, equal_length: bool) -> Vec<DVec2> {
         let n = n.max(1);
         if equal_length {
             let path = self.by_length();
             let length = path.length();
-            (0..=n).map(|i| path.eval(length * i as f64 / n as f64)).collect()
+            (0..=n).map(|i| path.at(length * i as f64 / n as f64)).collect()
         } else {
-            let (t0, t1) = self.spline.domain();
-            (0..=n)
-                .map(|i| self.spline.eval(t0 + (t1 - t0) * i as f64 / n as f64))
-                .collect()
+            match self.drawn() {
+                Drawn::Spline(c) => equal_u(&c, n),
+                Drawn::BSpline(c) => equal_u(&c, n),
+                Drawn::Nurbs(c) => equal_u(&c, n),
+            }
         }
     }
 
@@ -367,8 +714,8 @@ impl Editor {
         self.track.sample(time)
     }
 
-    /// The marker at `time`: the point at the fraction `track(time)` of the spline's arc
-    /// length (clamped to the spline where the track overshoots).
+    /// The marker at `time`: the point at the fraction `track(time)` of the curve's arc
+    /// length (clamped to the curve where the track overshoots).
     pub fn marker(&mut self, time: f64) -> DVec2 {
         let progress = self.track_value(time);
         let progress = if progress.is_finite() {
@@ -377,67 +724,132 @@ impl Editor {
             0.0
         };
         let path = self.by_length();
-        path.eval(path.length() * progress)
+        path.at(path.length() * progress)
     }
 
-    /// The spline itself.
+    /// The Bezier spline (whichever kind is shown).
     pub fn spline(&self) -> &Spline<CubicBez<DVec2>> {
         &self.spline
     }
 
-    /// The spline in the curve format the `inbetween` command reads (a `spline` entry
-    /// with its knots), every number written so it reads back to the same `f64`.
+    /// The curve in the format the `inbetween` command reads, every number written so
+    /// it reads back to the same `f64`: a `spline` with its knots, a centripetal
+    /// `catmull_rom`, or a cubic `nurbs` with its weights and knots.
     ///
     /// ```
     /// let e = inbetween_web::editor::Editor::new();
     /// assert!(e.to_json().starts_with(r#"{"type": "spline", "points": [[90, 380], [160, 90]"#));
     /// ```
     pub fn to_json(&self) -> String {
-        let number = |x: f64| format!("{x}");
-        let points: Vec<String> = self
+        let numbers = |v: &[f64]| v.iter().map(|x| format!("{x}")).collect::<Vec<_>>().join(", ");
+        let points = self
             .points()
             .iter()
-            .map(|p| format!("[{}, {}]", number(p.x), number(p.y)))
-            .collect();
-        let knots: Vec<String> = self.spline.knots().iter().map(|&k| number(k)).collect();
-        format!(
-            r#"{{"type": "spline", "points": [{}], "knots": [{}]}}"#,
-            points.join(", "),
-            knots.join(", ")
-        )
+            .map(|p| format!("[{}, {}]", p.x, p.y))
+            .collect::<Vec<_>>()
+            .join(", ");
+        match self.kind {
+            CurveKind::Bezier => format!(
+                r#"{{"type": "spline", "points": [{points}], "knots": [{}]}}"#,
+                numbers(self.spline.knots())
+            ),
+            CurveKind::CatmullRom => {
+                format!(
+                    r#"{{"type": "catmull_rom", "points": [{points}], "parameterization": "centripetal"}}"#
+                )
+            }
+            CurveKind::Nurbs => format!(
+                r#"{{"type": "nurbs", "degree": {DEGREE}, "points": [{points}], "weights": [{}], "knots": [{}]}}"#,
+                numbers(&self.rational.weights),
+                numbers(&self.rational.knots)
+            ),
+        }
     }
 
-    /// The spline as SVG path data, exactly: `M P0 C H H P1 C …` (canvas pixels, y down,
-    /// as SVG's own coordinates).
+    /// The curve as SVG path data (canvas pixels, y down, as SVG's own coordinates):
+    /// exact cubic pieces `M P0 C H H P1 C …` for the polynomial curves, and for a NURBS
+    /// (which SVG cannot draw exactly) the flattener's polyline within 0.01 px.
     pub fn to_svg_path(&self) -> String {
-        let p = self.points();
-        let mut d = format!("M {} {}", p[0].x, p[0].y);
-        for s in p[1..].chunks(3) {
-            d.push_str(&format!(
-                " C {} {} {} {} {} {}",
-                s[0].x, s[0].y, s[1].x, s[1].y, s[2].x, s[2].y
-            ));
+        let cubics: Vec<[DVec2; 4]> = match self.drawn() {
+            Drawn::Spline(s) => s.segments().iter().map(|c| [c.p0, c.p1, c.p2, c.p3]).collect(),
+            Drawn::BSpline(b) => b
+                .to_bezier()
+                .segments()
+                .iter()
+                .map(|c| {
+                    let p = c.points();
+                    [p[0], p[1], p[2], p[3]]
+                })
+                .collect(),
+            Drawn::Nurbs(c) => {
+                let line: Polyline<DVec2> = draw::flatten(&c, 0.01);
+                let p = &line.points;
+                let mut d = format!("M {} {}", p[0].x, p[0].y);
+                for q in &p[1..] {
+                    d.push_str(&format!(" L {} {}", q.x, q.y));
+                }
+                return d;
+            }
+        };
+        let mut d = format!("M {} {}", cubics[0][0].x, cubics[0][0].y);
+        for [_, a, b, c] in cubics {
+            d.push_str(&format!(" C {} {} {} {} {} {}", a.x, a.y, b.x, b.y, c.x, c.y));
         }
         d
     }
 
-    /// Replaces the spline by one through `points` (`P0, H, H, P1, …`) at `knots` (one
-    /// per joint, increasing; `None`: `0, 1, …, n`), keeping the handle mode without
-    /// applying it (a loaded corner stays a corner until the mode is chosen again).
+    /// Replaces the curve of `kind` and shows it: a Bezier spline through `points` (`P0,
+    /// H, H, P1, …`) at `knots` (one per joint; `None`: `0, 1, …, n`), keeping the
+    /// handle mode without applying it (a loaded corner stays a corner until the mode is
+    /// chosen again); a centripetal Catmull-Rom spline through `points`; or a cubic
+    /// B-spline of the control `points` with `weights` (`None`: all 1) and `knots`
+    /// (`None`: clamped uniform).
     ///
     /// # Errors
-    /// The library's message for fewer than 4 points, a count other than 3n + 1, a
-    /// non-finite point, or knots of the wrong count, not increasing or not finite; the
-    /// spline is unchanged then.
-    pub fn load(&mut self, points: &[DVec2], knots: Option<&[f64]>) -> Result<(), String> {
-        let spline = BezierSpline::from_points(points).map_err(|e| e.to_string())?;
-        let spline = match knots {
-            Some(knots) => {
-                Spline::with_knots(spline.segments().to_vec(), knots.to_vec()).map_err(|e| e.to_string())?
+    /// The library's message for too few points, a count other than 3n + 1 (Bezier), a
+    /// non-finite point, coincident Catmull-Rom points, weights or knots of the wrong
+    /// count, not positive, not increasing or not finite; nothing changes then.
+    pub fn load(
+        &mut self,
+        kind: CurveKind,
+        points: &[DVec2],
+        weights: Option<&[f64]>,
+        knots: Option<&[f64]>,
+    ) -> Result<(), String> {
+        match kind {
+            CurveKind::Bezier => {
+                if weights.is_some() {
+                    return Err("a Bezier spline has no weights".into());
+                }
+                let spline = BezierSpline::from_points(points).map_err(|e| e.to_string())?;
+                self.spline = match knots {
+                    Some(knots) => Spline::with_knots(spline.segments().to_vec(), knots.to_vec())
+                        .map_err(|e| e.to_string())?,
+                    None => spline,
+                };
             }
-            None => spline,
-        };
-        self.spline = spline;
+            CurveKind::CatmullRom => {
+                if weights.is_some() || knots.is_some() {
+                    return Err(
+                        "a Catmull-Rom spline takes its knots from its points, and has no weights".into(),
+                    );
+                }
+                self.through_spline = centripetal(points)?;
+                self.through = points.to_vec();
+            }
+            CurveKind::Nurbs => {
+                let mut rational = Rational::clamped(points.to_vec())?;
+                if let Some(w) = weights {
+                    rational.weights = w.to_vec();
+                }
+                if let Some(k) = knots {
+                    rational.knots = k.to_vec();
+                }
+                rational.curve()?;
+                self.rational = rational;
+            }
+        }
+        self.kind = kind;
         self.by_length = None;
         Ok(())
     }

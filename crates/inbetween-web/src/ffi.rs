@@ -17,7 +17,7 @@ use std::cell::RefCell;
 
 use glam::DVec2;
 
-use crate::editor::{Editor, KeyMode, handle_mode};
+use crate::editor::{CurveKind, Editor, KeyMode, handle_mode};
 
 thread_local! {
     static EDITOR: RefCell<Editor> = RefCell::new(Editor::new());
@@ -150,25 +150,68 @@ pub extern "C" fn ib_input(n: u32) -> *mut f64 {
     })
 }
 
-/// Loads a spline from the input: `points` pairs `x, y`, then `knots` knots (`0`: the
-/// knots `0, 1, …, n`).
+/// Loads a curve of `kind` (0 Bezier spline, 1 Catmull-Rom, 2 B-spline / NURBS) from
+/// the input: `points` pairs `x, y`, then `weights` weights and `knots` knots (`0`: none
+/// given, the kind's defaults), and shows it.
 #[unsafe(no_mangle)]
-pub extern "C" fn ib_load(points: u32, knots: u32) -> i32 {
-    let input = INPUT.with(|i| i.borrow().clone());
-    let (points, knots) = (points as usize, knots as usize);
-    if input.len() != 2 * points + knots {
+pub extern "C" fn ib_load(kind: u32, points: u32, weights: u32, knots: u32) -> i32 {
+    let Some(kind) = CurveKind::from_index(kind) else {
         return status(Err(format!(
-            "the input holds {} numbers, not 2 × {points} coordinates and {knots} knots",
+            "no curve kind {kind}: 0 Bezier, 1 Catmull-Rom, 2 B-spline"
+        )));
+    };
+    let input = INPUT.with(|i| i.borrow().clone());
+    let (points, weights, knots) = (points as usize, weights as usize, knots as usize);
+    if input.len() != 2 * points + weights + knots {
+        return status(Err(format!(
+            "the input holds {} numbers, not 2 × {points} coordinates, {weights} weights and {knots} knots",
             input.len()
         )));
     }
-    let (coords, knots_in) = input.split_at(2 * points);
+    let (coords, rest) = input.split_at(2 * points);
+    let (weights_in, knots_in) = rest.split_at(weights);
     let pts: Vec<DVec2> = coords.chunks(2).map(|c| DVec2::new(c[0], c[1])).collect();
+    let weights_in = (weights > 0).then_some(weights_in);
     let knots_in = (knots > 0).then_some(knots_in);
-    status(with_editor(|e| e.load(&pts, knots_in)))
+    status(with_editor(|e| e.load(kind, &pts, weights_in, knots_in)))
 }
 
-/// The spline in the `inbetween` command's curve format into the text buffer; returns
+/// Shows and edits the curve of `kind`: 0 Bezier spline, 1 Catmull-Rom, 2 B-spline /
+/// NURBS (each keeps its own points).
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_set_kind(kind: u32) -> i32 {
+    status(match CurveKind::from_index(kind) {
+        Some(kind) => {
+            with_editor(|e| e.set_kind(kind));
+            Ok(())
+        }
+        None => Err(format!(
+            "no curve kind {kind}: 0 Bezier, 1 Catmull-Rom, 2 B-spline"
+        )),
+    })
+}
+
+/// The kind shown: 0 Bezier spline, 1 Catmull-Rom, 2 B-spline / NURBS.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_kind() -> u32 {
+    with_editor(|e| e.kind() as u32)
+}
+
+/// The points' weights (1 but for a NURBS); returns their count.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_weights() -> u32 {
+    let w = with_editor(|e| e.weights());
+    fill(w.iter().copied());
+    w.len() as u32
+}
+
+/// Sets the weight of the B-spline's control point `i`.
+#[unsafe(no_mangle)]
+pub extern "C" fn ib_set_weight(i: u32, weight: f64) -> i32 {
+    status(with_editor(|e| e.set_weight(index(i), weight)))
+}
+
+/// The curve in the `inbetween` command's curve format into the text buffer; returns
 /// its length in bytes.
 #[unsafe(no_mangle)]
 pub extern "C" fn ib_export_json() -> u32 {
@@ -177,7 +220,7 @@ pub extern "C" fn ib_export_json() -> u32 {
     ib_text_len()
 }
 
-/// The spline as SVG path data into the text buffer; returns its length in bytes.
+/// The curve as SVG path data into the text buffer; returns its length in bytes.
 #[unsafe(no_mangle)]
 pub extern "C" fn ib_export_svg_path() -> u32 {
     let d = with_editor(|e| e.to_svg_path());
@@ -209,16 +252,17 @@ pub extern "C" fn ib_drag(i: u32, x: f64, y: f64) -> i32 {
     status(with_editor(|e| e.drag(index(i), DVec2::new(x, y))))
 }
 
-/// Splits the spline at its point nearest to `(x, y)`.
+/// Adds a point where the curve is nearest to `(x, y)` (a Bezier spline is split
+/// there).
 #[unsafe(no_mangle)]
 pub extern "C" fn ib_insert_joint_near(x: f64, y: f64) -> i32 {
     status(with_editor(|e| e.insert_joint_near(DVec2::new(x, y)).map(|_| ())))
 }
 
-/// Removes inner joint `j`.
+/// Removes point `i` (of a Bezier spline: an inner joint, merging its segments).
 #[unsafe(no_mangle)]
-pub extern "C" fn ib_remove_joint(j: u32) -> i32 {
-    status(with_editor(|e| e.remove_joint(index(j))))
+pub extern "C" fn ib_remove_point(i: u32) -> i32 {
+    status(with_editor(|e| e.remove_point(index(i))))
 }
 
 /// The inner joints' continuity as codes: 0 none, 1 C0, 2 G1, 3 C1, 4 G2, 5 C2; returns

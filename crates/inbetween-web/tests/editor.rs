@@ -3,7 +3,7 @@
 
 use glam::DVec2;
 use inbetween::spline::HandleMode;
-use inbetween_web::editor::{Editor, KeyMode};
+use inbetween_web::editor::{CurveKind, Editor, KeyMode};
 use inbetween_web::ffi;
 
 /// A cubic Bezier by de Casteljau, independent of the library.
@@ -156,7 +156,7 @@ fn splitting_at_a_click_keeps_the_shape_and_merging_undoes_it() {
     let before = e.points();
     let spline = e.spline().clone();
     let joint = e.insert_joint_near(DVec2::new(200.0, 100.0)).unwrap();
-    assert_eq!(joint, 1);
+    assert_eq!(joint, 3, "the new joint is point 3");
     assert_eq!(e.points().len(), before.len() + 3);
     let after = samples(&e.points(), 200);
     for p in samples(&before, 200) {
@@ -168,11 +168,12 @@ fn splitting_at_a_click_keeps_the_shape_and_merging_undoes_it() {
         use inbetween::Curve;
         assert!(e.spline().eval(t).distance(spline.eval(t)) < 1e-9);
     }
-    e.remove_joint(joint).unwrap();
+    e.remove_point(joint).unwrap();
     for (a, b) in e.points().iter().zip(&before) {
         assert!(a.distance(*b) < 1e-9, "{a} against {b}");
     }
-    assert!(e.remove_joint(0).is_err());
+    assert!(e.remove_point(0).is_err(), "an end joint");
+    assert!(e.remove_point(1).is_err(), "a handle");
     assert!(e.insert_joint_near(DVec2::new(f64::NAN, 0.0)).is_err());
 }
 
@@ -263,7 +264,18 @@ fn the_c_abi_reports_every_refusal_with_a_message() {
     assert_eq!(ffi::ib_marker(0.0), 1);
     assert_eq!(out(), [90.0, 380.0]);
     assert_eq!(ffi::ib_insert_joint_near(400.0, 250.0), 1, "the joint itself");
-    assert_eq!(ffi::ib_remove_joint(0), 1);
+    assert_eq!(ffi::ib_remove_point(0), 1);
+    assert_eq!(ffi::ib_set_kind(3), 1);
+    assert_eq!(ffi::ib_set_weight(0, 2.0), 1, "a Bezier spline has no weights");
+    assert!(message().contains("weights"));
+    assert_eq!(ffi::ib_set_kind(2), 0);
+    assert_eq!(ffi::ib_kind(), 2);
+    assert_eq!(ffi::ib_set_weight(0, -1.0), 1);
+    assert_eq!(ffi::ib_set_weight(0, 2.0), 0);
+    assert_eq!(ffi::ib_weights(), 7);
+    assert_eq!(out()[0], 2.0);
+    assert_eq!(ffi::ib_load(2, 1, 0, 0), 1, "the input is empty");
+    ffi::ib_set_kind(0);
     assert_eq!(ffi::ib_keys(), 4);
     assert_eq!(ffi::ib_sample_track(4), 5);
 }
@@ -336,20 +348,53 @@ fn loading_validates_counts_knots_and_numbers() {
     let mut e = Editor::new();
     let before = e.points();
     let p = |x: f64| DVec2::new(x, x * 0.5);
-    assert!(e.load(&[p(0.0), p(1.0), p(2.0)], None).unwrap_err().contains("4"));
+    let b = CurveKind::Bezier;
     assert!(
-        e.load(&[p(0.0), p(1.0), p(2.0), p(3.0), p(4.0)], None).is_err(),
+        e.load(b, &[p(0.0), p(1.0), p(2.0)], None, None)
+            .unwrap_err()
+            .contains("4")
+    );
+    assert!(
+        e.load(b, &[p(0.0), p(1.0), p(2.0), p(3.0), p(4.0)], None, None)
+            .is_err(),
         "not 3n + 1"
     );
-    assert!(e.load(&[p(0.0), p(f64::NAN), p(2.0), p(3.0)], None).is_err());
+    assert!(
+        e.load(b, &[p(0.0), p(f64::NAN), p(2.0), p(3.0)], None, None)
+            .is_err()
+    );
     let seven: Vec<DVec2> = (0..7).map(|i| p(i as f64)).collect();
     assert!(
-        e.load(&seven, Some(&[0.0, 2.0, 1.0])).is_err(),
+        e.load(b, &seven, None, Some(&[0.0, 2.0, 1.0])).is_err(),
         "knots not increasing"
     );
-    assert!(e.load(&seven, Some(&[0.0, 1.0])).is_err(), "one knot short");
+    assert!(
+        e.load(b, &seven, None, Some(&[0.0, 1.0])).is_err(),
+        "one knot short"
+    );
+    assert!(e.load(b, &seven, Some(&[1.0; 7]), None).is_err(), "weights");
+    let n = CurveKind::Nurbs;
+    assert!(
+        e.load(n, &seven[..3], None, None).is_err(),
+        "a cubic B-spline needs 4 points"
+    );
+    assert!(
+        e.load(n, &seven, Some(&[1.0, 1.0, 0.0, 1.0, 1.0, 1.0, 1.0]), None)
+            .is_err(),
+        "a zero weight"
+    );
+    assert!(
+        e.load(n, &seven, Some(&[1.0; 6]), None).is_err(),
+        "one weight short"
+    );
+    let c = CurveKind::CatmullRom;
+    assert!(
+        e.load(c, &[p(0.0), p(1.0), p(1.0), p(2.0)], None, None).is_err(),
+        "coincident points"
+    );
+    assert_eq!(e.kind(), CurveKind::Bezier);
     assert_eq!(e.points(), before, "nothing loaded");
-    e.load(&seven, Some(&[0.0, 0.5, 2.0])).unwrap();
+    e.load(b, &seven, None, Some(&[0.0, 0.5, 2.0])).unwrap();
     assert_eq!(e.points(), seven);
     assert_eq!(e.spline().knots(), [0.0, 0.5, 2.0]);
 }
@@ -369,11 +414,177 @@ fn choosing_a_mode_leaves_joints_that_have_its_continuity_alone() {
         (700.0, 150.0),
     ]
     .map(|(x, y)| DVec2::new(x, y));
-    e.load(&p, Some(&[0.0, 1.0, 3.0])).unwrap();
+    e.load(CurveKind::Bezier, &p, None, Some(&[0.0, 1.0, 3.0]))
+        .unwrap();
     assert_eq!(e.continuity(), ["G1"]);
     e.set_mode(HandleMode::Aligned);
     assert_eq!(e.points(), p);
     e.set_mode(HandleMode::Mirrored);
     assert_eq!(e.continuity(), ["C1"]);
     assert_ne!(e.points(), p);
+}
+
+/// The second derivative by central differences (step `h`), to check continuity without
+/// the library's derivatives.
+fn second_difference(points: &[DVec2], t: f64, h: f64, f: impl Fn(&[DVec2], f64) -> DVec2) -> DVec2 {
+    (f(points, t + h) - f(points, t) * 2.0 + f(points, t - h)) / (h * h)
+}
+
+/// A clamped cubic B-spline by de Boor's algorithm, written out here.
+fn de_boor(control: &[DVec2], t: f64) -> DVec2 {
+    let n = control.len();
+    let spans = (n - 3) as f64;
+    let mut knots = vec![0.0; 4];
+    knots.extend((1..n - 3).map(|i| i as f64));
+    knots.extend([spans; 4]);
+    let t = t.clamp(0.0, spans);
+    let k = (3..n).rev().find(|&k| knots[k] <= t).unwrap_or(3);
+    let mut d: Vec<DVec2> = (0..4).map(|j| control[j + k - 3]).collect();
+    for r in 1..4 {
+        for j in (r..4).rev() {
+            let i = j + k - 3;
+            let alpha = (t - knots[i]) / (knots[i + 4 - r] - knots[i]);
+            d[j] = d[j - 1] * (1.0 - alpha) + d[j] * alpha;
+        }
+    }
+    d[3]
+}
+
+#[test]
+fn catmull_rom_passes_through_its_points_and_follows_a_dragged_one() {
+    let mut e = Editor::new();
+    e.set_kind(CurveKind::CatmullRom);
+    assert_eq!(e.continuity(), ["C1", "C1", "C1"]);
+    e.drag(2, DVec2::new(420.0, 300.0)).unwrap();
+    let flat = e.flatten(0.05).unwrap();
+    for p in e.points() {
+        assert!(
+            distance_to_polyline(p, &flat.points) <= 0.05,
+            "{p} is passed through"
+        );
+    }
+    let before = e.points();
+    assert!(
+        e.drag(3, before[2]).is_err(),
+        "onto its neighbour: the centripetal knots would repeat"
+    );
+    assert_eq!(e.points(), before);
+    let added = e.insert_joint_near(DVec2::new(300.0, 150.0)).unwrap();
+    assert_eq!(e.points().len(), 6);
+    assert!(
+        distance_to_polyline(e.points()[added], &flat.points) <= 0.05,
+        "the new point was on the curve"
+    );
+    e.remove_point(added).unwrap();
+    assert_eq!(e.points(), before);
+}
+
+#[test]
+fn the_cubic_b_spline_is_c2_and_a_knot_insertion_keeps_its_shape() {
+    let mut e = Editor::new();
+    e.set_kind(CurveKind::Nurbs);
+    let control = e.points();
+    assert_eq!(e.continuity(), ["C2", "C2", "C2"]);
+    // C2 by de Boor's algorithm here: second differences agree across each inner knot.
+    // Within a span the curve is cubic, so the second difference is exact and linear
+    // in t: extrapolated to the knot from each side, the two must meet.
+    let mut jumps: Vec<f64> = Vec::new();
+    for knot in [1.0, 2.0, 3.0] {
+        let h = 1e-3;
+        let at = |t: f64| second_difference(&control, t, h, de_boor);
+        let left = at(knot - 2.0 * h) * 2.0 - at(knot - 4.0 * h);
+        let right = at(knot + 2.0 * h) * 2.0 - at(knot + 4.0 * h);
+        assert!(
+            (left - right).length() < 1e-5 * left.length(),
+            "at {knot}: {left} against {right}"
+        );
+        let jerk_left = (at(knot - 2.0 * h) - at(knot - 4.0 * h)) / (2.0 * h);
+        let jerk_right = (at(knot + 4.0 * h) - at(knot + 2.0 * h)) / (2.0 * h);
+        jumps.push((jerk_left - jerk_right).length());
+    }
+    // (The third derivative jumps: the spline is C2, not C3, and the check can tell.)
+    assert!(jumps.iter().any(|&j| j > 100.0), "{jumps:?}");
+    let flat = e.flatten(0.05).unwrap();
+    let worst = (0..=4000)
+        .map(|i| distance_to_polyline(de_boor(&control, 4.0 * i as f64 / 4000.0), &flat.points))
+        .fold(0.0, f64::max);
+    assert!(
+        worst <= 0.05,
+        "the flattened B-spline is de Boor's curve: {worst}"
+    );
+    let length = e.length();
+    let added = e.insert_joint_near(DVec2::new(250.0, 140.0)).unwrap();
+    assert_eq!(e.points().len(), 8);
+    assert!((1..7).contains(&added));
+    assert!((e.length() - length).abs() < 1e-6, "the same curve");
+    assert_eq!(e.continuity().len(), 4);
+}
+
+#[test]
+fn a_heavier_weight_pulls_the_nurbs_towards_its_point() {
+    let mut e = Editor::new();
+    e.set_kind(CurveKind::Nurbs);
+    let p = e.points()[2];
+    let gap = |e: &Editor| {
+        e.flatten(0.01)
+            .unwrap()
+            .points
+            .iter()
+            .map(|q| q.distance(p))
+            .fold(f64::INFINITY, f64::min)
+    };
+    let plain = gap(&e);
+    e.set_weight(2, 4.0).unwrap();
+    assert_eq!(e.weights()[2], 4.0);
+    assert!(gap(&e) < 0.6 * plain, "{} against {plain}", gap(&e));
+    assert!(
+        e.continuity().is_empty(),
+        "rational: no polynomial joints to report"
+    );
+    let flat = e.flatten(0.1).unwrap();
+    assert!(flat.deviation <= 0.1);
+    for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
+        assert!(e.set_weight(2, bad).is_err(), "{bad}");
+    }
+    assert!(e.set_weight(9, 2.0).is_err());
+    assert_eq!(e.weights()[2], 4.0);
+    e.set_weight(2, 1.0).unwrap();
+    assert!((gap(&e) - plain).abs() < 1e-9, "weight 1 is the B-spline again");
+    for _ in 0..3 {
+        e.remove_point(1).unwrap();
+    }
+    assert_eq!(e.points().len(), 4);
+    assert!(e.remove_point(1).is_err(), "a cubic needs four control points");
+}
+
+#[test]
+fn every_kind_exports_json_that_the_command_line_reader_measures_the_same() {
+    use inbetween::measure::ArcLength;
+    use inbetween_io::spec::{LoadedCurve, load};
+    let mut e = Editor::new();
+    for kind in [CurveKind::Bezier, CurveKind::CatmullRom, CurveKind::Nurbs] {
+        e.set_kind(kind);
+        if kind == CurveKind::Nurbs {
+            e.set_weight(3, 2.5).unwrap();
+        }
+        let LoadedCurve::D2(loaded) = load(&e.to_json(), "editor.json").unwrap() else {
+            panic!("a plane curve")
+        };
+        let native = loaded.curve.arclen(1e-9);
+        assert!(
+            (native - e.length()).abs() < 1e-6,
+            "{kind:?}: {native} against {}",
+            e.length()
+        );
+        // The SVG path reads back as the same curve, exactly or (NURBS) within 0.01.
+        let contours = inbetween_io::outline::svg_path(&e.to_svg_path(), "editor.svg").unwrap();
+        let flat = e.flatten(0.001).unwrap();
+        for piece in &contours[0].pieces {
+            for i in 0..=20 {
+                use inbetween::Curve;
+                let q = piece.eval(i as f64 / 20.0);
+                assert!(distance_to_polyline(q, &flat.points) < 0.0111, "{kind:?}: {q}");
+            }
+        }
+    }
 }
