@@ -25,6 +25,23 @@ const CONTINUITY_TOLERANCE: f64 = 1e-9;
 /// The closest a new joint may be to an existing one (canvas pixels).
 pub const JOINT_SPACING: f64 = 2.0;
 
+/// How far from the canvas's origin a point may be (pixels): far beyond any screen, well
+/// within what every measurement of the library resolves.
+pub const COORDINATE_LIMIT: f64 = 1e7;
+
+fn check_bounds(points: &[DVec2]) -> Result<(), String> {
+    match points
+        .iter()
+        .position(|p| !(p.abs().max_element() <= COORDINATE_LIMIT))
+    {
+        Some(i) => Err(format!(
+            "point {i} would be at {}, beyond ±{COORDINATE_LIMIT:e} px",
+            points[i]
+        )),
+        None => Ok(()),
+    }
+}
+
 /// The B-spline's degree (cubic: C2 at every simple knot).
 pub const DEGREE: usize = 3;
 
@@ -423,8 +440,9 @@ impl Editor {
     /// point or a B-spline control point moves alone and the curve follows.
     ///
     /// # Errors
-    /// For an index past the last point, or the library's message for a non-finite
-    /// target or a Catmull-Rom point on its neighbour; nothing changes then.
+    /// For an index past the last point or a point that would land beyond
+    /// [`COORDINATE_LIMIT`], or the library's message for a non-finite target or a
+    /// Catmull-Rom point on its neighbour; nothing changes then.
     pub fn drag(&mut self, index: usize, to: DVec2) -> Result<(), String> {
         let count = self.points().len();
         if index >= count {
@@ -435,22 +453,28 @@ impl Editor {
         }
         match self.kind {
             CurveKind::Bezier => {
+                let mut spline = self.spline.clone();
                 let done = match index % 3 {
-                    0 => self.spline.move_joint(index / 3, to),
-                    1 => self.spline.move_handle(index / 3, Side::Out, to, self.mode),
-                    _ => self.spline.move_handle(index / 3 + 1, Side::In, to, self.mode),
+                    0 => spline.move_joint(index / 3, to),
+                    1 => spline.move_handle(index / 3, Side::Out, to, self.mode),
+                    _ => spline.move_handle(index / 3 + 1, Side::In, to, self.mode),
                 };
                 done.map_err(|e| e.to_string())?;
+                // (A joint carries its handles, and a mirrored handle can land further.)
+                check_bounds(&spline.points())?;
+                self.spline = spline;
             }
             CurveKind::CatmullRom => {
                 let mut through = self.through.clone();
                 through[index] = to;
+                check_bounds(&through)?;
                 self.through_spline = centripetal(&through)?;
                 self.through = through;
             }
             CurveKind::Nurbs => {
                 let mut rational = self.rational.clone();
                 rational.control[index] = to;
+                check_bounds(&rational.control)?;
                 rational.curve()?;
                 self.rational = rational;
             }
@@ -806,7 +830,8 @@ impl Editor {
     /// (`None`: clamped uniform).
     ///
     /// # Errors
-    /// The library's message for too few points, a count other than 3n + 1 (Bezier), a
+    /// For a point beyond [`COORDINATE_LIMIT`]; the library's message for too few
+    /// points, a count other than 3n + 1 (Bezier), a
     /// non-finite point, coincident Catmull-Rom points, weights or knots of the wrong
     /// count, not positive, not increasing or not finite; nothing changes then.
     pub fn load(
@@ -816,6 +841,7 @@ impl Editor {
         weights: Option<&[f64]>,
         knots: Option<&[f64]>,
     ) -> Result<(), String> {
+        check_bounds(points)?;
         match kind {
             CurveKind::Bezier => {
                 if weights.is_some() {

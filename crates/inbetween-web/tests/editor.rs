@@ -588,3 +588,33 @@ fn every_kind_exports_json_that_the_command_line_reader_measures_the_same() {
         }
     }
 }
+
+#[test]
+fn points_stay_within_the_coordinate_limit() {
+    use inbetween_web::editor::COORDINATE_LIMIT;
+    let mut e = Editor::new();
+    let before = e.points();
+    let far = DVec2::new(COORDINATE_LIMIT * 2.0, 0.0);
+    assert!(e.drag(3, far).unwrap_err().contains("beyond"));
+    // A mirrored handle lands as far from the joint as the dragged one, on the other side:
+    // within the limit itself, it can put the other beyond it.
+    e.set_mode(HandleMode::Mirrored);
+    let joint = e.points()[3];
+    let reach = COORDINATE_LIMIT - joint.x / 2.0; // the dragged handle within, its mirror beyond
+    assert!((joint.x - reach).abs() < COORDINATE_LIMIT && joint.x + reach > COORDINATE_LIMIT);
+    assert!(
+        e.drag(2, DVec2::new(joint.x - reach, joint.y))
+            .unwrap_err()
+            .contains("beyond")
+    );
+    e.set_kind(CurveKind::Nurbs);
+    assert!(e.drag(0, DVec2::new(0.0, -1e300)).is_err());
+    let p = DVec2::splat(1e8);
+    assert!(
+        e.load(CurveKind::CatmullRom, &[DVec2::ZERO, p, DVec2::ONE], None, None)
+            .is_err()
+    );
+    e.set_kind(CurveKind::Bezier);
+    assert_eq!(e.points(), e.spline().points());
+    assert_eq!(e.points(), before, "every refused edit left the spline as it was");
+}

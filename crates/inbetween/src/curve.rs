@@ -128,12 +128,8 @@ pub trait Differentiable: Curve {
             Some(d) if d <= crate::measure::MAX_POLYNOMIAL_DEGREE => {
                 crate::measure::polynomial_speed_integral(self, d, t0, t1, accuracy)
             }
-            _ => crate::measure::integrate(
-                &|t| self.derivative(t, 1).length_squared().sqrt(),
-                t0,
-                t1,
-                accuracy,
-            ),
+            // (`length` scales by the largest component: no overflow of the squares.)
+            _ => crate::measure::integrate(&|t| self.derivative(t, 1).length(), t0, t1, accuracy),
         }
     }
 

@@ -536,6 +536,109 @@ fn flattener_tolerance_is_relative_to_the_curve() {
     }
 }
 
+/// Coordinates near the ends of `f64`'s range (10⁻³⁰⁰ to 10³⁰⁰ across, where squares of
+/// coordinates overflow or underflow): the tolerance is still honoured, measured on the
+/// curve and polyline scaled back into range by the same power of two (exact), instead of
+/// one segment passing an overflowed flat test (a curve 10³⁰⁰ across took one segment
+/// 10²⁹⁹ off). Splines of such curves flatten the same way.
+#[test]
+fn extreme_coordinates_are_flattened_within_the_tolerance() {
+    let mut next = common::uniform(0x5CA1_AB1E_0BAD_F00D);
+    for i in 0..120 {
+        let e = if i % 2 == 0 {
+            400 + (next() * 620.0) as i32
+        } else {
+            -1000 + (next() * 600.0) as i32
+        };
+        let scale = 2f64.powi(e);
+        let rel = 10f64.powf(-(next() * 7.0) - 2.0);
+        let mut p = || DVec2::new(next() - 0.5, next() - 0.5) * scale;
+        let mut c = CubicBez::new(p(), p(), p(), p());
+        if i % 3 == 1 {
+            c.p1 = c.p0; // a coincident pair
+        }
+        let tol = rel * scale;
+        let out = draw::flatten(&c, tol);
+        assert!(out.params.windows(2).all(|w| w[0] < w[1]), "case {i}");
+        assert_eq!(*out.points.last().unwrap(), c.p3, "case {i}: the end exactly");
+        assert!(
+            out.points.len() > 2 && out.points.len() < 100_000,
+            "case {i}: {} points",
+            out.points.len()
+        );
+        // Measured in range: everything times 2^-e, which is exact.
+        let back = 2f64.powi(-e);
+        let unit = CubicBez::new(c.p0 * back, c.p1 * back, c.p2 * back, c.p3 * back);
+        let line = draw::Polyline {
+            points: out.points.iter().map(|&q| q * back).collect(),
+            params: out.params.clone(),
+        };
+        let d = draw::deviation(&unit, &line).distance;
+        assert!(d <= rel * (1.0 + 1e-6), "case {i} at 2^{e}: {d:e} over {rel:e}");
+        assert!(d > 0.3 * rel, "case {i}: {d:e}, far inside {rel:e}");
+    }
+    // A spline (a run) with one extreme segment among ordinary ones.
+    let at = DVec2::new;
+    let big = 1e300;
+    let segments = [
+        CubicBez::new(at(0.0, 0.0), at(0.0, big), at(big, big), at(big, 0.0)),
+        CubicBez::new(
+            at(big, 0.0),
+            at(big, -big),
+            at(2.0 * big, -big),
+            at(2.0 * big, 0.0),
+        ),
+    ];
+    let run = draw::flatten_path(&segments, big * 1e-6);
+    let one = draw::flatten(&segments[0], big * 1e-6);
+    assert!(run.points.len() > 100 && run.points[..one.points.len()] == one.points[..]);
+    // Degree five and a NURBS quarter circle (the high-degree flattener), both ways.
+    for e in [900, -900] {
+        let (scale, back) = (2f64.powi(e), 2f64.powi(-e));
+        let unit: Vec<DVec2> = [
+            (0.0, 0.0),
+            (1.0, 0.5),
+            (0.2, 0.2),
+            (0.3, 0.0),
+            (0.4, 1.0),
+            (0.9, 0.1),
+        ]
+        .map(|(x, y)| DVec2::new(x, y))
+        .to_vec();
+        let big = inbetween::Bezier::new(unit.iter().map(|&p| p * scale).collect()).unwrap();
+        let out = draw::flatten(&big, 1e-6 * scale);
+        let line = draw::Polyline {
+            points: out.points.iter().map(|&q| q * back).collect(),
+            params: out.params.clone(),
+        };
+        let d = draw::deviation(&inbetween::Bezier::new(unit.clone()).unwrap(), &line).distance;
+        assert!(d <= 1e-6 * (1.0 + 1e-6) && d > 3e-7, "degree 5 at 2^{e}: {d:e}");
+        let conic = |s: f64| {
+            let w = std::f64::consts::FRAC_1_SQRT_2;
+            let p = [DVec2::new(s, 0.0), DVec2::new(s, s), DVec2::new(0.0, s)].to_vec();
+            inbetween::spline::Nurbs::new(2, p, vec![1.0, w, 1.0], vec![0.0, 0.0, 0.0, 1.0, 1.0, 1.0])
+                .unwrap()
+        };
+        let out = draw::flatten(&conic(scale), 1e-6 * scale);
+        let line = draw::Polyline {
+            points: out.points.iter().map(|&q| q * back).collect(),
+            params: out.params.clone(),
+        };
+        let d = draw::deviation(&conic(1.0), &line).distance;
+        assert!(d <= 1e-6 * (1.0 + 1e-6) && d > 3e-7, "NURBS at 2^{e}: {d:e}");
+        // The plane cubic's arc length too (its speed polynomial's squares would
+        // overflow or underflow).
+        use inbetween::measure::ArcLength;
+        let cubic = CubicBez::new(unit[0], unit[1], unit[2], unit[3]);
+        let big = CubicBez::new(unit[0] * scale, unit[1] * scale, unit[2] * scale, unit[3] * scale);
+        let (l, lb) = (cubic.arclen(1e-12), big.arclen(1e-12 * scale) * back);
+        assert!((l - lb).abs() <= 1e-11, "arc length at 2^{e}: {lb} against {l}");
+        // And the deviation function itself measures in range: the same figure unscaled.
+        let direct = draw::deviation(&conic(scale), &out).distance * back;
+        assert!((direct - d).abs() <= 1e-9 * d, "{direct:e} against {d:e}");
+    }
+}
+
 /// `f32` curves: the vertices are computed in `f64` and rounded to `f32`, and the pieces
 /// are proven within the tolerance less that rounding, so the `f32` polyline (measured
 /// exactly, in `f64`) honours tolerances of a few units in `f32`'s last place.

@@ -325,6 +325,65 @@ impl<P: Vector> Flatten for CubicBez<P> {
     }
 }
 
+/// Coordinates whose size is outside `[2⁻⁴⁰⁰, 2⁴⁰⁰]` (about `4·10⁻¹²¹` to `3·10¹²⁰`) are
+/// flattened scaled by a power of two into `[1, 2)`: the flattener's squares and
+/// products of coordinates (its flat test, density and bounds) would overflow or
+/// underflow `f64` beyond them. Only `f64` curves reach them.
+const EXTREME: f64 = 2.5822498780869086e120; // 2^400
+
+/// For a curve whose largest coordinate is `size`: the power of two that brings it into
+/// `[1, 2)` (or as near as a normal factor allows), where `size` is finite and outside
+/// `[1/EXTREME, EXTREME]`.
+#[inline(always)]
+pub(crate) fn extreme_factor(size: f64) -> Option<f64> {
+    if !(size > EXTREME || (size < 1.0 / EXTREME && size > 0.0)) || !size.is_finite() {
+        return None;
+    }
+    // 2^-e for size in [2^e, 2^(e+1)), exact (e is within ±1074; the factor stays normal).
+    let e = (size.log2().floor() as i32).max(-1000);
+    Some(2f64.powi(-e))
+}
+
+/// The largest absolute coordinate of the control points (a NaN coordinate is skipped,
+/// as `f64::max` skips it).
+#[inline(always)]
+fn size_of<P: Vector>(curve: &CubicBez<P>) -> f64 {
+    curve.points().iter().fold(0.0f64, |m, p| {
+        (0..P::DIM).fold(m, |m, d| m.max(p.component(d).to_f64().abs()))
+    })
+}
+
+/// `curve.flatten_into` for an extreme curve (`Front::Extreme`): the same curve scaled by
+/// a power of two into range (so the scaling and its undoing are exact) at the tolerance
+/// scaled alike, its vertices scaled back, the last one the curve's end exactly.
+#[cold]
+#[inline(never)]
+fn flatten_scaled<P: Vector>(
+    curve: &CubicBez<P>,
+    tol: P::Scalar,
+    offset: P::Scalar,
+    scale: P::Scalar,
+    out: &mut Polyline<P>,
+) {
+    let factor = P::Scalar::from_f64(extreme_factor(size_of(curve)).expect("an extreme curve"));
+    let scaled = CubicBez::new(
+        curve.p0 * factor,
+        curve.p1 * factor,
+        curve.p2 * factor,
+        curve.p3 * factor,
+    );
+    let start = out.points.len();
+    let tol = (tol * factor).max(P::Scalar::min_positive_value());
+    scaled.flatten_into(tol, offset, scale, out);
+    let back = P::Scalar::ONE / factor;
+    for p in &mut out.points[start..] {
+        *p = *p * back;
+    }
+    if let Some(last) = out.points.last_mut() {
+        *last = curve.p3;
+    }
+}
+
 /// [`flatten_cubic_run`] compiled for AVX2 and FMA (`wide`: the processor has AVX-512F
 /// too, for the one-pass kernel of `avx512`).
 #[cfg(target_arch = "x86_64")]
@@ -479,6 +538,9 @@ enum Front<P: Vector> {
     Parabola(Parabola, P::Scalar),
     /// The density cells, at the tolerance raised to its floor.
     Cells(P::Scalar),
+    /// Coordinates beyond `EXTREME` or below its reciprocal: flattened scaled
+    /// (`flatten_scaled`) at the tolerance asked for.
+    Extreme(P::Scalar),
 }
 
 /// The first half of the cubic flattener: the tolerance raised to what the curve's
@@ -601,9 +663,12 @@ fn plan_flat<P: Vector>(this: &CubicBez<P>, tol: P::Scalar) -> Result<Front<P>, 
     // (`ε/2` of it), so a vertex moves by up to `√D ε/2` times the largest coordinate and
     // a segment with it: the pieces are proven within the tolerance less that, and the
     // floor includes twice it.
-    let size = this.points().iter().fold(0.0f64, |m, p| {
-        (0..P::DIM).fold(m, |m, d| m.max(p.component(d).to_f64().abs()))
-    });
+    let size = size_of(this);
+    // Outside [2⁻⁴⁰⁰, 2⁴⁰⁰] (`EXTREME`, as `extreme_factor` and the lanes of
+    // `plane_fronts4` decide it); zero (a point) and non-finite sizes are not.
+    if (size > EXTREME || (size < 1.0 / EXTREME && size > 0.0)) && size.is_finite() {
+        return Ok(Front::Extreme(tol));
+    }
     let narrow = P::Scalar::epsilon().to_f64();
     let rounding = if narrow > f64::EPSILON {
         (P::DIM as f64).sqrt() * 0.5 * narrow * size
@@ -633,6 +698,7 @@ fn draw_cubic<P: Vector>(
     wide: bool,
 ) {
     let tol = match front {
+        Front::Extreme(tol) => return flatten_scaled(this, tol, offset, scale, out),
         Front::Flat => {
             // One segment is enough (straight pieces of outlines, short curves).
             out.points.push(this.p3);
@@ -3209,6 +3275,18 @@ mod avx2 {
         for v in [p0[0], p0[1], p1[0], p1[1], p2[0], p2[1], p3[0], p3[1]] {
             size = _mm256_max_pd(abs!(v), size);
         }
+        // The lanes of finite extreme coordinates (as `plan_flat`), flattened scaled.
+        let asked = tol;
+        let extreme = _mm256_movemask_pd(_mm256_and_pd(
+            _mm256_or_pd(
+                cmp!(size, _CMP_GT_OQ, s!(super::EXTREME)),
+                _mm256_and_pd(
+                    cmp!(size, _CMP_LT_OQ, s!(1.0 / super::EXTREME)),
+                    cmp!(size, _CMP_GT_OQ, s!(0.0)),
+                ),
+            ),
+            cmp!(size, _CMP_LT_OQ, s!(f64::INFINITY)),
+        ));
         let floor = add(mul(s!(1024.0 * f64::EPSILON), size), s!(0.0));
         let tol = sub(_mm256_max_pd(s!(tol), floor), s!(0.0));
         // `flat_within`.
@@ -3290,6 +3368,8 @@ mod avx2 {
         for (lane, front) in fronts.iter_mut().enumerate() {
             *front = if lane >= n {
                 None
+            } else if extreme >> lane & 1 == 1 {
+                Some(Front::Extreme(asked))
             } else if flat >> lane & 1 == 1 {
                 Some(Front::Flat)
             } else if let Some(parabola) = parabolas[lane] {
@@ -4510,6 +4590,7 @@ mod tests {
                 [p.apex, p.k, p.y0, p.step].map(f64::to_bits),
                 p.count,
             ),
+            Front::Extreme(tol) => (3, tol.to_bits(), [0; 4], 0),
         })
     }
 
@@ -4517,7 +4598,7 @@ mod tests {
     /// `Parabola::new4` for other plane types), are `plan_front`'s to the bit: on lines,
     /// flat and tiny curves, outline quadratics (elevated), cubics at and around the
     /// parabola limit, apexes far outside the curve, a line traced back and forth,
-    /// coordinates from 10⁻³ to 10⁹, non-finite coordinates, and groups cut short by the
+    /// coordinates from 10⁻³ to 10⁹ and beyond 2^±400, non-finite coordinates, and groups cut short by the
     /// end of the run.
     #[test]
     fn fronts_in_lanes_are_the_curves_own() {
@@ -4526,9 +4607,15 @@ mod tests {
         }
         let mut next = crate::testing::uniform(0x4F2E_A1B7_90C3_D5E6);
         let mut curves = Vec::new();
-        let mut kinds = [0usize; 4];
+        let mut kinds = [0usize; 5];
         for round in 0..4000 {
-            let scale = 10f64.powf(-3.0 + 12.0 * next().abs());
+            // (One curve in 50 at coordinates beyond 2^±400, which `plan_flat` sends to
+            // the scaled flattener.)
+            let scale = match round % 100 {
+                7 => 2f64.powi(500),
+                57 => 2f64.powi(-500),
+                _ => 10f64.powf(-3.0 + 12.0 * next().abs()),
+            };
             let mut p = || DVec2::new(next(), next()) * scale;
             let c = match round % 8 {
                 0 => {
@@ -4585,6 +4672,7 @@ mod tests {
                             Front::Cells(_) => 1,
                             Front::Parabola(p, _) if p.is_uniform() => 3,
                             Front::Parabola(..) => 2,
+                            Front::Extreme(_) => 4,
                         }] += 1;
                     }
                     assert_eq!(
@@ -4613,6 +4701,7 @@ mod tests {
                                 [p.apex, p.k, p.y0, p.step].map(f64::to_bits),
                                 p.count,
                             ),
+                            Front::Extreme(tol) => (3, tol.to_bits(), [0; 4], 0),
                         })
                     };
                     assert_eq!(bits(front), bits(own), "f32 curve {} at {tol}", start + lane);
@@ -4620,8 +4709,8 @@ mod tests {
             }
         }
         assert!(
-            kinds[..3].iter().all(|&k| k > 1000) && kinds[3] > 100,
-            "{kinds:?} flat, cells, parabolas, parabolas at equal steps"
+            kinds[..3].iter().all(|&k| k > 1000) && kinds[3] > 100 && kinds[4] > 100,
+            "{kinds:?} flat, cells, parabolas, parabolas at equal steps, extreme"
         );
     }
 

@@ -13,6 +13,7 @@ mod deviation;
 mod flatten;
 
 pub use deviation::{Deviation, deviation, piece_deviation};
+pub(crate) use flatten::extreme_factor;
 pub use flatten::{
     Flatten, SAMPLED_MAX_DEPTH, flatten, flatten_path, flatten_path_to, flatten_sampled, flatten_to,
 };

@@ -176,6 +176,13 @@ pub(crate) fn plane_cubic_speed_integral(
     if !(t1 > t0) {
         return 0.0;
     }
+    // Coefficients whose squares overflow or underflow (coordinates beyond about
+    // 10^±120): the integral of the curve scaled by a power of two, scaled back (exact).
+    let size = coef.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+    if let Some(factor) = crate::draw::extreme_factor(size) {
+        let scaled = coef.map(|c| c.map(|v| v * factor));
+        return plane_cubic_speed_integral(scaled, t0, t1, accuracy * factor, epsilon) / factor;
+    }
     let speed = PlaneSpeed::new(coef, t0, t1);
     let (h, m) = ((t1 - t0) * 0.5, (t0 + t1) * 0.5);
     // The rounding floor, from the upper bound 2h max|z| of the length.

@@ -21,10 +21,15 @@ use crate::vector::{Scalar, Vector};
 /// Distance from `p` to the segment `ab` (to `a` when the segment has no length).
 pub(crate) fn distance_to_segment<P: Vector>(p: P, a: P, b: P) -> P::Scalar {
     let ab = b - a;
-    let len2 = ab.length_squared();
-    if !(len2 > P::Scalar::ZERO) {
+    // The projection in units of the segment's largest component, so that its squares
+    // neither overflow (coordinates near 10³⁰⁰) nor underflow (near 10⁻³⁰⁰).
+    let m = ab.max_abs_component();
+    if !(m > P::Scalar::ZERO) || !m.is_finite() {
         return p.distance(a);
     }
-    let t = ((p - a).dot(ab) / len2).max(P::Scalar::ZERO).min(P::Scalar::ONE);
+    let (u, v) = (ab / m, (p - a) / m);
+    let t = (v.dot(u) / u.length_squared())
+        .max(P::Scalar::ZERO)
+        .min(P::Scalar::ONE);
     p.distance(a + ab * t)
 }

@@ -69,6 +69,8 @@ pub(super) trait Control<P: Vector>: Vector<Scalar = P::Scalar> {
     /// derivatives `h1`, `h2` of the polynomial of the control points (for a rational
     /// curve `R = A/w`: `R' = (A' - w'R)/w`, `R'' = (A'' - 2w'R' - w''R)/w`).
     fn derivatives(h: Self, h1: Self, h2: Self) -> (P, P);
+    /// The control point of the curve scaled by `factor` (a rational one's weight stays).
+    fn scaled(self, factor: P::Scalar) -> Self;
 }
 
 impl<P: Vector> Control<P> for P {
@@ -85,6 +87,11 @@ impl<P: Vector> Control<P> for P {
     #[inline]
     fn derivatives(_: P, h1: P, h2: P) -> (P, P) {
         (h1, h2)
+    }
+
+    #[inline]
+    fn scaled(self, factor: P::Scalar) -> P {
+        self * factor
     }
 }
 
@@ -106,6 +113,14 @@ impl<P: Vector> Control<P> for Homogeneous<P> {
         let r1 = (h1.wp - r * h1.w) * inv;
         let r2 = (h2.wp - r1 * (h1.w + h1.w) - r * h2.w) * inv;
         (r1, r2)
+    }
+
+    #[inline]
+    fn scaled(self, factor: P::Scalar) -> Self {
+        Homogeneous {
+            wp: self.wp * factor,
+            w: self.w,
+        }
     }
 }
 
@@ -129,6 +144,23 @@ pub(super) fn flatten_high_degree<P: Vector, H: Control<P>>(
         let p = h.point();
         (0..P::DIM).fold(m, |m, d| m.max(p.component(d).abs()))
     });
+    if let Some(factor) = super::extreme_factor(size.to_f64()) {
+        // Coordinates whose squares overflow or underflow: the curve scaled by a power
+        // of two (exact), its vertices scaled back, the last one the end exactly.
+        let factor = P::Scalar::from_f64(factor);
+        let scaled: Vec<H> = points.iter().map(|&h| h.scaled(factor)).collect();
+        let start = out.points.len();
+        let tol = (tol * factor).max(P::Scalar::min_positive_value());
+        flatten_high_degree(&scaled, tol, offset, scale, out);
+        let back = P::Scalar::ONE / factor;
+        for p in &mut out.points[start..] {
+            *p = *p * back;
+        }
+        if let Some(end) = out.points.last_mut() {
+            *end = last;
+        }
+        return;
+    }
     let tol = tol.max(P::Scalar::from_f64(1024.0) * P::Scalar::epsilon() * size);
     // Within the tolerance of its chord already (straight pieces, short curves).
     if factored_within(points, first, last, tol) || hull_distance(points, first, last) <= tol {
