@@ -540,9 +540,11 @@ fn flattener_tolerance_is_relative_to_the_curve() {
 /// coordinates overflow or underflow): the tolerance is still honoured, measured on the
 /// curve and polyline scaled back into range by the same power of two (exact), instead of
 /// one segment passing an overflowed flat test (a curve 10³⁰⁰ across took one segment
-/// 10²⁹⁹ off). Splines of such curves flatten the same way.
+/// 10²⁹⁹ off). Splines of such curves flatten the same way, and arc lengths (plane
+/// cubics, the generic polynomial path, B-splines, NURBS) are the scaled curve's, scaled
+/// back, instead of infinite or zero.
 #[test]
-fn extreme_coordinates_are_flattened_within_the_tolerance() {
+fn extreme_coordinates_are_flattened_and_measured() {
     let mut next = common::uniform(0x5CA1_AB1E_0BAD_F00D);
     for i in 0..120 {
         let e = if i % 2 == 0 {
@@ -633,6 +635,40 @@ fn extreme_coordinates_are_flattened_within_the_tolerance() {
         let big = CubicBez::new(unit[0] * scale, unit[1] * scale, unit[2] * scale, unit[3] * scale);
         let (l, lb) = (cubic.arclen(1e-12), big.arclen(1e-12 * scale) * back);
         assert!((l - lb).abs() <= 1e-11, "arc length at 2^{e}: {lb} against {l}");
+        // The arc lengths of the generic polynomial path (a degree-5 Bezier, a 3-D cubic,
+        // a B-spline through its Bezier pieces) and of the NURBS's numerical one.
+        let quintic = inbetween::Bezier::new(unit.clone()).unwrap();
+        let space: Vec<DVec3> = unit[..4].iter().map(|p| p.extend(p.x * p.y)).collect();
+        let space = inbetween::Bezier::new(space).unwrap();
+        let spline = inbetween::spline::BSpline::clamped(3, unit.clone()).unwrap();
+        let pairs: [(f64, f64); 4] = [
+            (
+                quintic.arclen(1e-12),
+                inbetween::Bezier::new(unit.iter().map(|&p| p * scale).collect())
+                    .unwrap()
+                    .arclen(1e-12 * scale),
+            ),
+            (
+                space.arclen(1e-12),
+                inbetween::Bezier::new(space.points().iter().map(|&p| p * scale).collect())
+                    .unwrap()
+                    .arclen(1e-12 * scale),
+            ),
+            (
+                spline.arclen(1e-12),
+                inbetween::spline::BSpline::clamped(3, unit.iter().map(|&p| p * scale).collect())
+                    .unwrap()
+                    .arclen(1e-12 * scale),
+            ),
+            (conic(1.0).arclen(1e-12), conic(scale).arclen(1e-12 * scale)),
+        ];
+        for (k, (l, big)) in pairs.into_iter().enumerate() {
+            assert!(
+                l > 0.1 && (big * back - l).abs() <= 1e-11,
+                "length {k} at 2^{e}: {} against {l}",
+                big * back
+            );
+        }
         // And the deviation function itself measures in range: the same figure unscaled.
         let direct = draw::deviation(&conic(scale), &out).distance * back;
         assert!((direct - d).abs() <= 1e-9 * d, "{direct:e} against {d:e}");

@@ -146,13 +146,72 @@ pub fn polynomial_speed_integral<C: Differentiable + ?Sized>(
     let degree = degree.min(MAX_POLYNOMIAL_DEGREE);
     let speed = SpeedZeros::new(curve, degree, t0, t1);
     let (a, b) = (t0.to_f64(), t1.to_f64());
-    // An upper bound of the length, (b - a) max √p, sets the rounding floor.
     let (h, m) = ((b - a) * 0.5, (a + b) * 0.5);
     let max_p = speed.max_on_disk(m, h);
+    // A squared speed beyond 2^±800 (coordinates beyond about 10^±120, or underflowed
+    // to zero): its squares overflow or underflow, so the integral is of the curve
+    // scaled by a power of two, scaled back (exact). The derivatives' own size decides.
+    if !(max_p < 2f64.powi(800)) || max_p < 2f64.powi(-800) {
+        let v = taylor_of_derivative(curve, degree, ScalarOf::<C>::from_f64(m));
+        let size = v[..degree]
+            .iter()
+            .fold(0.0f64, |s, vi| s.max(vi.max_abs_component().to_f64()));
+        if let Some(factor) = crate::draw::extreme_factor(size) {
+            let factor = ScalarOf::<C>::from_f64(factor);
+            let scaled = ScaledCurve { curve, factor };
+            let speed = SpeedZeros::new(&scaled, degree, t0, t1);
+            let max_p = speed.max_on_disk(m, h);
+            return speed_integral_in_range(&scaled, degree, &speed, max_p, (a, b), accuracy * factor)
+                / factor;
+        }
+    }
+    speed_integral_in_range(curve, degree, &speed, max_p, (a, b), accuracy)
+}
+
+/// The rest of [`polynomial_speed_integral`], once the squared speed is in range:
+/// `max_p` bounds it on the disk about `[a, b]`.
+fn speed_integral_in_range<C: Differentiable + ?Sized>(
+    curve: &C,
+    degree: usize,
+    speed: &SpeedZeros,
+    max_p: f64,
+    (a, b): (f64, f64),
+    accuracy: ScalarOf<C>,
+) -> ScalarOf<C> {
+    // An upper bound of the length, (b - a) max √p, sets the rounding floor.
     let floor = ScalarOf::<C>::epsilon().to_f64() * 64.0 * (b - a) * max_p.sqrt();
     let tol = accuracy.abs().to_f64().max(floor).max(f64::MIN_POSITIVE);
     let mut budget = 4096usize;
-    polynomial_rec(curve, degree, &speed, a, b, tol, &mut budget)
+    polynomial_rec(curve, degree, speed, a, b, tol, &mut budget)
+}
+
+/// A curve scaled by `factor` about the origin (for `polynomial_speed_integral` at
+/// extreme coordinates; a power of two, so the scaling is exact).
+struct ScaledCurve<'a, C: ?Sized + Curve> {
+    curve: &'a C,
+    factor: ScalarOf<C>,
+}
+
+impl<C: ?Sized + Curve> Curve for ScaledCurve<'_, C> {
+    type Point = C::Point;
+    fn eval(&self, t: ScalarOf<C>) -> C::Point {
+        self.curve.eval(t) * self.factor
+    }
+    fn domain(&self) -> (ScalarOf<C>, ScalarOf<C>) {
+        self.curve.domain()
+    }
+}
+
+impl<C: ?Sized + Differentiable> Differentiable for ScaledCurve<'_, C> {
+    fn derivative(&self, t: ScalarOf<C>, order: usize) -> C::Point {
+        self.curve.derivative(t, order) * self.factor
+    }
+    fn max_derivative_order(&self) -> usize {
+        self.curve.max_derivative_order()
+    }
+    fn polynomial_degree(&self) -> Option<usize> {
+        self.curve.polynomial_degree()
+    }
 }
 
 /// [`polynomial_speed_integral`] for a plane cubic given by its power-form
