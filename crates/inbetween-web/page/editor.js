@@ -130,15 +130,15 @@
       const k = ib.keys();
       return [k[0][0], k[k.length - 1][0]];
     };
-    const toTrack = ([t, v]) => {
-      const [t0, t1] = span();
+    // (`toTrack` and `fromTrack` take the span where a caller maps many points, so the
+    // keys are read once, not once a point.)
+    const toTrack = ([t, v], [t0, t1] = span()) => {
       return [
         frame.left + ((t - t0) / (t1 - t0)) * (frame.right - frame.left),
         frame.bottom - ((v - frame.v0) / (frame.v1 - frame.v0)) * (frame.bottom - frame.top),
       ];
     };
-    const fromTrack = ([px, py]) => {
-      const [t0, t1] = span();
+    const fromTrack = ([px, py], [t0, t1] = span()) => {
       return [
         t0 + ((px - frame.left) / (frame.right - frame.left)) * (t1 - t0),
         frame.v0 + ((frame.bottom - py) / (frame.bottom - frame.top)) * (frame.v1 - frame.v0),
@@ -237,26 +237,28 @@
     function drawTrack() {
       const g = track.getContext("2d");
       g.clearRect(0, 0, track.width, track.height);
-      const [t0, t1] = span();
+      const frameSpan = span();
+      const [t0, t1] = frameSpan;
+      const place = (p) => toTrack(p, frameSpan);
       g.font = "12px system-ui, sans-serif";
       g.fillStyle = "#475063";
       g.setLineDash([3, 4]);
       for (const v of [0, 1]) {
-        const [, y] = toTrack([t0, v]);
+        const [, y] = place([t0, v]);
         path(g, [[frame.left, y], [frame.right, y]], "#c3c9d4", 1);
         g.fillText(v.toFixed(0), 20, y + 4);
       }
       g.setLineDash([]);
       for (let s = Math.ceil(t0); s <= t1; s += 1) {
-        const [x] = toTrack([s, 0]);
+        const [x] = place([s, 0]);
         g.fillText(`${s} s`, x - 8, frame.bottom + 16);
       }
-      path(g, ib.sampleTrack(400).map(toTrack), "#1f5fbf", 2);
-      const [hx] = toTrack([state.time, 0]);
+      path(g, ib.sampleTrack(400).map(place), "#1f5fbf", 2);
+      const [hx] = place([state.time, 0]);
       path(g, [[hx, frame.top], [hx, frame.bottom]], "#d0312d", 1);
       const keys = ib.keys();
       keys.forEach((k, i) => {
-        const [x, y] = toTrack(k);
+        const [x, y] = place(k);
         g.beginPath();
         g.moveTo(x, y - 7);
         g.lineTo(x + 7, y);
@@ -325,6 +327,21 @@
       return ib.setMode(mode);
     }
 
+    // One pointer step of a drag (`failed`: the edit's refusal, or null). A drag is one
+    // edit for undo: its checkpoint, taken as it starts, is dropped at its end if no step
+    // took.
+    const dragStep = (failed) => {
+      state.changed ||= !failed;
+      state.typed &&= !!failed;
+      report(failed);
+      render();
+    };
+    const endDragOf = (field) => () => {
+      if (state[field] !== null && !state.changed) ib.forget();
+      state[field] = null;
+      render();
+    };
+
     // --- Curve pointer handling ---------------------------------------------------
     curve.addEventListener("pointerdown", (e) => {
       const p = at(curve, e);
@@ -344,17 +361,9 @@
     curve.addEventListener("pointermove", (e) => {
       if (state.dragPoint === null) return;
       const [x, y] = at(curve, e);
-      const failed = ib.drag(state.dragPoint, x, y);
-      state.changed ||= !failed;
-      state.typed &&= !!failed;
-      report(failed);
-      render();
+      dragStep(ib.drag(state.dragPoint, x, y));
     });
-    const endDrag = () => {
-      if (state.dragPoint !== null && !state.changed) ib.forget();
-      state.dragPoint = null;
-      render();
-    };
+    const endDrag = endDragOf("dragPoint");
     curve.addEventListener("pointerup", endDrag);
     curve.addEventListener("pointercancel", endDrag);
     curve.addEventListener("dblclick", (e) => {
@@ -366,7 +375,8 @@
     // --- Track pointer handling ---------------------------------------------------
     track.addEventListener("pointerdown", (e) => {
       const p = at(track, e);
-      const i = nearestIndex(ib.keys().map(toTrack), p, 9);
+      const frameSpan = span();
+      const i = nearestIndex(ib.keys().map((k) => toTrack(k, frameSpan)), p, 9);
       if (i < 0) return;
       if (e.shiftKey) {
         undoable(() => ib.removeKey(i));
@@ -374,7 +384,7 @@
       }
       ib.checkpoint();
       state.changed = false;
-      state.dragKey = { index: i, span: span() };
+      state.dragKey = { index: i, span: frameSpan };
       track.setPointerCapture(e.pointerId);
       render();
     });
@@ -382,25 +392,16 @@
       if (state.dragKey === null) return;
       // The frame stays as it was when the drag began, so moving an end key does not
       // slide the axis under the pointer.
-      const [t0, t1] = state.dragKey.span;
-      const [px, py] = at(track, e);
-      const t = t0 + ((px - frame.left) / (frame.right - frame.left)) * (t1 - t0);
-      const [, v] = fromTrack([px, py]);
-      const failed = ib.moveKey(state.dragKey.index, t, v);
-      state.changed ||= !failed;
-      report(failed);
-      render();
+      const [t, v] = fromTrack(at(track, e), state.dragKey.span);
+      dragStep(ib.moveKey(state.dragKey.index, t, v));
     });
-    const endKeyDrag = () => {
-      if (state.dragKey !== null && !state.changed) ib.forget();
-      state.dragKey = null;
-      render();
-    };
+    const endKeyDrag = endDragOf("dragKey");
     track.addEventListener("pointerup", endKeyDrag);
     track.addEventListener("pointercancel", endKeyDrag);
     track.addEventListener("dblclick", (e) => {
       const p = at(track, e);
-      if (nearestIndex(ib.keys().map(toTrack), p, 9) >= 0) return;
+      const frameSpan = span();
+      if (nearestIndex(ib.keys().map((k) => toTrack(k, frameSpan)), p, 9) >= 0) return;
       undoable(() => ib.insertKey(fromTrack(p)[0]));
     });
 

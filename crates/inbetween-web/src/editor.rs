@@ -529,7 +529,8 @@ impl Editor {
                     Drawn::Spline(_) => unreachable!("a B-spline draws as a B-spline or a NURBS"),
                 };
                 let rational = self.rational.with_knot(near.t)?;
-                // The new control point is the one whose neighbours both moved.
+                // Boehm's insertion keeps the points before the knot's span and replaces
+                // the next p by p + 1: the first point that differs is where it added one.
                 let index = rational
                     .control
                     .iter()
