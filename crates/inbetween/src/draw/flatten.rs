@@ -375,12 +375,18 @@ fn flatten_scaled<P: Vector>(
     let start = out.points.len();
     let tol = (tol * factor).max(P::Scalar::min_positive_value());
     scaled.flatten_into(tol, offset, scale, out);
+    scale_back(out, start, factor, curve.p3);
+}
+
+/// Undoes the scaling by `factor` of the vertices appended from `start` (exact for a
+/// power of two), the last one set to the curve's own `end`.
+pub(super) fn scale_back<P: Vector>(out: &mut Polyline<P>, start: usize, factor: P::Scalar, end: P) {
     let back = P::Scalar::ONE / factor;
     for p in &mut out.points[start..] {
         *p = *p * back;
     }
     if let Some(last) = out.points.last_mut() {
-        *last = curve.p3;
+        *last = end;
     }
 }
 
@@ -664,9 +670,9 @@ fn plan_flat<P: Vector>(this: &CubicBez<P>, tol: P::Scalar) -> Result<Front<P>, 
     // a segment with it: the pieces are proven within the tolerance less that, and the
     // floor includes twice it.
     let size = size_of(this);
-    // Outside [2⁻⁴⁰⁰, 2⁴⁰⁰] (`EXTREME`, as `extreme_factor` and the lanes of
-    // `plane_fronts4` decide it); zero (a point) and non-finite sizes are not.
-    if (size > EXTREME || (size < 1.0 / EXTREME && size > 0.0)) && size.is_finite() {
+    // Outside [2⁻⁴⁰⁰, 2⁴⁰⁰] (`EXTREME`, as the lanes of `plane_fronts4` decide it too);
+    // zero (a point) and non-finite sizes are not.
+    if extreme_factor(size).is_some() {
         return Ok(Front::Extreme(tol));
     }
     let narrow = P::Scalar::epsilon().to_f64();

@@ -152,13 +152,7 @@ pub(super) fn flatten_high_degree<P: Vector, H: Control<P>>(
         let start = out.points.len();
         let tol = (tol * factor).max(P::Scalar::min_positive_value());
         flatten_high_degree(&scaled, tol, offset, scale, out);
-        let back = P::Scalar::ONE / factor;
-        for p in &mut out.points[start..] {
-            *p = *p * back;
-        }
-        if let Some(end) = out.points.last_mut() {
-            *end = last;
-        }
+        super::scale_back(out, start, factor, last);
         return;
     }
     let tol = tol.max(P::Scalar::from_f64(1024.0) * P::Scalar::epsilon() * size);
