@@ -115,7 +115,7 @@ pub trait Differentiable: Curve {
     /// (negative when `t1 < t0`), within `accuracy`: by
     /// [`polynomial_speed_integral`](crate::measure::polynomial_speed_integral) when
     /// [`polynomial_degree`](Differentiable::polynomial_degree) is known, else by adaptive
-    /// Gauss-Kronrod ([`integrate`](crate::measure::integrate)). Piecewise curves
+    /// Gauss-Kronrod ([`adaptive_speed_integral`](crate::measure::adaptive_speed_integral)). Piecewise curves
     /// override it to sum their pieces. [`ArcLength`](crate::measure::ArcLength) is the
     /// interface to call.
     fn speed_integral(
@@ -128,8 +128,7 @@ pub trait Differentiable: Curve {
             Some(d) if d <= crate::measure::MAX_POLYNOMIAL_DEGREE => {
                 crate::measure::polynomial_speed_integral(self, d, t0, t1, accuracy)
             }
-            // (`length` scales by the largest component: no overflow of the squares.)
-            _ => crate::measure::integrate(&|t| self.derivative(t, 1).length(), t0, t1, accuracy),
+            _ => crate::measure::adaptive_speed_integral(self, t0, t1, accuracy),
         }
     }
 

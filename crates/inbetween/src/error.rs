@@ -108,6 +108,20 @@ pub enum Error {
         /// Its value.
         value: f64,
     },
+    /// A NURBS weight so much smaller than the largest that their ratio leaves the
+    /// floating-point range (the curve is computed with the weights scaled so that the
+    /// largest is near 1, and this one would vanish).
+    #[error(
+        "weight {index} ({value:?}) is too small next to the largest weight ({largest:?}): their ratio must stay within the floating-point range"
+    )]
+    WeightRatio {
+        /// Index of the weight.
+        index: usize,
+        /// Its value.
+        value: f64,
+        /// The largest weight.
+        largest: f64,
+    },
     /// Periodic data must end where it starts.
     #[error("periodic data must end with the value it starts with (first and last values differ)")]
     PeriodicMismatch,

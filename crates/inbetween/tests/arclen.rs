@@ -289,3 +289,71 @@ fn plane_cubic_path_agrees_with_the_general_routine() {
         );
     }
 }
+
+/// Rational quadratics (conics) against 30-digit quadrature (tests/data/conic_arclen.json,
+/// made by tests/data/make_conic_arclen.py), middle weights from 1e-5 to 1e12: a heavy
+/// weight runs most of each leg within about 1/w of an end, where the nodes of a
+/// quadrature over the whole range see a still curve (weights of 1e12 used to measure
+/// half the length, and of 1e8 missed 1e-9 by 30 times), and the end near t = 1 is only
+/// resolved in a parameter measured from it.
+#[test]
+fn conic_lengths_match_mpmath_for_light_and_heavy_weights() {
+    use inbetween::spline::Nurbs;
+    let doc: Value = serde_json::from_str(include_str!("data/conic_arclen.json")).unwrap();
+    let cases = doc["cases"].as_array().unwrap();
+    assert!(cases.len() >= 20);
+    for case in cases {
+        let name = case["name"].as_str().unwrap();
+        let w = case["weight"].as_f64().unwrap();
+        let p: Vec<Vec<f64>> = serde_json::from_value(case["points"].clone()).unwrap();
+        let want: f64 = case["length"].as_str().unwrap().parse().unwrap();
+        let want_sub: f64 = case["sub_length"].as_str().unwrap().parse().unwrap();
+        let (t0, t1) = (case["t0"].as_f64().unwrap(), case["t1"].as_f64().unwrap());
+        let lengths: Box<dyn Fn(f64) -> (f64, f64)> = if p[0].len() == 2 {
+            let q: Vec<DVec2> = p.iter().map(|v| DVec2::new(v[0], v[1])).collect();
+            let n = Nurbs::conic(q[0], q[1], q[2], w).unwrap();
+            Box::new(move |acc| (n.arclen(acc), n.arclen_range(t0, t1, acc)))
+        } else {
+            let q: Vec<DVec3> = p.iter().map(|v| DVec3::new(v[0], v[1], v[2])).collect();
+            let n = Nurbs::conic(q[0], q[1], q[2], w).unwrap();
+            Box::new(move |acc| (n.arclen(acc), n.arclen_range(t0, t1, acc)))
+        };
+        for accuracy in [1e-3, 1e-6, 1e-9] {
+            let floor = 64.0 * f64::EPSILON * want;
+            let (got, sub) = lengths(accuracy);
+            assert!(
+                (got - want).abs() <= accuracy + floor,
+                "{name} @ {accuracy}: {got} vs {want} (err {:e})",
+                (got - want).abs()
+            );
+            assert!(
+                (sub - want_sub).abs() <= accuracy + floor,
+                "{name} {t0}..{t1} @ {accuracy}: {sub} vs {want_sub} (err {:e})",
+                (sub - want_sub).abs()
+            );
+        }
+    }
+}
+
+/// The same conic, its weights scaled by 2^±530 (beyond the square root of the largest
+/// `f64`), measures as it does unscaled: the stored weights are brought to about 1.
+#[test]
+fn nurbs_length_does_not_depend_on_the_weights_scale() {
+    use inbetween::spline::Nurbs;
+    let p = vec![
+        DVec2::new(-3.0, 1.0),
+        DVec2::new(40.0, 70.0),
+        DVec2::new(90.0, -5.0),
+        DVec2::new(120.0, 30.0),
+    ];
+    let knots = vec![0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0];
+    let base = Nurbs::new(2, p.clone(), vec![1.0, 3.0, 0.5, 1.0], knots.clone()).unwrap();
+    let want = base.arclen(1e-10);
+    for scale in [2f64.powi(530), 2f64.powi(-530), 1e300, 1e-300, 1e160] {
+        let weights: Vec<f64> = [1.0, 3.0, 0.5, 1.0].iter().map(|w| w * scale).collect();
+        let n = Nurbs::new(2, p.clone(), weights.clone(), knots.clone()).unwrap();
+        assert_eq!(n.weights(), weights, "the weights read back as given");
+        let got = n.arclen(1e-10);
+        assert!((got - want).abs() < 1e-9, "scale {scale:e}: {got} vs {want}");
+    }
+}

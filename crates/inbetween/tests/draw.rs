@@ -1139,3 +1139,46 @@ fn nurbs_flatten_hard_curves() {
     let p = draw::flatten(&far, 1e-6);
     assert!(draw::deviation(&far, &p).distance <= 1e-6);
 }
+
+/// A NURBS's weights are defined up to a common factor, and any factor flattens as 1
+/// does: weights of 10¹⁶⁰ and more used to overflow the proof's products of `w·P`
+/// (one segment, 29 units off at a tolerance of 0.1); now each flattening keeps its
+/// tolerance and takes the segments of the unscaled curve.
+#[test]
+fn nurbs_of_any_weight_scale_flatten_within_the_tolerance() {
+    use inbetween::spline::Nurbs;
+    let p = vec![
+        DVec2::new(0.0, 0.0),
+        DVec2::new(100.0, 0.0),
+        DVec2::new(100.0, 100.0),
+        DVec2::new(-40.0, 160.0),
+    ];
+    let knots = vec![0.0, 0.0, 0.0, 0.5, 1.0, 1.0, 1.0];
+    let weights = [1.0, 0.7, 4.0, 1.0];
+    let segments = |scale: f64| {
+        let w = weights.iter().map(|w| w * scale).collect();
+        let n = Nurbs::new(2, p.clone(), w, knots.clone()).unwrap();
+        let out = draw::flatten(&n, 0.1);
+        let d = draw::deviation(&n, &out).distance;
+        assert!(d <= 0.1, "scale {scale:e}: deviation {d}");
+        out.points.len() - 1
+    };
+    let base = segments(1.0);
+    assert!(base > 10);
+    for scale in [1e160, 1e200, 1e300, 1e-160, 1e-300, 2f64.powi(-1000)] {
+        assert_eq!(segments(scale), base, "scale {scale:e}");
+    }
+    // One weight far above the rest (the editor's property test found 10³⁰⁰): the others
+    // are then stored near 10⁻³⁰⁰, where the flat test's squares of weights underflowed
+    // on both of its sides and passed a span 80 units off as one segment.
+    for heavy in [1e100, 1e200, 1e300] {
+        let w = vec![heavy, 1.0, 1.0, 1.0];
+        let n = Nurbs::new(2, p.clone(), w, knots.clone()).unwrap();
+        let out = draw::flatten(&n, 0.1);
+        let d = draw::deviation(&n, &out).distance;
+        assert!(
+            d <= 0.1 && out.points.len() > 10,
+            "heavy {heavy:e}: deviation {d}"
+        );
+    }
+}

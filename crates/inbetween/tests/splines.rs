@@ -624,3 +624,61 @@ fn nurbs_circle_and_sine_bounding_boxes_are_tight() {
         assert_tight(&format!("sine f={f} φ={phase}"), &s);
     }
 }
+
+/// Weights of any scale: kept exactly as given, the curve the same as at scale 1 (to
+/// rounding), `set_weight` moving the scale without touching the other points, and
+/// clear errors where the ratio of two weights or `w·P` leave the `f64` range.
+#[test]
+fn nurbs_weights_of_any_scale() {
+    let p = vec![
+        DVec2::new(0.0, 0.0),
+        DVec2::new(100.0, 0.0),
+        DVec2::new(100.0, 100.0),
+    ];
+    let knots = vec![0.0, 0.0, 0.0, 1.0, 1.0, 1.0];
+    let base = Nurbs::new(2, p.clone(), vec![1.0, 0.5, 1.0], knots.clone()).unwrap();
+    for scale in [1e300, 1e-300, 1e160, 2f64.powi(-1020), 5e-324 / 0.5] {
+        let weights = vec![scale, 0.5 * scale, scale];
+        let n = Nurbs::new(2, p.clone(), weights.clone(), knots.clone()).unwrap();
+        assert_eq!(n.weights(), weights, "scale {scale:e}");
+        // (w·P / w rounds, as at any weight that is not a power of two.)
+        for (a, b) in n.control().iter().zip(&p) {
+            assert!(a.distance(*b) <= 1e-13, "scale {scale:e}: {a} against {b}");
+        }
+        for i in 0..=16 {
+            let t = i as f64 / 16.0;
+            assert!(n.eval(t).distance(base.eval(t)) < 1e-12, "scale {scale:e} at {t}");
+            let d = n.derivative(t, 1) - base.derivative(t, 1);
+            assert!(d.length() < 1e-10, "scale {scale:e} at {t}");
+        }
+    }
+    // A weight set far above the others rescales the rest exactly; setting it back
+    // gives the curve it started as.
+    let mut n = base.clone();
+    n.set_weight(1, 1e250).unwrap();
+    assert_eq!(n.weights(), vec![1.0, 1e250, 1.0]);
+    assert_eq!(n.control(), p);
+    assert!(n.eval(0.5).distance(DVec2::new(100.0, 0.0)) < 1e-200);
+    n.set_weight(1, 0.5).unwrap();
+    assert_eq!(n, base);
+    // A ratio beyond the range, and w·P past the largest f64: errors, the curve unchanged.
+    assert!(matches!(
+        Nurbs::new(2, p.clone(), vec![1e300, 1.0, 1e-300], knots.clone()),
+        Err(Error::WeightRatio { index: 2, .. })
+    ));
+    assert!(matches!(
+        n.set_weight(0, 1e-310),
+        Err(Error::WeightRatio { index: 0, .. })
+    ));
+    assert!(matches!(
+        n.set_weight(1, 1e-310),
+        Err(Error::WeightRatio { index: 1, .. })
+    ));
+    assert_eq!(n, base);
+    let far = vec![DVec2::new(1.5e308, 0.0), DVec2::ZERO, DVec2::ONE];
+    assert!(matches!(
+        Nurbs::new(2, far.clone(), vec![1.5, 1.0, 1.0], knots.clone()),
+        Err(Error::NonFiniteAt { index: 0, .. })
+    ));
+    assert!(Nurbs::new(2, far, vec![1.0, 1.0, 1.0], knots).is_ok());
+}

@@ -238,9 +238,14 @@ fn path_of(e: &CurveError, list: &str, knots: &str) -> String {
             name: "weight",
             index,
         }
-        | CurveError::NonPositiveWeight { index, .. } => {
+        | CurveError::NonPositiveWeight { index, .. }
+        | CurveError::WeightRatio { index, .. } => {
             format!("weights[{index}]")
         }
+        CurveError::NonFiniteAt {
+            name: "weighted control point",
+            index,
+        } => format!("{list}[{index}]"),
         CurveError::NonFiniteAt { index, .. } => format!("{knots}[{index}]"),
         CurveError::WrongCount { name, .. } => name
             .split_whitespace()
@@ -443,13 +448,15 @@ pub(super) fn arc(spec: &ArcSpec, file: &str) -> Result<Loaded<DVec2>> {
 pub(super) fn conic<P: Coords>(spec: &ConicSpec, file: &str) -> Result<Loaded<P>> {
     let pt = |p: &Point| P::from_coords(&p.0);
     let n = Nurbs::conic(pt(&spec.p0), pt(&spec.p1), pt(&spec.p2), spec.weight).map_err(|source| {
-        let path = if matches!(
-            source,
-            CurveError::NonPositiveWeight { .. } | CurveError::NonFiniteAt { .. }
-        ) {
-            "weight"
-        } else {
-            "."
+        let path = match source {
+            CurveError::NonFiniteAt {
+                name: "weighted control point",
+                index,
+            } => ["p0", "p1", "p2"].get(index).copied().unwrap_or("."),
+            CurveError::NonPositiveWeight { .. }
+            | CurveError::NonFiniteAt { .. }
+            | CurveError::WeightRatio { .. } => "weight",
+            _ => ".",
         };
         Error::Curve {
             file: file.into(),

@@ -6,8 +6,10 @@
 //! [`polynomial_speed_integral`]: Gauss-Legendre rules whose order comes from an
 //! a-priori error bound, from the complex zeros of the squared speed (so the result is
 //! provably within the accuracy, and no work is spent on error estimates). Other curves
-//! (circles, sines, NURBS, closures) use adaptive Gauss-Kronrod ([`integrate`]). Both
-//! are tested against 30-digit quadrature (`tests/data/arclen.json`).
+//! (circles, sines, NURBS, closures) use globally adaptive Gauss-Kronrod whose pieces
+//! must also be no shorter than their chords ([`adaptive_speed_integral`]; NURBS span
+//! by span, each span's second half in a reversed parameter). Both are tested against
+//! 30-digit quadrature (`tests/data/arclen.json`, `tests/data/conic_arclen.json`).
 
 use crate::curve::{Curve, Differentiable, ScalarOf};
 #[allow(unused_imports)]
@@ -99,8 +101,155 @@ pub fn integrate<S: Scalar>(f: &impl Fn(S) -> S, a: S, b: S, accuracy: S) -> S {
     rec(f, a, m, half, &mut budget) + rec(f, m, b, half, &mut budget)
 }
 
+/// The most pieces [`adaptive_speed_integral`] splits a range into.
+const MAX_LENGTH_PIECES: usize = 20_000;
+
+/// A piece of [`adaptive_speed_integral`]: its range, end points, Kronrod value and
+/// error bound.
+struct LengthPiece<S: Scalar, P> {
+    a: S,
+    b: S,
+    pa: P,
+    pb: P,
+    value: S,
+    error: f64,
+}
+
+impl<S: Scalar, P> PartialEq for LengthPiece<S, P> {
+    fn eq(&self, other: &Self) -> bool {
+        self.error.total_cmp(&other.error).is_eq()
+    }
+}
+impl<S: Scalar, P> Eq for LengthPiece<S, P> {}
+impl<S: Scalar, P> PartialOrd for LengthPiece<S, P> {
+    fn partial_cmp(&self, other: &Self) -> Option<std::cmp::Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl<S: Scalar, P> Ord for LengthPiece<S, P> {
+    fn cmp(&self, other: &Self) -> std::cmp::Ordering {
+        self.error.total_cmp(&other.error)
+    }
+}
+
+/// The arc length `∫ |Q'(t)| dt` over `[t0, t1]` of any differentiable curve, within
+/// `accuracy`, by globally adaptive Gauss-Kronrod quadrature (the 15-point Kronrod rule
+/// and its 7-point Gauss rule): the piece with the largest error estimate is halved
+/// until the estimates sum to at most `accuracy` (floored at 64 ulp of the length), or
+/// until 20,000 pieces.
+///
+/// A piece's estimate is the larger of QUADPACK's `|K - G|` and the amount by which its
+/// value falls short of its chord `|Q(b) - Q(a)|`, which no length can: where the speed
+/// is concentrated between the nodes (a NURBS with a weight of `10⁸` next to weights of
+/// 1 runs most of a leg within `10⁻⁸` of its end), the nodes alone would see a still
+/// curve and both rules agree on nothing, but the chord does not. (Rational curves,
+/// circles, sines and closures take this; polynomial ones
+/// [`polynomial_speed_integral`], whose bound is a proof.)
+///
+/// ```
+/// use inbetween::{measure, spline::Nurbs};
+/// use glam::DVec2;
+/// // A heavy middle weight pulls the conic onto its control polygon, two legs of 100.
+/// let p = [DVec2::ZERO, DVec2::new(100.0, 0.0), DVec2::new(100.0, 100.0)];
+/// let corner = Nurbs::conic(p[0], p[1], p[2], 1e12).unwrap();
+/// let l = measure::adaptive_speed_integral(&corner, 0.0, 1.0, 1e-9);
+/// assert!((l - 200.0).abs() < 1e-6);
+/// ```
+pub fn adaptive_speed_integral<C: Differentiable + ?Sized>(
+    curve: &C,
+    t0: ScalarOf<C>,
+    t1: ScalarOf<C>,
+    accuracy: ScalarOf<C>,
+) -> ScalarOf<C> {
+    speed_integral_from(curve, t0, t1, accuracy, false)
+}
+
+/// [`adaptive_speed_integral`], starting from one piece where `whole` (for ranges known
+/// to hold no closed loop, whose chord would be zero: the halves of a NURBS's spans)
+/// rather than two.
+pub(crate) fn speed_integral_from<C: Differentiable + ?Sized>(
+    curve: &C,
+    t0: ScalarOf<C>,
+    t1: ScalarOf<C>,
+    accuracy: ScalarOf<C>,
+    whole: bool,
+) -> ScalarOf<C> {
+    type S<C> = ScalarOf<C>;
+    if t1 < t0 {
+        return -speed_integral_from(curve, t1, t0, accuracy, whole);
+    }
+    if !(t1 > t0) {
+        return S::<C>::ZERO;
+    }
+    // (`length` scales by the largest component: no overflow of the squares.)
+    let speed = |t: S<C>| curve.derivative(t, 1).length();
+    let piece = |a: S<C>, b: S<C>, pa: C::Point, pb: C::Point| {
+        let (k, g) = gauss_kronrod(&speed, a, b);
+        let chord = (pb - pa).length();
+        // Below a few ulps of the piece's own value the difference is rounding noise; a
+        // piece too short to halve is taken as it is.
+        let noise = S::<C>::epsilon() * S::<C>::from_f64(64.0) * k.abs().max(chord);
+        let tiny = !((b - a).abs() > S::<C>::epsilon() * (a.abs() + b.abs()) * S::<C>::from_f64(4.0));
+        let error = (k - g).abs().max(chord - k);
+        let error = if tiny || error <= noise {
+            0.0
+        } else {
+            error.to_f64()
+        };
+        // (A piece too short to halve whose rules disagree is a speed spike narrower than
+        // the parameter's rounding: its chord, no longer than the curve, is the estimate.)
+        let value = if tiny && (k - g).abs() > noise { chord } else { k };
+        LengthPiece {
+            a,
+            b,
+            pa,
+            pb,
+            value,
+            error: if error.is_nan() { 0.0 } else { error },
+        }
+    };
+    let tol = accuracy.abs().to_f64().max(S::<C>::epsilon().to_f64() * 16.0);
+    let (p0, p1) = (curve.eval(t0), curve.eval(t1));
+    let mut heap = std::collections::BinaryHeap::with_capacity(64);
+    if whole {
+        heap.push(piece(t0, t1, p0, p1));
+    } else {
+        let mid = (t0 + t1) * S::<C>::from_f64(0.5);
+        let pm = curve.eval(mid);
+        heap.push(piece(t0, mid, p0, pm));
+        heap.push(piece(mid, t1, pm, p1));
+    }
+    let mut error: f64 = heap.iter().map(|p| p.error).sum();
+    while heap.len() < MAX_LENGTH_PIECES {
+        if error <= tol {
+            // (The running sum drifts with its subtractions: confirm it.)
+            error = heap.iter().map(|p| p.error).sum();
+            let length: f64 = heap.iter().map(|p| p.value.to_f64()).sum();
+            if error <= tol.max(f64::EPSILON * 64.0 * length.abs()) {
+                break;
+            }
+        }
+        let Some(worst) = heap.pop() else { break };
+        if worst.error == 0.0 {
+            heap.push(worst);
+            break;
+        }
+        let m = (worst.a + worst.b) * S::<C>::from_f64(0.5);
+        let pm = curve.eval(m);
+        let (left, right) = (piece(worst.a, m, worst.pa, pm), piece(m, worst.b, pm, worst.pb));
+        error += left.error + right.error - worst.error;
+        heap.push(left);
+        heap.push(right);
+    }
+    // Summed in the order of the parameter (the heap's order would sum large and small
+    // values in no order).
+    let mut pieces = heap.into_vec();
+    pieces.sort_by(|x, y| x.a.partial_cmp(&y.a).unwrap_or(std::cmp::Ordering::Equal));
+    pieces.iter().fold(S::<C>::ZERO, |sum, p| sum + p.value)
+}
+
 /// The largest degree [`polynomial_speed_integral`] handles (higher degrees use
-/// [`integrate`]).
+/// [`adaptive_speed_integral`]).
 pub const MAX_POLYNOMIAL_DEGREE: usize = 8;
 
 /// The arc length `∫ |Q'(t)| dt` over `[t0, t1]` of a curve that is one polynomial of

@@ -10,6 +10,7 @@ use crate::vector::{Float, FloatConst, ToPrimitive};
 use crate::vector::{Scalar, Vector, Vector2};
 
 use super::BSpline;
+use crate::curves::Bezier;
 
 /// A point in homogeneous coordinates `(w·P, w)`: the control points of a NURBS are
 /// these, and the curve is the ordinary B-spline of them, projected by dividing by `w`.
@@ -134,9 +135,67 @@ impl<P: Vector> Vector for Homogeneous<P> {
 ///     assert!((p.distance(DVec2::new(1.0, 2.0)) - 3.0).abs() < 1e-12);
 /// }
 /// ```
+///
+/// Weights are defined up to a common factor (the curve is the same for `wᵢ` and
+/// `c·wᵢ`). Where the largest lies outside `[2⁻¹⁶, 2¹⁶]`, the homogeneous points are
+/// kept with every weight scaled by one power of two (exact) that brings the largest into
+/// `[1, 2)`, so that `w·P` and the flattener's products of them stay in range (weights of
+/// `10¹⁶⁰` used to overflow those products); [`weights`](Self::weights) still returns the
+/// weights as given.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Nurbs<P: Vector> {
     curve: BSpline<Homogeneous<P>>,
+    /// The weights given are the homogeneous weights times `2^weight_exponent`.
+    weight_exponent: i32,
+}
+
+/// The largest weight a NURBS keeps as given (and its inverse the smallest largest
+/// weight); outside, its weights are scaled by a power of two (see [`Nurbs`]).
+const WEIGHT_BAND: f64 = 65536.0;
+
+/// `2^e` as two normal factors (so that `x · f₁ · f₂` is exact wherever its result and
+/// `x` are representable, for `|e| <= 2200`).
+fn pow2_factors(e: i32) -> (f64, f64) {
+    let half = e / 2;
+    (2f64.powi(half), 2f64.powi(e - half))
+}
+
+/// The exponent `e` by which weights whose largest is `largest` are scaled (`w / 2^e`):
+/// 0 within `WEIGHT_BAND`, otherwise the one that brings the largest into `[1, 2)`.
+fn weight_exponent(largest: f64) -> i32 {
+    if (1.0 / WEIGHT_BAND..=WEIGHT_BAND).contains(&largest) || !largest.is_finite() {
+        0
+    } else {
+        largest.log2().floor() as i32
+    }
+}
+
+/// `w / 2^exponent` for weight `index` (positive and finite), or `WeightRatio` where it
+/// vanishes there (below the smallest normal number of the scalar type).
+fn scaled_weight<S: Scalar>(w: S, exponent: i32, index: usize, largest: f64) -> Result<S> {
+    let (f1, f2) = pow2_factors(-exponent);
+    let scaled = S::from_f64(w.to_f64() * f1 * f2);
+    if scaled < S::min_positive_value() {
+        return Err(Error::WeightRatio {
+            index,
+            value: w.to_f64(),
+            largest,
+        });
+    }
+    Ok(scaled)
+}
+
+/// The homogeneous point of control point `index` at its scaled weight `w`, or
+/// `NonFiniteAt` where `w·P` overflows.
+fn weighted<P: Vector>(p: P, w: P::Scalar, index: usize) -> Result<Homogeneous<P>> {
+    let h = Homogeneous::new(p, w);
+    if !(0..P::DIM).all(|d| h.wp.component(d).is_finite()) {
+        return Err(Error::NonFiniteAt {
+            name: "weighted control point",
+            index,
+        });
+    }
+    Ok(h)
 }
 
 impl<P: Vector> Nurbs<P> {
@@ -173,13 +232,17 @@ impl<P: Vector> Nurbs<P> {
             }
         }
         crate::error::check_finite(&control)?;
+        let largest = weights.iter().fold(0.0f64, |m, &w| m.max(Scalar::to_f64(w)));
+        let weight_exponent = weight_exponent(largest);
         let h = control
             .iter()
             .zip(&weights)
-            .map(|(&p, &w)| Homogeneous::new(p, w))
-            .collect();
+            .enumerate()
+            .map(|(index, (&p, &w))| weighted(p, scaled_weight(w, weight_exponent, index, largest)?, index))
+            .collect::<Result<Vec<_>>>()?;
         Ok(Nurbs {
             curve: BSpline::new(degree, h, knots)?,
+            weight_exponent,
         })
     }
 
@@ -204,9 +267,15 @@ impl<P: Vector> Nurbs<P> {
         self.curve.control().iter().map(|h| h.project()).collect()
     }
 
-    /// The weights.
+    /// The weights, as given (the homogeneous points may hold them scaled, see
+    /// [`Nurbs`]).
     pub fn weights(&self) -> Vec<P::Scalar> {
-        self.curve.control().iter().map(|h| h.w).collect()
+        let (f1, f2) = pow2_factors(self.weight_exponent);
+        self.curve
+            .control()
+            .iter()
+            .map(|h| P::Scalar::from_f64(h.w.to_f64() * f1 * f2))
+            .collect()
     }
 
     /// The knot vector.
@@ -214,10 +283,12 @@ impl<P: Vector> Nurbs<P> {
         self.curve.knots()
     }
 
-    /// Changes weight `i`, keeping its control point.
+    /// Changes weight `i`, keeping its control point (and the other points and weights
+    /// exactly: where the weights' scale changes, by a power of two, see [`Nurbs`]).
     ///
     /// # Errors
-    /// `OutOfRange`, `NonFiniteAt` or `NonPositiveWeight`.
+    /// `OutOfRange`, `NonFiniteAt` or `NonPositiveWeight`, and `WeightRatio` where the
+    /// weights' ratios leave the floating-point range; the curve is unchanged then.
     pub fn set_weight(&mut self, i: usize, w: P::Scalar) -> Result<()> {
         if !w.is_finite() {
             return Err(Error::NonFiniteAt {
@@ -241,7 +312,39 @@ impl<P: Vector> Nurbs<P> {
                 len: self.curve.control().len(),
             })?
             .project();
-        self.curve.set_control(i, Homogeneous::new(p, w))
+        let mut weights = self.weights();
+        weights[i] = w;
+        let largest = weights.iter().fold(0.0f64, |m, &w| m.max(Scalar::to_f64(w)));
+        let exponent = weight_exponent(largest);
+        if exponent == self.weight_exponent {
+            let h = weighted(p, scaled_weight(w, exponent, i, largest)?, i)?;
+            return self.curve.set_control(i, h);
+        }
+        // A new scale: every homogeneous point rescaled by the power of two between the
+        // old and new (exact), checked before any is changed.
+        let (f1, f2) = pow2_factors(self.weight_exponent - exponent);
+        let (f1, f2) = (P::Scalar::from_f64(f1), P::Scalar::from_f64(f2));
+        let mut control = Vec::with_capacity(weights.len());
+        for (j, &h) in self.curve.control().iter().enumerate() {
+            control.push(if j == i {
+                weighted(p, scaled_weight(w, exponent, i, largest)?, i)?
+            } else {
+                let w = scaled_weight(weights[j], exponent, j, largest)?;
+                let wp = h.wp * f1 * f2;
+                if !(0..P::DIM).all(|d| wp.component(d).is_finite()) {
+                    return Err(Error::NonFiniteAt {
+                        name: "weighted control point",
+                        index: j,
+                    });
+                }
+                Homogeneous { wp, w }
+            });
+        }
+        for (j, h) in control.into_iter().enumerate() {
+            self.curve.set_control(j, h)?;
+        }
+        self.weight_exponent = exponent;
+        Ok(())
     }
 
     /// The homogeneous B-spline `(Σ Nᵢ wᵢPᵢ, Σ Nᵢ wᵢ)`.
@@ -329,23 +432,112 @@ impl<P: Vector> Curve for Nurbs<P> {
     }
 }
 
+/// Derivative `order` of the rational curve `A/w` from the derivatives `h(k)` of its
+/// homogeneous curve `(A, w)`, by the quotient rule `A⁽ᵏ⁾ = Σᵢ C(k, i) w⁽ⁱ⁾ R⁽ᵏ⁻ⁱ⁾`.
+fn rational_derivative<P: Vector>(h: impl Fn(usize) -> Homogeneous<P>, order: usize) -> P {
+    let h: Vec<Homogeneous<P>> = (0..=order).map(h).collect();
+    let w = h[0].w;
+    let mut c: Vec<P> = Vec::with_capacity(order + 1);
+    for k in 0..=order {
+        let mut v = h[k].wp;
+        for i in 1..=k {
+            v -= c[k - i] * (binomial::<P::Scalar>(k, i) * h[i].w);
+        }
+        c.push(v / w);
+    }
+    c[order]
+}
+
 impl<P: Vector> Differentiable for Nurbs<P> {
     fn derivative(&self, t: P::Scalar, order: usize) -> P {
         // Derivatives of the homogeneous curve, then the rational quotient rule.
-        let h: Vec<Homogeneous<P>> = (0..=order).map(|k| self.curve.derivative(t, k)).collect();
-        let w = h[0].w;
-        let mut c: Vec<P> = Vec::with_capacity(order + 1);
-        for k in 0..=order {
-            let mut v = h[k].wp;
-            for i in 1..=k {
-                v -= c[k - i] * (binomial::<P::Scalar>(k, i) * h[i].w);
-            }
-            c.push(v / w);
-        }
-        c[order]
+        rational_derivative(|k| self.curve.derivative(t, k), order)
     }
     fn max_derivative_order(&self) -> usize {
         self.curve.degree() * 2 + 2
+    }
+
+    /// Span by span, each span's rational Bezier segment in two halves, the second
+    /// reversed (by [`adaptive_speed_integral`](crate::measure::adaptive_speed_integral)
+    /// in each half's own parameter `u`, from one piece): so the end of a span is at `u = 0` of its half,
+    /// where the parameter resolves `10⁻³⁰⁰`, rather than next to 1, where it resolves
+    /// `10⁻¹⁶`. A heavy weight (`10⁸` next to 1) runs most of a leg within `10⁻⁸` of a
+    /// span's end, and its length there cannot be resolved to `10⁻⁹` in a parameter
+    /// near 1.
+    fn speed_integral(&self, t0: P::Scalar, t1: P::Scalar, accuracy: P::Scalar) -> P::Scalar {
+        use crate::measure::speed_integral_from;
+        let zero = P::Scalar::ZERO;
+        if t1 < t0 {
+            return -self.speed_integral(t1, t0, accuracy);
+        }
+        let (a, b) = self.domain();
+        let (t0, t1) = (t0.max(a), t1.min(b));
+        if !(t1 > t0) {
+            return zero;
+        }
+        let beziers = self.curve.to_bezier();
+        let (knots, segments) = (beziers.knots(), beziers.segments());
+        let share = accuracy / P::Scalar::from_usize(2 * segments.len());
+        let half = P::Scalar::from_f64(0.5);
+        let one = P::Scalar::ONE;
+        let mut length = zero;
+        for (i, segment) in segments.iter().enumerate() {
+            let (k0, k1) = (knots[i], knots[i + 1]);
+            let (lo, hi) = (t0.max(k0), t1.min(k1));
+            if !(hi > lo) {
+                continue;
+            }
+            let span = k1 - k0;
+            let (u0, u1) = ((lo - k0) / span, (hi - k0) / span);
+            if u0 < half {
+                length +=
+                    speed_integral_from(&RationalSegment(segment.clone()), u0, u1.min(half), share, true);
+            }
+            if u1 > half {
+                let mut points = segment.points().to_vec();
+                points.reverse();
+                let reversed = RationalSegment(Bezier::new(points).expect("a segment's points, reversed"));
+                length += speed_integral_from(&reversed, one - u1, one - u0.max(half), share, true);
+            }
+        }
+        length
+    }
+}
+
+/// One rational Bezier segment of a NURBS in its own parameter `u` in `[0, 1]` (for
+/// `Nurbs::speed_integral`).
+struct RationalSegment<P: Vector>(Bezier<Homogeneous<P>>);
+
+impl<P: Vector> Curve for RationalSegment<P> {
+    type Point = P;
+    fn eval(&self, u: P::Scalar) -> P {
+        self.0.eval(u).project()
+    }
+    fn domain(&self) -> (P::Scalar, P::Scalar) {
+        (P::Scalar::ZERO, P::Scalar::ONE)
+    }
+}
+
+impl<P: Vector> Differentiable for RationalSegment<P> {
+    fn derivative(&self, u: P::Scalar, order: usize) -> P {
+        let points = self.0.points();
+        let n = points.len() - 1;
+        if order != 1 || !(1..16).contains(&n) {
+            return rational_derivative(|k| self.0.derivative(u, k), order);
+        }
+        // The speed's derivative without allocating: de Casteljau down to the last two
+        // points `b₀, b₁`, so `h = (1 - u) b₀ + u b₁` and `h' = n (b₁ - b₀)`.
+        let mut b = [Homogeneous::<P>::ZERO; 16];
+        b[..=n].copy_from_slice(points);
+        let v = P::Scalar::ONE - u;
+        for r in 1..n {
+            for i in 0..=n - r {
+                b[i] = b[i] * v + b[i + 1] * u;
+            }
+        }
+        let h = b[0] * v + b[1] * u;
+        let h1 = (b[1] - b[0]) * P::Scalar::from_usize(n);
+        (h1.wp - h.wp * (h1.w / h.w)) / h.w
     }
 }
 

@@ -532,10 +532,12 @@ fn factored_within<P: Vector, H: Control<P>>(part: &[H], a: P, z: P, tol: P::Sca
     }
     let least = part.iter().fold(part[0].weight(), |m, h| m.min(h.weight()));
     let inv_l2 = l2.recip();
-    // The test for point i, squared and times |c|²: wᵢ² |(bᵢ - a)⊥|² |c|² n²(n - 1)² <=
-    // (4 i (n - i))² room² (min w)² |c|².
+    // The test for point i, squared and times |c|²: (wᵢ / min w)² |(bᵢ - a)⊥|² |c|²
+    // n²(n - 1)² <= (4 i (n - i))² room² |c|². (In ratios of the weights: their squares
+    // underflow for weights near 10⁻²⁰⁰, and both sides of the test with them.)
     let nn = P::Scalar::from_f64((n * (n - 1)) as f64);
-    let room2 = room * room * l2 * least * least;
+    let room2 = room * room * l2;
+    let inv_least = least.recip();
     for (i, &h) in part.iter().enumerate().take(n).skip(1) {
         let v = h.point() - a;
         let along = v.dot(c);
@@ -548,7 +550,10 @@ fn factored_within<P: Vector, H: Control<P>>(part: &[H], a: P, z: P, tol: P::Sca
         } else {
             (v - c * (along * inv_l2)).length_squared() * l2
         };
-        let (w, weight) = (P::Scalar::from_f64((4 * i * (n - i)) as f64), h.weight());
+        let (w, weight) = (
+            P::Scalar::from_f64((4 * i * (n - i)) as f64),
+            h.weight() * inv_least,
+        );
         if !(across2 * weight * weight * nn * nn <= w * w * room2) {
             return false;
         }
