@@ -333,6 +333,33 @@ test("Ctrl+Z undoes edits one by one, and refused edits leave nothing to undo", 
   assert.deepEqual((await state()).points, s0.points, "the drag undone");
 });
 
+test("each keyboard step of the weight slider is one edit to undo, a drag one in all", async () => {
+  await page.selectOption("#kind", "2");
+  const [x, y] = await page.evaluate((q) => window.inbetween.curveToPage(...q), (await state()).points[4]);
+  await page.mouse.click(x, y);
+  assert.match(await page.textContent("#weight-label"), /point 4/);
+  const w0 = (await state()).weights[4];
+  await page.focus("#weight");
+  await page.keyboard.press("ArrowRight");
+  const w1 = (await state()).weights[4];
+  await page.keyboard.press("ArrowRight");
+  const w2 = (await state()).weights[4];
+  assert.ok(w0 < w1 && w1 < w2, `${w0} < ${w1} < ${w2}`);
+  await page.keyboard.press("Control+z");
+  assert.equal((await state()).weights[4], w1, "one key step undone");
+  // A drag across the slider, then one undo: back to before the drag.
+  const box = await page.locator("#weight").boundingBox();
+  await page.mouse.move(box.x + box.width * 0.5, box.y + box.height / 2);
+  await page.mouse.down();
+  await page.mouse.move(box.x + box.width * 0.8, box.y + box.height / 2, { steps: 6 });
+  await page.mouse.up();
+  assert.ok((await state()).weights[4] > 2, `dragged to ${(await state()).weights[4]}`);
+  await page.keyboard.press("Control+z");
+  assert.equal((await state()).weights[4], w1, "the drag undone at once");
+  await page.keyboard.press("Control+z");
+  assert.equal((await state()).weights[4], w0, "the first key step undone");
+});
+
 test("nothing went to the console as an error", () => {
   assert.deepEqual(problems, []);
 });

@@ -411,11 +411,25 @@
     ui.load.addEventListener("click", () => undoable(loadJson));
     ui.mode.addEventListener("change", () => undoable(() => ib.setMode(Number(ui.mode.value))));
     ui.kind.addEventListener("change", () => undoable(() => ib.setKind(Number(ui.kind.value))));
-    // A weight drag is one edit: remembered as it starts, forgotten if it changed nothing.
-    ui.weight.addEventListener("pointerdown", () => ib.checkpoint());
+    // A weight drag is one edit: remembered as it starts, forgotten if it changed
+    // nothing. Without a pointer (the arrow, Page and Home/End keys) each step is one.
+    let weightDrag = null;
+    ui.weight.addEventListener("pointerdown", () => {
+      ib.checkpoint();
+      weightDrag = { changed: false };
+    });
+    const endWeightDrag = () => {
+      if (weightDrag && !weightDrag.changed) ib.forget();
+      weightDrag = null;
+    };
+    window.addEventListener("pointerup", endWeightDrag);
+    window.addEventListener("pointercancel", endWeightDrag);
     ui.weight.addEventListener("input", () => {
       const selected = Math.min(state.selected, ib.points().length - 1);
+      if (!weightDrag) ib.checkpoint();
       const failed = ib.setWeight(selected, Math.pow(10, Number(ui.weight.value)));
+      if (weightDrag) weightDrag.changed ||= !failed;
+      else if (failed) ib.forget();
       state.typed &&= !!failed;
       report(failed);
       render();
