@@ -1181,4 +1181,21 @@ fn nurbs_of_any_weight_scale_flatten_within_the_tolerance() {
             "heavy {heavy:e}: deviation {d}"
         );
     }
+    // An end weight far below the rest: the curve leaves its end within about that
+    // fraction of `t`, a spike of density one cell end sampled (10⁷ segments for 1e-20,
+    // where 1 takes a few dozen).
+    for light in [1e-5, 1e-20, 1e-21, 1e-300] {
+        for end in [0, 3] {
+            let mut w = vec![1.0; 4];
+            w[end] = light;
+            let n = Nurbs::new(2, p.clone(), w, knots.clone()).unwrap();
+            let out = draw::flatten(&n, 0.1);
+            let d = draw::deviation(&n, &out).distance;
+            let count = out.points.len() - 1;
+            assert!(
+                d <= 0.1 && count <= 2 * base,
+                "light {light:e} at {end}: {count} segments, deviation {d}"
+            );
+        }
+    }
 }

@@ -326,8 +326,8 @@ impl Density {
         let cells = (wang.ceil() as usize).clamp(MIN_CELLS, CELLS);
         let width = 1.0 / cells as f64;
         let mut rho = [0.0; CELLS + 1];
-        for (k, r) in rho.iter_mut().enumerate().take(cells + 1) {
-            let t = s(k as f64 * width);
+        let density_at = |t: f64| {
+            let t = s(t);
             // The polynomial and its first two derivatives by Horner on the power form
             // Σ cⱼ tʲ, then the curve's.
             let (mut h, mut h1, mut h2) = (H::ZERO, H::ZERO, H::ZERO);
@@ -349,7 +349,21 @@ impl Density {
             } else {
                 a2
             };
-            *r = (across2.max(P::Scalar::ZERO).sqrt().sqrt() * inv).to_f64();
+            (across2.max(P::Scalar::ZERO).sqrt().sqrt() * inv).to_f64()
+        };
+        for (k, r) in rho.iter_mut().enumerate().take(cells + 1) {
+            *r = density_at(k as f64 * width);
+        }
+        // A rational curve whose end weight is far below the others (10⁻²⁰ next to 1)
+        // runs from its end within that fraction of `t`, where its density in `t` is a
+        // spike that a cell's end samples but its integral does not hold (10⁷ pieces for
+        // a curve of 36): where an end's density is far above its cell's middle, the end
+        // takes the value that makes the cell's integral the middle's.
+        for (end, other) in [(0, 1), (cells, cells - 1)] {
+            let middle = density_at((end + other) as f64 * 0.5 * width);
+            if rho[end] > 16.0 * middle.max(rho[other]) {
+                rho[end] = (2.0 * middle - rho[other]).max(0.0);
+            }
         }
         let mut cumulative = [0.0; CELLS + 1];
         for k in 0..cells {
