@@ -4089,7 +4089,7 @@ impl<P: Vector> Flatten for Nurbs<P> {
                     out.points.push(points[points.len() - 1].project());
                     out.params.push(end);
                 }
-                points => high_degree::flatten_high_degree(points, tol, start, end - start, out),
+                points => high_degree::flatten_rational(points, tol, (start, end), out),
             }
         }
     }

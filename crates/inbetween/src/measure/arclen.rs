@@ -161,22 +161,34 @@ pub fn adaptive_speed_integral<C: Differentiable + ?Sized>(
     t1: ScalarOf<C>,
     accuracy: ScalarOf<C>,
 ) -> ScalarOf<C> {
-    speed_integral_from(curve, t0, t1, accuracy, false)
+    speed_integral_from(curve, t0, t1, accuracy, Start::Halves)
 }
 
-/// [`adaptive_speed_integral`], starting from one piece where `whole` (for ranges known
-/// to hold no closed loop, whose chord would be zero: the halves of a NURBS's spans)
-/// rather than two.
+/// How [`speed_integral_from`] first divides its range.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+pub(crate) enum Start {
+    /// Two halves.
+    Halves,
+    /// One piece (a range known to hold no closed loop, whose chord would be zero: the
+    /// halves of a NURBS's spans).
+    Whole,
+    /// Pieces halving towards the start, this many times (at most 60): for a speed that
+    /// may be a spike at the start narrower than any node of the whole range sees (a
+    /// NURBS span with weights far apart).
+    Graded(u32),
+}
+
+/// [`adaptive_speed_integral`], its range first divided as `start` says.
 pub(crate) fn speed_integral_from<C: Differentiable + ?Sized>(
     curve: &C,
     t0: ScalarOf<C>,
     t1: ScalarOf<C>,
     accuracy: ScalarOf<C>,
-    whole: bool,
+    start: Start,
 ) -> ScalarOf<C> {
     type S<C> = ScalarOf<C>;
     if t1 < t0 {
-        return -speed_integral_from(curve, t1, t0, accuracy, whole);
+        return -speed_integral_from(curve, t1, t0, accuracy, start);
     }
     if !(t1 > t0) {
         return S::<C>::ZERO;
@@ -211,13 +223,29 @@ pub(crate) fn speed_integral_from<C: Differentiable + ?Sized>(
     let tol = accuracy.abs().to_f64().max(S::<C>::epsilon().to_f64() * 16.0);
     let (p0, p1) = (curve.eval(t0), curve.eval(t1));
     let mut heap = std::collections::BinaryHeap::with_capacity(64);
-    if whole {
-        heap.push(piece(t0, t1, p0, p1));
-    } else {
-        let mid = (t0 + t1) * S::<C>::from_f64(0.5);
-        let pm = curve.eval(mid);
-        heap.push(piece(t0, mid, p0, pm));
-        heap.push(piece(mid, t1, pm, p1));
+    match start {
+        Start::Whole => heap.push(piece(t0, t1, p0, p1)),
+        Start::Halves => {
+            let mid = (t0 + t1) * S::<C>::from_f64(0.5);
+            let pm = curve.eval(mid);
+            heap.push(piece(t0, mid, p0, pm));
+            heap.push(piece(mid, t1, pm, p1));
+        }
+        Start::Graded(levels) => {
+            let (mut b, mut pb) = (t1, p1);
+            let mut width = t1 - t0;
+            for _ in 0..levels.min(60) {
+                width *= S::<C>::from_f64(0.5);
+                let a = t0 + width;
+                if !(a > t0 && a < b) {
+                    break;
+                }
+                let pa = curve.eval(a);
+                heap.push(piece(a, b, pa, pb));
+                (b, pb) = (a, pa);
+            }
+            heap.push(piece(t0, b, p0, pb));
+        }
     }
     let mut error: f64 = heap.iter().map(|p| p.error).sum();
     while heap.len() < MAX_LENGTH_PIECES {

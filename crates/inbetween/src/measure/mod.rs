@@ -13,7 +13,7 @@ pub use arclen::{
     ArcLength, ArcLengthParam, MAX_POLYNOMIAL_DEGREE, adaptive_speed_integral, integrate,
     polynomial_speed_integral,
 };
-pub(crate) use arclen::{plane_cubic_speed_integral, speed_integral_from};
+pub(crate) use arclen::{Start, plane_cubic_speed_integral, speed_integral_from};
 pub use hull::{ConvexHull2, ConvexHull3};
 pub use nearest::{Nearest, NearestPoint, nearest_sampled};
 

@@ -465,7 +465,7 @@ impl<P: Vector> Differentiable for Nurbs<P> {
     /// span's end, and its length there cannot be resolved to `10⁻⁹` in a parameter
     /// near 1.
     fn speed_integral(&self, t0: P::Scalar, t1: P::Scalar, accuracy: P::Scalar) -> P::Scalar {
-        use crate::measure::speed_integral_from;
+        use crate::measure::{Start, speed_integral_from};
         let zero = P::Scalar::ZERO;
         if t1 < t0 {
             return -self.speed_integral(t1, t0, accuracy);
@@ -487,17 +487,30 @@ impl<P: Vector> Differentiable for Nurbs<P> {
             if !(hi > lo) {
                 continue;
             }
+            // Weights far apart (a ratio `r` over 16) may run a leg within about `1/r` of an
+            // end, where the nodes of a half's one piece would not see it (weights of 10⁻⁹
+            // and 10⁻⁵ in a span lost 7·10⁻⁵ of its length): each half's first pieces then
+            // halve towards its end, down to `2⁻⁸/r` of it.
+            let weights = segment.points().iter().map(|h| h.w.to_f64());
+            let (heaviest, lightest) =
+                weights.fold((0.0f64, f64::INFINITY), |(h, l), w| (h.max(w), l.min(w)));
+            let spread = heaviest / lightest;
+            let start = if spread > 16.0 {
+                Start::Graded((spread.log2().ceil() as u32).saturating_add(8))
+            } else {
+                Start::Whole
+            };
             let span = k1 - k0;
             let (u0, u1) = ((lo - k0) / span, (hi - k0) / span);
             if u0 < half {
                 length +=
-                    speed_integral_from(&RationalSegment(segment.clone()), u0, u1.min(half), share, true);
+                    speed_integral_from(&RationalSegment(segment.clone()), u0, u1.min(half), share, start);
             }
             if u1 > half {
                 let mut points = segment.points().to_vec();
                 points.reverse();
                 let reversed = RationalSegment(Bezier::new(points).expect("a segment's points, reversed"));
-                length += speed_integral_from(&reversed, one - u1, one - u0.max(half), share, true);
+                length += speed_integral_from(&reversed, one - u1, one - u0.max(half), share, start);
             }
         }
         length

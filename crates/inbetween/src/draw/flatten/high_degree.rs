@@ -51,9 +51,11 @@ const AIM: f64 = 0.9;
 /// cut instead.
 const PARTS: usize = 64;
 
-/// The most times a failing piece is cut in two (2²⁴ parts of it): pieces of curves
-/// whose arithmetic overflows are never proven and stop there.
-const MAX_CUTS: u32 = 24;
+/// The most times a failing piece is cut in two. A piece also stops being cut where its
+/// parameters have no number between them. (Heavy and light weights side by side, 10⁸
+/// next to 10⁻⁸, make a rational curve run a leg within 10⁻¹⁶ of a parameter: 24 cuts,
+/// the old limit, then emitted pieces 1,000 tolerances off.)
+const MAX_CUTS: u32 = 128;
 
 /// The control points this flattener takes: the points of a polynomial Bezier curve, or
 /// the homogeneous points `(w·P, w)` of a rational one (a NURBS's segments), whose curve
@@ -124,7 +126,61 @@ impl<P: Vector> Control<P> for Homogeneous<P> {
     }
 }
 
-/// Appends the vertices after the start of the Bezier curve (degree two or more; four or
+/// The ratio of a rational segment's largest weight to its smallest above which
+/// [`flatten_rational`] flattens it in two halves, the second reversed.
+const WEIGHT_SPREAD: f64 = 65536.0;
+
+/// Appends the vertices after the start of the rational Bezier segment with homogeneous
+/// control points `points` (degree two or more), its parameter mapped onto `[start,
+/// end]`, within `tol`, by [`flatten_high_degree`].
+///
+/// Weights far apart (a ratio over 2¹⁶) make the curve run most of a leg within a
+/// fraction of the parameter as small as their ratio from an end of the segment. Near
+/// `u = 0` the parameter resolves that; near `u = 1` only to 10⁻¹⁶, where pieces were
+/// cut down to single steps of the parameter (75 million segments for one span at 10⁻⁹)
+/// and still not proven. Such a segment is split at `u = 1/2` and its second half
+/// flattened reversed, from its end, so that both ends sit at a parameter of 0; the
+/// vertices are then emitted in order, their parameters measured back from `end`.
+pub(super) fn flatten_rational<P: Vector>(
+    points: &[Homogeneous<P>],
+    tol: P::Scalar,
+    (start, end): (P::Scalar, P::Scalar),
+    out: &mut Polyline<P>,
+) {
+    let (heaviest, lightest) = points
+        .iter()
+        .fold((points[0].w, points[0].w), |(h, l), p| (h.max(p.w), l.min(p.w)));
+    if !(heaviest.to_f64() > WEIGHT_SPREAD * lightest.to_f64()) {
+        flatten_high_degree(points, tol, start, end - start, out);
+        return;
+    }
+    let half = P::Scalar::from_f64(0.5);
+    let width = (end - start) * half;
+    let mut left = points.to_vec();
+    de_casteljau_left_in_place(&mut left, half);
+    flatten_high_degree(&left, tol, start, width, out);
+    // The second half, from the segment's end to its middle.
+    let mut right = points.to_vec();
+    de_casteljau_in_place(&mut right, half);
+    right.reverse();
+    let mut back = Polyline {
+        points: Vec::new(),
+        params: Vec::new(),
+    };
+    flatten_high_degree(&right, tol, P::Scalar::ZERO, P::Scalar::ONE, &mut back);
+    // Its last vertex is the middle, which the first half ended on.
+    let inner = back.points.len().saturating_sub(1);
+    for i in (0..inner).rev() {
+        out.points.push(back.points[i]);
+        // (Never past the middle nor the end, whatever the rounding.)
+        let t = (end - width * back.params[i]).max(start + width).min(end);
+        out.params.push(t);
+    }
+    out.points.push(points[points.len() - 1].project());
+    out.params.push(end);
+}
+
+/// Appends the vertices after the start of the Bezier curve (degree two or more; four or/// Appends the vertices after the start of the Bezier curve (degree two or more; four or
 /// more for polynomial curves, which take the cubic flattener below that) with control
 /// points `points` within `tol` (positive; raised to `1024 ε` of the scalar type times
 /// the largest coordinate, where the rounding of de Casteljau's points is a small part
@@ -436,6 +492,12 @@ fn cut<P: Vector, H: Control<P>>(
     scratch: &mut Scratch<H>,
 ) {
     let tm = (piece.t0 + piece.t1) * P::Scalar::from_f64(0.5);
+    if !(tm > piece.t0 && tm < piece.t1) {
+        // No parameter between its ends: the piece is as fine as the parameter allows.
+        out.points.push(piece.z);
+        out.params.push(offset + scale * piece.t1);
+        return;
+    }
     let m = eval(points, tm, &mut scratch.eval).point();
     let halves = [
         Piece {
