@@ -188,7 +188,11 @@ fn scaled_weight<S: Scalar>(w: S, exponent: i32, index: usize, largest: f64) -> 
 /// The homogeneous point of control point `index` at its scaled weight `w`, or
 /// `NonFiniteAt` where `w·P` overflows.
 fn weighted<P: Vector>(p: P, w: P::Scalar, index: usize) -> Result<Homogeneous<P>> {
-    let h = Homogeneous::new(p, w);
+    finite(Homogeneous::new(p, w), index)
+}
+
+/// `h`, or `NonFiniteAt` for control point `index` where its `w·P` overflowed.
+fn finite<P: Vector>(h: Homogeneous<P>, index: usize) -> Result<Homogeneous<P>> {
     if !(0..P::DIM).all(|d| h.wp.component(d).is_finite()) {
         return Err(Error::NonFiniteAt {
             name: "weighted control point",
@@ -330,14 +334,13 @@ impl<P: Vector> Nurbs<P> {
                 weighted(p, scaled_weight(w, exponent, i, largest)?, i)?
             } else {
                 let w = scaled_weight(weights[j], exponent, j, largest)?;
-                let wp = h.wp * f1 * f2;
-                if !(0..P::DIM).all(|d| wp.component(d).is_finite()) {
-                    return Err(Error::NonFiniteAt {
-                        name: "weighted control point",
-                        index: j,
-                    });
-                }
-                Homogeneous { wp, w }
+                finite(
+                    Homogeneous {
+                        wp: h.wp * f1 * f2,
+                        w,
+                    },
+                    j,
+                )?
             });
         }
         for (j, h) in control.into_iter().enumerate() {
