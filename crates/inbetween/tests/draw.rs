@@ -5,6 +5,7 @@ mod common;
 
 use glam::{DVec2, DVec3};
 use inbetween::draw::{self, Polyline};
+use inbetween::measure::Nearest;
 use inbetween::prelude::*;
 
 /// Deterministic test curves: random cubics and quadratics in a 1000-unit box plus the
@@ -201,6 +202,79 @@ fn deviation_measures_a_known_distance() {
             );
         }
     }
+}
+
+/// The deviation is two-sided: a polyline point far from the curve counts even where
+/// every curve point lies near the polyline. Checked against brute force: the curve
+/// sampled 40,000 times against every segment, and 100 points a segment against the
+/// cubic's exact global nearest point (the roots of its distance's derivative).
+#[test]
+fn deviation_measures_the_polyline_side_too() {
+    let v = |x: f64, y: f64| DVec2::new(x, y);
+    let line = Line::new(v(0.0, 0.0), v(10.0, 0.0));
+    // A polyline running 2 past the curve's end: every curve point is on it.
+    let over = Polyline {
+        points: vec![v(0.0, 0.0), v(12.0, 0.0)],
+        params: vec![0.0, 1.0],
+    };
+    let d = draw::deviation(&line, &over);
+    assert!(d.from_curve < 1e-12 && (d.distance - 2.0).abs() < 1e-9, "{d:?}");
+    assert!((d.t - 1.0).abs() < 1e-9, "{d:?}");
+    // The flattener's polylines have their vertices on the curve: no side is farther.
+    for (name, c) in curves().into_iter().take(30) {
+        let p = draw::flatten(&c, 0.1);
+        let d = draw::deviation(&c, &p);
+        assert_eq!(d.distance, d.from_curve, "{name}");
+    }
+    // Flattened polylines with their inner vertices moved up to 3 off the curve.
+    let mut next = common::uniform(0x9E37_79B9_7F4A_7C15);
+    let mut farther = 0;
+    for (name, c) in curves().into_iter().take(12) {
+        let mut p = draw::flatten(&c, 0.1);
+        let n = p.points.len();
+        for q in &mut p.points[1..n - 1] {
+            *q += v(next() * 6.0 - 3.0, next() * 6.0 - 3.0);
+        }
+        let d = draw::deviation(&c, &p);
+        let segment = |q: DVec2, a: DVec2, b: DVec2| {
+            let ab = b - a;
+            let s = ((q - a).dot(ab) / ab.length_squared()).clamp(0.0, 1.0);
+            q.distance(a + ab * s)
+        };
+        let from_curve = (0..=40_000)
+            .map(|k| {
+                let q = c.eval(k as f64 / 40_000.0);
+                p.points
+                    .windows(2)
+                    .map(|w| segment(q, w[0], w[1]))
+                    .fold(f64::INFINITY, f64::min)
+            })
+            .fold(0.0, f64::max);
+        let from_polyline = p
+            .points
+            .windows(2)
+            .flat_map(|w| (0..=100).map(move |k| w[0].lerp(w[1], k as f64 / 100.0)))
+            .map(|q| c.nearest(q).distance)
+            .fold(0.0, f64::max);
+        // Brute force misses a maximum between its samples by up to their spacing
+        // (about 0.04 on the curve, 0.1 along a segment; the vertices are samples), from
+        // below; measured, 0.0026 on the curve's side.
+        let brute = from_curve.max(from_polyline);
+        assert!(
+            d.distance >= brute - 1e-9 && d.distance <= brute + 0.01,
+            "{name}: {d:?} against {from_curve} and {from_polyline}"
+        );
+        assert!(
+            d.from_curve >= from_curve - 1e-9 && d.from_curve <= from_curve + 0.01,
+            "{name}: {d:?} against {from_curve}"
+        );
+        if from_polyline > from_curve + 0.05 {
+            farther += 1;
+            assert!(d.distance > d.from_curve, "{name}: {d:?}");
+        }
+    }
+    // The polyline's side decides on most of these curves (11 of the 12).
+    assert!(farther >= 8, "{farther}");
 }
 
 #[test]

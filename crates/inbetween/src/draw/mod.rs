@@ -7,7 +7,8 @@
 //! 4. [`flatten`]: adaptive flattening with a guaranteed maximum deviation.
 //!
 //! Every method returns a [`Polyline`] whose vertices carry their curve parameters, and
-//! [`deviation`] measures how far a curve strays from any polyline.
+//! [`deviation`] measures how far a curve and any polyline stray from each other, both
+//! ways.
 
 mod deviation;
 mod flatten;
@@ -140,7 +141,8 @@ fn collect<P: Vector>(b: &Bezier<P>, pieces: Vec<(P::Scalar, Vec<P>)>) -> Subdiv
 pub struct Stats<S> {
     /// Number of line segments.
     pub segments: usize,
-    /// The measured maximum distance from the curve to the polyline ([`deviation`]).
+    /// The measured maximum distance between the curve and the polyline, both ways
+    /// ([`deviation`]).
     pub max_deviation: S,
 }
 
