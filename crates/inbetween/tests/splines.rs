@@ -5,6 +5,7 @@ mod common;
 use common::polygon;
 use glam::{DVec2, DVec3};
 use inbetween::Error;
+use inbetween::measure::ArcLength;
 use inbetween::prelude::*;
 use inbetween::spline::*;
 use proptest::prelude::*;
@@ -401,6 +402,42 @@ proptest! {
             let fd = (b.eval(t + h) - b.eval(t - h)) / (2.0 * h);
             prop_assert!((b.derivative(t, 1) - fd).length() < 1e-5 * (1.0 + fd.length()));
         }
+        // Every derivative, on the span alone, equals the whole derivative spline's value
+        // (a spline of all the differenced control points).
+        let mut whole = Some(b.clone());
+        for order in 0..=degree + 1 {
+            let expected = whole.as_ref().map_or(DVec2::ZERO, |d| d.eval(t));
+            let ours = b.derivative(t, order);
+            prop_assert!((ours - expected).length() <= 1e-9 * (1.0 + expected.length()),
+                "order {order}: {ours} vs {expected}");
+            whole = whole.and_then(|d| d.derivative_spline());
+        }
+        // Each span's Bezier segment is the curve there; a sub-range's length, from the
+        // segments of the spans it meets, matches the speed of the derivative spline
+        // integrated span by span.
+        for span in degree..n {
+            let (k0, k1) = (b.knots()[span], b.knots()[span + 1]);
+            match b.bezier_segment(span) {
+                Some(segment) => {
+                    let u = 0.3;
+                    let at = k0 + (k1 - k0) * u;
+                    prop_assert!((segment.eval(u) - b.eval(at)).length() < 1e-10);
+                }
+                None => prop_assert!(k0 == k1),
+            }
+        }
+        let velocity = b.derivative_spline().unwrap();
+        let t0 = a + (e - a) * 0.13;
+        let (lo, hi) = (t0.min(t), t0.max(t));
+        let mut expected = 0.0;
+        for span in degree..n {
+            let (k0, k1) = (b.knots()[span].max(lo), b.knots()[span + 1].min(hi));
+            if k1 > k0 {
+                expected += inbetween::measure::integrate(&|x| velocity.eval(x).length(), k0, k1, 1e-12);
+            }
+        }
+        let measured = b.arclen_range(lo, hi, 1e-9);
+        prop_assert!((measured - expected).abs() <= 2e-9, "{measured} vs {expected}");
         // Local control: moving P_j changes nothing outside [t_j, t_{j+p+1}).
         let j = extra.min(n - 1);
         let mut moved = b.clone();

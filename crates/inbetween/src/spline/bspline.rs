@@ -311,48 +311,101 @@ impl<P: Vector> BSpline<P> {
     }
 
     /// The exact Bezier segments of the curve over its domain, as a spline with one
-    /// degree-`p` Bezier per non-empty knot span (by inserting every knot of the domain
-    /// up to multiplicity `p`).
+    /// degree-`p` Bezier per non-empty knot span ([`bezier_segment`](Self::bezier_segment)
+    /// for each, `O(n p³)` in all).
     pub fn to_bezier(&self) -> Spline<Bezier<P>> {
-        let p = self.degree;
-        let mut work = self.clone();
-        let (a, b) = self.domain();
-        let mut distinct: Vec<P::Scalar> = self.knots.iter().copied().filter(|&k| k >= a && k <= b).collect();
-        distinct.dedup();
-        for &u in &distinct {
-            while work.knots.iter().filter(|&&k| k == u).count() < p {
-                work.insert_knot(u)
-                    .expect("inside the domain and below full multiplicity");
-            }
-        }
-        let mut segments = Vec::new();
-        let mut knots = vec![a];
-        for k in p..work.control.len() {
-            if work.knots[k] < work.knots[k + 1] && work.knots[k] >= a && work.knots[k + 1] <= b {
-                segments.push(Bezier::new(work.control[k - p..=k].to_vec()).expect("finite"));
-                knots.push(work.knots[k + 1]);
+        let (p, n) = (self.degree, self.control.len());
+        let mut segments = Vec::with_capacity(n - p);
+        let mut knots = Vec::with_capacity(n - p + 1);
+        knots.push(self.knots[p]);
+        for k in p..n {
+            if let Some(segment) = self.bezier_segment(k) {
+                segments.push(segment);
+                knots.push(self.knots[k + 1]);
             }
         }
         Spline::with_knots(segments, knots).expect("spans are non-empty and increasing")
     }
-}
 
-impl<P: Vector> Curve for BSpline<P> {
-    type Point = P;
-    /// de Boor's algorithm on the span of `t`.
-    fn eval(&self, t: P::Scalar) -> P {
-        let p = self.degree;
-        let k = self.span(t);
-        let mut d: Vec<P> = self.control[k - p..=k].to_vec();
-        for r in 1..=p {
-            for j in (r..=p).rev() {
-                let lo = self.knots[j + k - p];
+    /// The Bezier control points of knot span `k` (`p ≤ k < n`, `tₖ < tₖ₊₁`), the curve
+    /// over `[tₖ, tₖ₊₁]` in its own parameter `u = (t - tₖ)/(tₖ₊₁ - tₖ)`, or `None` for
+    /// an empty span or one outside the domain.
+    ///
+    /// Point `i` is the blossom `C[tₖ^(p-i), tₖ₊₁^i]`: de Boor's algorithm on the span
+    /// with `p - i` of its steps at `tₖ` and `i` at `tₖ₊₁` (every step a convex
+    /// combination). Only the span's `p + 1` control points are read, so a long spline's
+    /// segment costs `O(p³)` whatever its length.
+    /// ```
+    /// use inbetween::{Curve, spline::BSpline};
+    /// let b = BSpline::uniform(3, vec![0.0f64, 1.0, 4.0, 2.0, 5.0, 3.0]).unwrap();
+    /// let k = b.span(0.6 * b.domain().1 + 0.4 * b.domain().0);
+    /// let (t0, t1) = (b.knots()[k], b.knots()[k + 1]);
+    /// let segment = b.bezier_segment(k).unwrap();
+    /// let t = 0.3 * t0 + 0.7 * t1;
+    /// assert!((segment.eval(0.7) - b.eval(t)).abs() < 1e-12);
+    /// ```
+    pub fn bezier_segment(&self, k: usize) -> Option<Bezier<P>> {
+        let (p, n) = (self.degree, self.control.len());
+        if !(p..n).contains(&k) || !(self.knots[k] < self.knots[k + 1]) {
+            return None;
+        }
+        let (t0, t1) = (self.knots[k], self.knots[k + 1]);
+        let points = (0..=p)
+            .map(|i| with_local(p, |d| self.de_boor(k, |r| if r <= p - i { t0 } else { t1 }, d)))
+            .collect();
+        Some(Bezier::new(points).expect("convex combinations of finite control points"))
+    }
+
+    /// de Boor's algorithm on span `k` with step `r` (`1..=p`) at `x(r)`: the blossom
+    /// `C[x(1), …, x(p)]` (the point `C(t)` where every `x(r) = t`), in `d` (`p + 1`
+    /// slots of scratch).
+    fn de_boor(&self, k: usize, x: impl Fn(usize) -> P::Scalar, d: &mut [P]) -> P {
+        d.copy_from_slice(&self.control[k - self.degree..=k]);
+        self.de_boor_steps(k, 0, x, d)
+    }
+
+    /// The steps of de Boor's algorithm on span `k` for the points `d[0..=p - m]` of the
+    /// `m`-th derivative spline (degree `p - m`, knots `tᵢ₊ₘ`): step `r` at `x(r)`,
+    /// `dⱼ ← (1 - α) dⱼ₋₁ + α dⱼ` with `α = (x - tₖ₋ₚ₊ⱼ₊ₘ)/(tₖ₊ⱼ₊₁₋ᵣ - tₖ₋ₚ₊ⱼ₊ₘ)`.
+    fn de_boor_steps(&self, k: usize, m: usize, x: impl Fn(usize) -> P::Scalar, d: &mut [P]) -> P {
+        let (p, q) = (self.degree, self.degree - m);
+        for r in 1..=q {
+            let t = x(r);
+            for j in (r..=q).rev() {
+                let lo = self.knots[j + k - p + m];
                 let hi = self.knots[j + 1 + k - r];
                 let alpha = (t - lo) / (hi - lo);
                 d[j] = d[j - 1] * (P::Scalar::ONE - alpha) + d[j] * alpha;
             }
         }
-        d[p]
+        d[q]
+    }
+}
+
+/// The largest degree whose local arrays live on the stack.
+const STACK_DEGREE: usize = 15;
+
+/// `f` on `p + 1` slots of scratch: on the stack up to [`STACK_DEGREE`], else on the heap.
+/// (Cubics, the common case, take four slots, so that no more than they use is cleared.)
+#[inline]
+fn with_local<P: Vector, R>(p: usize, f: impl FnOnce(&mut [P]) -> R) -> R {
+    if p <= 3 {
+        let mut local = [P::ZERO; 4];
+        f(&mut local[..=p])
+    } else if p <= STACK_DEGREE {
+        let mut local = [P::ZERO; STACK_DEGREE + 1];
+        f(&mut local[..=p])
+    } else {
+        f(&mut vec![P::ZERO; p + 1])
+    }
+}
+
+impl<P: Vector> Curve for BSpline<P> {
+    type Point = P;
+    /// de Boor's algorithm on the span of `t` (`O(p²)`, no allocation up to degree 15).
+    fn eval(&self, t: P::Scalar) -> P {
+        let k = self.span(t);
+        with_local(self.degree, |d| self.de_boor(k, |_| t, d))
     }
     fn domain(&self) -> (P::Scalar, P::Scalar) {
         (self.knots[self.degree], self.knots[self.control.len()])
@@ -360,22 +413,65 @@ impl<P: Vector> Curve for BSpline<P> {
 }
 
 impl<P: Vector> Differentiable for BSpline<P> {
+    /// On the span of `t` alone (`O(p²)`, no allocation up to degree 15): its `p + 1`
+    /// control points differenced `order` times as
+    /// [`derivative_spline`](BSpline::derivative_spline) does, at level `r`
+    /// `Qⱼ = (p - r + 1)(dⱼ₊₁ - dⱼ)/(tₖ₊ⱼ₊₁ - tₖ₋ₚ₊ⱼ₊ᵣ)` (zero over an empty span of
+    /// knots), then de Boor's algorithm of degree `p - order` on the same span.
     fn derivative(&self, t: P::Scalar, order: usize) -> P {
-        let mut s = self.clone();
-        for _ in 0..order {
-            match s.derivative_spline() {
-                Some(d) => s = d,
-                None => return P::ZERO,
-            }
+        let p = self.degree;
+        if order > p {
+            return P::ZERO;
         }
-        s.eval(t)
+        let k = self.span(t);
+        let knots = &self.knots;
+        with_local(p, |d| {
+            d.copy_from_slice(&self.control[k - p..=k]);
+            for r in 1..=order {
+                let q = P::Scalar::from_usize(p - r + 1);
+                for j in 0..=p - r {
+                    let gap = knots[k + j + 1] - knots[k - p + j + r];
+                    d[j] = if gap > P::Scalar::ZERO {
+                        (d[j + 1] - d[j]) * (q / gap)
+                    } else {
+                        P::ZERO
+                    };
+                }
+            }
+            self.de_boor_steps(k, order, |_| t, d)
+        })
     }
     fn max_derivative_order(&self) -> usize {
         self.degree
     }
-    /// Through the exact Bezier segments (each knot span is one polynomial).
+    /// Through the exact Bezier segments of the spans that `[t0, t1]` meets (each knot
+    /// span is one polynomial; only those spans are converted), the accuracy shared in
+    /// proportion to each span's part of the range. The end spans extend beyond the
+    /// domain, as [`eval`](Curve::eval) does.
     fn speed_integral(&self, t0: P::Scalar, t1: P::Scalar, accuracy: P::Scalar) -> P::Scalar {
-        self.to_bezier().speed_integral(t0, t1, accuracy)
+        if t1 < t0 {
+            return -self.speed_integral(t1, t0, accuracy);
+        }
+        let range = t1 - t0;
+        if !(range > P::Scalar::ZERO) {
+            return P::Scalar::ZERO;
+        }
+        let (first, last) = (self.span(t0), self.span(t1));
+        let mut total = P::Scalar::ZERO;
+        for k in first..=last {
+            let (k0, k1) = (self.knots[k], self.knots[k + 1]);
+            let lo = if k == first { t0 } else { k0 };
+            let hi = if k == last { t1 } else { k1 };
+            let Some(segment) = self.bezier_segment(k) else {
+                continue;
+            };
+            if hi > lo {
+                let h = k1 - k0;
+                let share = accuracy * (hi - lo) / range;
+                total += segment.speed_integral((lo - k0) / h, (hi - k0) / h, share);
+            }
+        }
+        total
     }
 }
 

@@ -437,18 +437,33 @@ impl<P: Vector> Curve for Nurbs<P> {
 
 /// Derivative `order` of the rational curve `A/w` from the derivatives `h(k)` of its
 /// homogeneous curve `(A, w)`, by the quotient rule `A⁽ᵏ⁾ = Σᵢ C(k, i) w⁽ⁱ⁾ R⁽ᵏ⁻ⁱ⁾`.
+/// (On the stack up to order 7, the orders animation and drawing ask for.)
 fn rational_derivative<P: Vector>(h: impl Fn(usize) -> Homogeneous<P>, order: usize) -> P {
-    let h: Vec<Homogeneous<P>> = (0..=order).map(h).collect();
+    const STACK: usize = 8;
+    if order < STACK {
+        let (mut hs, mut c) = ([Homogeneous::<P>::ZERO; STACK], [P::ZERO; STACK]);
+        for (k, slot) in hs[..=order].iter_mut().enumerate() {
+            *slot = h(k);
+        }
+        quotient_rule(&hs[..=order], &mut c[..=order])
+    } else {
+        let hs: Vec<Homogeneous<P>> = (0..=order).map(h).collect();
+        quotient_rule(&hs, &mut vec![P::ZERO; order + 1])
+    }
+}
+
+/// The quotient rule over the homogeneous derivatives `h[0..=m]`, with `c` (as many
+/// slots) for the lower derivatives: returns derivative `m`.
+fn quotient_rule<P: Vector>(h: &[Homogeneous<P>], c: &mut [P]) -> P {
     let w = h[0].w;
-    let mut c: Vec<P> = Vec::with_capacity(order + 1);
-    for k in 0..=order {
+    for k in 0..h.len() {
         let mut v = h[k].wp;
         for i in 1..=k {
             v -= c[k - i] * (binomial::<P::Scalar>(k, i) * h[i].w);
         }
-        c.push(v / w);
+        c[k] = v / w;
     }
-    c[order]
+    c[h.len() - 1]
 }
 
 impl<P: Vector> Differentiable for Nurbs<P> {
@@ -478,18 +493,24 @@ impl<P: Vector> Differentiable for Nurbs<P> {
         if !(t1 > t0) {
             return zero;
         }
-        let beziers = self.curve.to_bezier();
-        let (knots, segments) = (beziers.knots(), beziers.segments());
-        let share = accuracy / P::Scalar::from_usize(2 * segments.len());
+        // Only the spans `[t0, t1]` meets are converted (a long NURBS's arc-length view
+        // measures short ranges many times).
+        let (first, last) = (self.curve.span(t0), self.curve.span(t1));
+        let knots = self.curve.knots();
+        let spans = (first..=last).filter(|&k| knots[k] < knots[k + 1]).count();
+        let share = accuracy / P::Scalar::from_usize(2 * spans.max(1));
         let half = P::Scalar::from_f64(0.5);
         let one = P::Scalar::ONE;
         let mut length = zero;
-        for (i, segment) in segments.iter().enumerate() {
-            let (k0, k1) = (knots[i], knots[i + 1]);
+        for k in first..=last {
+            let (k0, k1) = (knots[k], knots[k + 1]);
             let (lo, hi) = (t0.max(k0), t1.min(k1));
             if !(hi > lo) {
                 continue;
             }
+            let Some(segment) = self.curve.bezier_segment(k) else {
+                continue;
+            };
             // Weights far apart (a ratio `r` over 16) may run a leg within about `1/r` of an
             // end, where the nodes of a half's one piece would not see it (weights of 10⁻⁹
             // and 10⁻⁵ in a span lost 7·10⁻⁵ of its length): each half's first pieces then
