@@ -305,15 +305,24 @@ impl<P: Vector> Differentiable for Bezier<P> {
         if order > n {
             return P::ZERO;
         }
-        let mut diff = self.points.clone();
-        let mut factor = P::Scalar::ONE;
-        for k in 0..order {
-            factor *= P::Scalar::from_usize(n - k);
-            for i in 0..n - k {
-                diff[i] = diff[i + 1] - diff[i];
+        let differenced = |diff: &mut [P]| {
+            let mut factor = P::Scalar::ONE;
+            for k in 0..order {
+                factor *= P::Scalar::from_usize(n - k);
+                for i in 0..n - k {
+                    diff[i] = diff[i + 1] - diff[i];
+                }
             }
+            de_casteljau_in_place(&mut diff[..=n - order], u) * factor
+        };
+        // (On the stack up to `STACK_POINTS` points, as `eval_de_casteljau`.)
+        if n < STACK_POINTS {
+            let mut buf = [P::ZERO; STACK_POINTS];
+            buf[..=n].copy_from_slice(&self.points);
+            differenced(&mut buf[..=n])
+        } else {
+            differenced(&mut self.points.clone())
         }
-        de_casteljau_in_place(&mut diff[..=n - order], u) * factor
     }
 
     fn max_derivative_order(&self) -> usize {
