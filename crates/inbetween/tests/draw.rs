@@ -220,6 +220,18 @@ fn deviation_measures_the_polyline_side_too() {
     let d = draw::deviation(&line, &over);
     assert!(d.from_curve < 1e-12 && (d.distance - 2.0).abs() < 1e-9, "{d:?}");
     assert!((d.t - 1.0).abs() < 1e-9, "{d:?}");
+    // Bad polylines: a non-finite point measures NaN; arrays of different lengths are
+    // measured over the shorter.
+    let broken = Polyline {
+        points: vec![v(0.0, 0.0), v(f64::NAN, 1.0), v(10.0, 0.0)],
+        params: vec![0.0, 0.5, 1.0],
+    };
+    assert!(draw::deviation(&line, &broken).distance.is_nan());
+    let uneven = Polyline {
+        points: vec![v(0.0, 0.0), v(10.0, 0.0), v(20.0, 5.0)],
+        params: vec![0.0, 1.0],
+    };
+    assert!(draw::deviation(&line, &uneven).distance < 1e-12);
     // The flattener's polylines have their vertices on the curve: no side is farther.
     for (name, c) in curves().into_iter().take(30) {
         let p = draw::flatten(&c, 0.1);

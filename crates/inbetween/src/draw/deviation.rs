@@ -39,7 +39,7 @@ const INV_PHI: f64 = 0.618_033_988_749_895;
 /// sample, each point measured against the whole of the other.
 ///
 /// The curve is the part the polyline's parameters span, `C(t)` for `t` from the first
-/// to the last of them.
+/// to the last of them. A polyline with a non-finite point or parameter measures NaN.
 ///
 /// * **From the curve:** every polyline piece's parameter range is sampled 64 times.
 ///   Each curve point is first measured against its own segment and the two neighbours
@@ -77,9 +77,18 @@ const INV_PHI: f64 = 0.618_033_988_749_895;
 /// assert!((d.t - 0.5).abs() < 1e-6);
 /// ```
 pub fn deviation<C: Curve>(curve: &C, polyline: &Polyline<C::Point>) -> Deviation<ScalarOf<C>> {
-    let pts = &polyline.points;
-    let params = &polyline.params;
+    // (A polyline whose two arrays differ in length is measured over the shorter.)
+    let common = polyline.points.len().min(polyline.params.len());
+    let (pts, params) = (&polyline.points[..common], &polyline.params[..common]);
     let zero = ScalarOf::<C>::ZERO;
+    if pts.iter().any(|p| !p.is_finite()) || params.iter().any(|t| !t.is_finite()) {
+        let nan = ScalarOf::<C>::nan();
+        return Deviation {
+            distance: nan,
+            t: nan,
+            from_curve: nan,
+        };
+    }
     let t_first = params.first().copied().unwrap_or(zero);
     let mut worst = Deviation {
         distance: zero,
@@ -145,13 +154,7 @@ pub fn deviation<C: Curve>(curve: &C, polyline: &Polyline<C::Point>) -> Deviatio
     }
     // The curve's side against the whole polyline, the largest bounds first.
     let segments = BoxTree::new(pts);
-    let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by(|&a, &b| {
-        upper[b]
-            .1
-            .partial_cmp(&upper[a].1)
-            .unwrap_or(core::cmp::Ordering::Equal)
-    });
+    let order = largest_first(upper.iter().map(|u| u.1));
     let margin = ScalarOf::<C>::from_f64(1.0 + 1e-9);
     for &i in &order {
         // (Pieces of equal bounds, as a circle's equal steps give, differ in their last
@@ -171,11 +174,7 @@ pub fn deviation<C: Curve>(curve: &C, polyline: &Polyline<C::Point>) -> Deviatio
     }
     worst.distance = worst.from_curve;
     // The polyline's side: the segments whose bound exceeds the worst found.
-    order.sort_by(|&a, &b| {
-        bounds[b]
-            .partial_cmp(&bounds[a])
-            .unwrap_or(core::cmp::Ordering::Equal)
-    });
+    let order = largest_first(bounds.iter().copied());
     let mut samples = None;
     for &i in &order {
         // (The bound is sampled too; a part in 10⁹, and 64 ε of the segment's size,
@@ -194,6 +193,16 @@ pub fn deviation<C: Curve>(curve: &C, polyline: &Polyline<C::Point>) -> Deviatio
         }
     }
     worst
+}
+
+/// The indices of `values`, largest first (NaN last, so that the order is total).
+fn largest_first<S: Scalar>(values: impl Iterator<Item = S>) -> Vec<usize> {
+    let mut keyed: Vec<(S, usize)> = values
+        .enumerate()
+        .map(|(i, v)| (if v.is_nan() { S::neg_infinity() } else { v }, i))
+        .collect();
+    keyed.sort_by(|a, b| b.0.partial_cmp(&a.0).unwrap_or(core::cmp::Ordering::Equal));
+    keyed.into_iter().map(|(_, i)| i).collect()
 }
 
 /// The refined maximum of `f` near its best sample `best` at `t0 + h·best_k`: where and
