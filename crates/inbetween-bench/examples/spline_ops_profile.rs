@@ -1,14 +1,14 @@
 //! The per-call cost of a long B-spline's and NURBS's operations (1,000 control points,
 //! degree three, in a 1000-unit box): evaluation and derivatives at 1,000 parameters,
-//! the Bezier segments, arc length, flattening, and an arc-length view with 1,000
-//! lookups. Fastest
+//! the Bezier segments, arc length, the nearest point to 100 points (exact, and sampled),
+//! flattening, and an arc-length view with 1,000 lookups. Fastest
 //! of 20 rounds each, in µs.
 //!
 //! `cargo run --release -p inbetween-bench --example spline_ops_profile`
 use glam::DVec2;
 use inbetween::Differentiable;
 use inbetween::draw::{self, Flatten};
-use inbetween::measure::{ArcLength, ArcLengthParam};
+use inbetween::measure::{ArcLength, ArcLengthParam, Nearest, nearest_sampled};
 use inbetween::spline::{BSpline, Nurbs};
 use std::hint::black_box;
 use std::time::Instant;
@@ -26,7 +26,7 @@ fn fastest(rounds: usize, mut f: impl FnMut() -> f64) -> (f64, f64) {
     (best * 1e6, value)
 }
 
-fn report<C: Differentiable<Point = DVec2> + ArcLength + Flatten + Clone>(
+fn report<C: Differentiable<Point = DVec2> + ArcLength + Flatten + Nearest + Clone>(
     name: &str,
     c: &C,
     bezier: impl Fn(&C) -> usize,
@@ -36,12 +36,33 @@ fn report<C: Differentiable<Point = DVec2> + ArcLength + Flatten + Clone>(
         .map(|i| a + (b - a) * (i as f64 + 0.5) / 1000.0)
         .collect();
     let sum = |f: &dyn Fn(f64) -> DVec2| ts.iter().map(|&t| f(t).x).sum::<f64>();
-    let rows: [(&str, Operation); 7] = [
+    let queries: Vec<DVec2> = (0..100)
+        .map(|i| {
+            DVec2::new(
+                (i * 37 % 100) as f64 * 12.0 - 100.0,
+                (i * 61 % 100) as f64 * 12.0 - 100.0,
+            )
+        })
+        .collect();
+    let rows: [(&str, Operation); 9] = [
         ("eval ×1000", Box::new(|| sum(&|t| c.eval(t)))),
         ("derivative 1 ×1000", Box::new(|| sum(&|t| c.derivative(t, 1)))),
         ("derivative 2 ×1000", Box::new(|| sum(&|t| c.derivative(t, 2)))),
         ("to_bezier", Box::new(|| bezier(c) as f64)),
         ("arclen 1e-6", Box::new(|| c.arclen(1e-6))),
+        (
+            "nearest ×100 (exact)",
+            Box::new(|| queries.iter().map(|&p| c.nearest(p).distance).sum()),
+        ),
+        (
+            "nearest_sampled(·, 4000) ×100",
+            Box::new(|| {
+                queries
+                    .iter()
+                    .map(|&p| nearest_sampled(c, p, 4000).distance)
+                    .sum()
+            }),
+        ),
         (
             "draw::flatten at 0.1",
             Box::new(|| draw::flatten(c, 0.1).segments() as f64),

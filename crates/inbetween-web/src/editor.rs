@@ -5,7 +5,7 @@
 
 use glam::DVec2;
 use inbetween::draw::{self, Flatten, Polyline};
-use inbetween::measure::{ArcLengthParam, Nearest, nearest_sampled};
+use inbetween::measure::{ArcLengthParam, Nearest};
 use inbetween::spline::{
     BSpline, BezierSpline, EndCondition, HandleMode, Homogeneous, Nurbs, Parameterization, Side, Spline,
     catmull_rom,
@@ -524,8 +524,8 @@ impl Editor {
             CurveKind::Nurbs => {
                 let curve = self.rational.curve()?;
                 let near = match &curve {
-                    Drawn::BSpline(c) => nearest_sampled(c, at, 256),
-                    Drawn::Nurbs(c) => nearest_sampled(c, at, 256),
+                    Drawn::BSpline(c) => c.nearest(at),
+                    Drawn::Nurbs(c) => c.nearest(at),
                     Drawn::Spline(_) => unreachable!("a B-spline draws as a B-spline or a NURBS"),
                 };
                 let rational = self.rational.with_knot(near.t)?;

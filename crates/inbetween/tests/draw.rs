@@ -369,6 +369,66 @@ fn nearest_point_is_global() {
     assert!(n.t > 1.0 && n.t < 2.0);
 }
 
+/// B-splines and NURBS find their nearest point exactly, span by span: never farther
+/// than 40,000 samples of the curve find, at its own parameter, and equal to the sampled
+/// search's refined answer; a circle's centre is its radius from every point of it.
+#[test]
+fn bspline_and_nurbs_nearest_points_are_global() {
+    use inbetween::measure::{Nearest, NearestPoint, nearest_sampled};
+    use inbetween::spline::{BSpline, Nurbs};
+    let mut next = common::uniform(0x5EED_0FB5_917E_5000);
+    fn check<C: Curve<Point = DVec2> + Nearest + inbetween::Differentiable>(name: &str, c: &C, p: DVec2) {
+        let n: NearestPoint<DVec2> = c.nearest(p);
+        let (a, b) = c.domain();
+        let dense = (0..=40_000)
+            .map(|i| c.eval(a + (b - a) * i as f64 / 40_000.0).distance(p))
+            .fold(f64::INFINITY, f64::min);
+        assert!(
+            n.distance <= dense + 1e-9,
+            "{name} at {p}: {} vs dense {dense}",
+            n.distance
+        );
+        assert!((c.eval(n.t) - n.point).length() < 1e-9 && (n.point.distance(p) - n.distance).abs() < 1e-9);
+        let s = nearest_sampled(c, p, 4_000);
+        assert!(
+            n.distance <= s.distance + 1e-9 && s.distance - n.distance < 1e-6 * (1.0 + n.distance),
+            "{name} at {p}: sampled {} vs exact {}",
+            s.distance,
+            n.distance
+        );
+    }
+    for round in 0..12 {
+        let degree = 2 + round % 3;
+        let count = 8 + 3 * round;
+        let points: Vec<DVec2> = (0..count)
+            .map(|_| DVec2::new(next() * 1000.0, next() * 1000.0))
+            .collect();
+        let mut knots = vec![0.0; degree + 1];
+        let mut t = 0.0;
+        for _ in 0..count - degree - 1 {
+            t += 0.2 + next();
+            knots.push(t);
+        }
+        knots.extend(std::iter::repeat_n(t + 0.2 + next(), degree + 1));
+        let b = BSpline::new(degree, points.clone(), knots.clone()).unwrap();
+        let weights: Vec<f64> = (0..count).map(|_| 0.2 + 4.8 * next()).collect();
+        let n = Nurbs::new(degree, points, weights, knots).unwrap();
+        for _ in 0..6 {
+            let p = DVec2::new(next() * 1400.0 - 200.0, next() * 1400.0 - 200.0);
+            check(&format!("B-spline {round}"), &b, p);
+            check(&format!("NURBS {round}"), &n, p);
+        }
+    }
+    let circle = Nurbs::circle(DVec2::new(3.0, -2.0), 5.0).unwrap();
+    let n = circle.nearest(DVec2::new(3.0, -2.0));
+    assert!((n.distance - 5.0).abs() < 1e-12, "{n:?}");
+    let n = circle.nearest(DVec2::new(3.0, 10.0));
+    assert!(
+        (n.distance - 7.0).abs() < 1e-12 && (n.point - DVec2::new(3.0, 3.0)).length() < 1e-9,
+        "{n:?}"
+    );
+}
+
 #[test]
 fn inflections_of_plane_cubics() {
     let s = CubicBez::new(

@@ -4,7 +4,7 @@ use crate::basis::power;
 use crate::curve::{Curve, Differentiable, ScalarOf};
 use crate::curves::{Bezier, CubicBez, CubicHermite, CubicPoly, Line, Polynomial, QuadBez};
 use crate::measure::roots::roots_in;
-use crate::spline::Spline;
+use crate::spline::{BSpline, Nurbs, Spline};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
 use crate::vector::{Scalar, Vector};
@@ -99,6 +99,138 @@ impl<C: Nearest> Nearest for Spline<C> {
             }
         }
         best.expect("a spline has a segment")
+    }
+}
+
+/// The distance from `p` to the box around `points` (zero inside): a lower bound of its
+/// distance to any curve in their convex hull.
+fn box_distance<P: Vector>(points: impl Iterator<Item = P>, p: P) -> P::Scalar {
+    let mut clamped = p;
+    let mut points = points.peekable();
+    let Some(&first) = points.peek() else {
+        return P::Scalar::infinity();
+    };
+    let (mut lo, mut hi) = (first, first);
+    for q in points {
+        for axis in 0..P::DIM {
+            let c = q.component(axis);
+            lo = lo.with_component(axis, lo.component(axis).min(c));
+            hi = hi.with_component(axis, hi.component(axis).max(c));
+        }
+    }
+    for axis in 0..P::DIM {
+        let c = p.component(axis).max(lo.component(axis)).min(hi.component(axis));
+        clamped = clamped.with_component(axis, c);
+    }
+    p.distance(clamped)
+}
+
+/// The spans of a B-spline of degree `p` with `n` control points, nearest box first:
+/// `(box distance, span)` for every non-empty span, the box around the span's `p + 1`
+/// points `point(i)`.
+fn spans_by_box<S: Scalar, P: Vector<Scalar = S>>(
+    knots: &[S],
+    degree: usize,
+    n: usize,
+    point: impl Fn(usize) -> P,
+    p: P,
+) -> Vec<(S, usize)> {
+    let mut spans: Vec<(S, usize)> = (degree..n)
+        .filter(|&k| knots[k] < knots[k + 1])
+        .map(|k| (box_distance((k - degree..=k).map(&point), p), k))
+        .collect();
+    // (NaN boxes last: the order must be total.)
+    let key = |d: S| if d.is_nan() { S::infinity() } else { d };
+    spans.sort_by(|a, b| {
+        key(a.0)
+            .partial_cmp(&key(b.0))
+            .unwrap_or(core::cmp::Ordering::Equal)
+    });
+    spans
+}
+
+impl<P: Vector> Nearest for BSpline<P> {
+    /// Exact, span by span: each span's Bezier segment in power form, the real roots of
+    /// its squared distance's derivative with the ends as the candidates. A span lies in
+    /// the convex hull of its `p + 1` control points, so spans whose box is farther than
+    /// the nearest point found are skipped (nearest box first).
+    fn nearest(&self, p: P) -> NearestPoint<P> {
+        let (control, knots) = (self.control(), self.knots());
+        let mut best: Option<NearestPoint<P>> = None;
+        for (bound, k) in spans_by_box(knots, self.degree(), control.len(), |i| control[i], p) {
+            if best.is_some_and(|b| !(bound < b.distance)) {
+                break;
+            }
+            let Some(segment) = self.bezier_segment(k) else {
+                continue;
+            };
+            let mut n = segment.nearest(p);
+            n.t = knots[k] + (knots[k + 1] - knots[k]) * n.t;
+            if best.is_none_or(|b| n.distance < b.distance) {
+                best = Some(n);
+            }
+        }
+        best.expect("a B-spline has a non-empty span")
+    }
+}
+
+impl<P: Vector> Nearest for Nurbs<P> {
+    /// Exact, span by span. On a span's rational Bezier segment `C = A/w`, with
+    /// `B = A - p·w`, the squared distance's derivative vanishes where
+    /// `w (B · B') - w' (B · B) = 0`, a polynomial of degree `3n - 1` (the derivative is
+    /// `2 B·(B'w - Bw')/w³`); its real roots in `[0, 1]` with the ends are the
+    /// candidates. A span lies in the convex hull of its control points (the weights are
+    /// positive), so spans whose box is farther than the nearest found are skipped.
+    fn nearest(&self, p: P) -> NearestPoint<P> {
+        let curve = self.homogeneous();
+        let (control, knots) = (curve.control(), curve.knots());
+        let point = |i: usize| control[i].project();
+        let mut best: Option<NearestPoint<P>> = None;
+        let zero = P::Scalar::ZERO;
+        for (bound, k) in spans_by_box(knots, curve.degree(), control.len(), point, p) {
+            if best.is_some_and(|b| !(bound < b.distance)) {
+                break;
+            }
+            let Some(segment) = curve.bezier_segment(k) else {
+                continue;
+            };
+            let power = power::bezier_to_power(segment.points());
+            // B = A - p w, and w, as power series in the span's own parameter.
+            let b: Vec<P> = power.iter().map(|h| h.wp - p * h.w).collect();
+            let w: Vec<P::Scalar> = power.iter().map(|h| h.w).collect();
+            let db = power::derivative_coeffs(&b);
+            let dw: Vec<P::Scalar> = (1..w.len()).map(|k| w[k] * P::Scalar::from_usize(k)).collect();
+            let mut f = vec![zero; 3 * b.len()];
+            for (i, bi) in b.iter().enumerate() {
+                for (j, dbj) in db.iter().enumerate() {
+                    let bdb = bi.dot(*dbj);
+                    for (l, wl) in w.iter().enumerate() {
+                        f[i + j + l] += bdb * *wl;
+                    }
+                }
+                for (j, bj) in b.iter().enumerate() {
+                    let bb = bi.dot(*bj);
+                    for (l, dwl) in dw.iter().enumerate() {
+                        f[i + j + l] -= bb * *dwl;
+                    }
+                }
+            }
+            let (k0, k1) = (knots[k], knots[k + 1]);
+            let one = P::Scalar::ONE;
+            for u in roots_in(&f, zero, one).into_iter().chain([zero, one]) {
+                let t = k0 + (k1 - k0) * u;
+                let q = self.eval(t);
+                let d = q.distance(p);
+                if best.is_none_or(|b| d < b.distance) {
+                    best = Some(NearestPoint {
+                        t,
+                        point: q,
+                        distance: d,
+                    });
+                }
+            }
+        }
+        best.expect("a NURBS has a non-empty span")
     }
 }
 
