@@ -111,6 +111,14 @@ pub trait Differentiable: Curve {
         None
     }
 
+    /// How many smooth pieces the curve is made of over its domain: a spline's segments,
+    /// a B-spline's or NURBS's non-empty knot spans; 1 (the default) for one piece. An
+    /// [`ArcLengthParam`](crate::measure::ArcLengthParam) takes a table entry per piece
+    /// at least, so that a lookup measures about one piece however long the curve.
+    fn smooth_pieces(&self) -> usize {
+        1
+    }
+
     /// The arc length between two parameters, `∫ |Q'(t)| dt` from `t0` to `t1`
     /// (negative when `t1 < t0`), within `accuracy`: by
     /// [`polynomial_speed_integral`](crate::measure::polynomial_speed_integral) when
@@ -245,6 +253,9 @@ impl<C: Differentiable + ?Sized> Differentiable for &C {
     }
     fn polynomial_degree(&self) -> Option<usize> {
         (**self).polynomial_degree()
+    }
+    fn smooth_pieces(&self) -> usize {
+        (**self).smooth_pieces()
     }
     fn speed_integral(
         &self,

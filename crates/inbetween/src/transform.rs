@@ -121,6 +121,9 @@ impl<C: Differentiable, A: AffineMap<C::Point>> Differentiable for Transformed<C
     fn polynomial_degree(&self) -> Option<usize> {
         self.curve.polynomial_degree()
     }
+    fn smooth_pieces(&self) -> usize {
+        self.curve.smooth_pieces()
+    }
 }
 
 /// Maps a list of control points.

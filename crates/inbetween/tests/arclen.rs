@@ -119,6 +119,50 @@ fn arc_length_parameterisation_has_unit_speed() {
     assert!((r.tangent_at(0.0).unwrap() - DVec3::new(0.0, 3.0, 1.0).normalize()).length() < 1e-12);
 }
 
+/// A long path (a 300-point B-spline over non-uniform knots, and the NURBS on it) has a
+/// table entry per span, and its arc-length view still puts equal steps of `s` at equal
+/// lengths: measured between the parameters it returns, each of 60 steps is its share of
+/// the length to 10⁻⁷, and the whole length agrees with the sum of the spans.
+#[test]
+fn long_splines_have_unit_speed_views() {
+    let mut next = common::uniform(0xA11C_E5EE_D5C0_FFEE);
+    let count = 300;
+    let points: Vec<DVec2> = (0..count)
+        .map(|_| DVec2::new(next() * 1000.0, next() * 1000.0))
+        .collect();
+    let mut knots = vec![0.0; 4];
+    let mut t = 0.0;
+    for _ in 0..count - 4 {
+        t += 0.5 + next();
+        knots.push(t);
+    }
+    knots.extend([t + 1.0; 4]);
+    let b = inbetween::spline::BSpline::new(3, points.clone(), knots.clone()).unwrap();
+    assert_eq!(b.smooth_pieces(), count - 3);
+    let weights: Vec<f64> = (0..count).map(|_| 0.5 + 2.0 * next()).collect();
+    let n = inbetween::spline::Nurbs::new(3, points, weights, knots).unwrap();
+    fn check<C: Differentiable<Point = DVec2> + Clone>(name: &str, c: &C) {
+        let view = ArcLengthParam::new(c.clone(), 1e-8);
+        let l = view.length();
+        let (a, b) = c.domain();
+        assert!((l - c.arclen_range(a, b, 1e-9)).abs() < 1e-7, "{name}");
+        let steps = 60;
+        let ts: Vec<f64> = (0..=steps)
+            .map(|i| view.param_at(l * i as f64 / steps as f64))
+            .collect();
+        for w in ts.windows(2) {
+            let d = c.arclen_range(w[0], w[1], 1e-10);
+            assert!(
+                (d - l / steps as f64).abs() < 1e-7,
+                "{name}: {d} vs {}",
+                l / steps as f64
+            );
+        }
+    }
+    check("B-spline", &b);
+    check("NURBS", &n);
+}
+
 #[test]
 fn arclen_of_every_curve_type() {
     let c = Circle::new(DVec2::new(3.0, -1.0), 2.5).unwrap();

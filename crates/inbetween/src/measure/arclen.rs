@@ -992,8 +992,12 @@ pub struct ArcLengthParam<C: Curve> {
 
 impl<C: Differentiable> ArcLengthParam<C> {
     /// The arc-length view of `curve`, with positions accurate to `accuracy` in length.
+    ///
+    /// Its table holds the length at 32 equal steps of the parameter, or one step per
+    /// smooth piece of a longer curve ([`smooth_pieces`](Differentiable::smooth_pieces),
+    /// up to 2¹⁶), so that a lookup measures about one piece.
     pub fn new(curve: C, accuracy: ScalarOf<C>) -> Self {
-        let segments = 32;
+        let segments = curve.smooth_pieces().clamp(32, 1 << 16);
         let (a, b) = curve.domain();
         let n = ScalarOf::<C>::from_usize(segments);
         let table_t: Vec<_> = (0..=segments)

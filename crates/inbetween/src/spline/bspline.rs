@@ -444,6 +444,12 @@ impl<P: Vector> Differentiable for BSpline<P> {
     fn max_derivative_order(&self) -> usize {
         self.degree
     }
+    fn smooth_pieces(&self) -> usize {
+        let k = &self.knots;
+        (self.degree..self.control.len())
+            .filter(|&i| k[i] < k[i + 1])
+            .count()
+    }
     /// Through the exact Bezier segments of the spans that `[t0, t1]` meets (each knot
     /// span is one polynomial; only those spans are converted), the accuracy shared in
     /// proportion to each span's part of the range. The end spans extend beyond the

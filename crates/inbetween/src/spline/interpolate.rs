@@ -123,6 +123,9 @@ impl<P: Vector> Differentiable for Interpolant<P> {
     fn max_derivative_order(&self) -> usize {
         3
     }
+    fn smooth_pieces(&self) -> usize {
+        self.spline.smooth_pieces()
+    }
     /// Segment by segment inside the keys; a periodic interpolant repeats, so its
     /// length outside them is measured by the generic quadrature.
     fn speed_integral(&self, t0: P::Scalar, t1: P::Scalar, accuracy: P::Scalar) -> P::Scalar {

@@ -474,6 +474,9 @@ impl<P: Vector> Differentiable for Nurbs<P> {
     fn max_derivative_order(&self) -> usize {
         self.curve.degree() * 2 + 2
     }
+    fn smooth_pieces(&self) -> usize {
+        self.curve.smooth_pieces()
+    }
 
     /// Span by span, each span's rational Bezier segment in two halves, the second
     /// reversed (by [`adaptive_speed_integral`](crate::measure::adaptive_speed_integral)

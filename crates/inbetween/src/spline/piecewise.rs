@@ -199,6 +199,9 @@ impl<C: Differentiable> Differentiable for Spline<C> {
     fn max_derivative_order(&self) -> usize {
         self.segments[0].max_derivative_order()
     }
+    fn smooth_pieces(&self) -> usize {
+        self.segments.iter().map(Differentiable::smooth_pieces).sum()
+    }
     /// The sum over the segments (each in its own parameter, where it is smooth), the
     /// accuracy shared in proportion to each segment's part of `[t0, t1]`.
     fn speed_integral(&self, t0: ScalarOf<C>, t1: ScalarOf<C>, accuracy: ScalarOf<C>) -> ScalarOf<C> {
