@@ -369,7 +369,8 @@ fn nearest_point_is_global() {
     assert!(n.t > 1.0 && n.t < 2.0);
 }
 
-/// B-splines and NURBS find their nearest point exactly, span by span: never farther
+/// B-splines and NURBS find their nearest point exactly, span by span (a circle in closed
+/// form): never farther
 /// than 40,000 samples of the curve find, at its own parameter, and equal to the sampled
 /// search's refined answer; a circle's centre is its radius from every point of it.
 #[test]
@@ -419,6 +420,14 @@ fn bspline_and_nurbs_nearest_points_are_global() {
             check(&format!("NURBS {round}"), &n, p);
         }
     }
+    // A circle's in closed form.
+    let round = Circle::new(DVec2::new(3.0, -2.0), 5.0).unwrap();
+    for _ in 0..20 {
+        let p = DVec2::new(next() * 30.0 - 12.0, next() * 30.0 - 17.0);
+        check("circle", &round, p);
+        assert!((round.nearest(p).distance - (p.distance(round.center) - 5.0).abs()).abs() < 1e-12);
+    }
+    assert_eq!(round.nearest(round.center).t, 0.0);
     let circle = Nurbs::circle(DVec2::new(3.0, -2.0), 5.0).unwrap();
     let n = circle.nearest(DVec2::new(3.0, -2.0));
     assert!((n.distance - 5.0).abs() < 1e-12, "{n:?}");

@@ -2,12 +2,12 @@
 
 use crate::basis::power;
 use crate::curve::{Curve, Differentiable, ScalarOf};
-use crate::curves::{Bezier, CubicBez, CubicHermite, CubicPoly, Line, Polynomial, QuadBez};
+use crate::curves::{Bezier, Circle, CubicBez, CubicHermite, CubicPoly, Line, Polynomial, QuadBez};
 use crate::measure::roots::roots_in;
 use crate::spline::{BSpline, Nurbs, Spline};
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
-use crate::vector::{Scalar, Vector};
+use crate::vector::{Scalar, Vector, Vector2};
 
 /// The point of a curve nearest to a query point.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -99,6 +99,25 @@ impl<C: Nearest> Nearest for Spline<C> {
             }
         }
         best.expect("a spline has a segment")
+    }
+}
+
+impl<P: Vector2> Nearest for Circle<P> {
+    /// In closed form: the point of the circle on the ray from its centre through `p`,
+    /// at `t = atan2(px - a, py - b)` (in `[0, 2π)`); the centre itself is nearest to
+    /// every point, and takes `t = 0`.
+    fn nearest(&self, p: P) -> NearestPoint<P> {
+        let d = p - self.center;
+        let mut t = d.x().atan2(d.y());
+        if t < P::Scalar::ZERO {
+            t += P::Scalar::TAU();
+        }
+        let point = self.eval(t);
+        NearestPoint {
+            t,
+            point,
+            distance: point.distance(p),
+        }
     }
 }
 
