@@ -55,10 +55,14 @@ const INV_PHI: f64 = 0.618_033_988_749_895;
 ///   curve point it is nearest to; the rest of the segment lies between an end and one
 ///   of those two, where the distance to `C(t0)` (or `C(t1)`), convex along the segment,
 ///   is at most the larger of `e` and `D`. Only segments where that bound exceeds the
-///   worst distance found are measured: 33 points along the segment, each one's distance to the curve
-///   (the nearest of the curve's samples, through a tree of their bounding boxes, then
-///   refined), refined around the worst. For a polyline whose vertices lie on the curve
-///   that is at most the worst piece, and nothing is measured.
+///   worst distance found are measured: 33 points along the segment, each one's
+///   distance to the curve (the nearest of the curve's samples, through a tree of their
+///   bounding boxes, then refined), refined around the worst. Where the vertices lie on
+///   the curve, as every method of this module places them, the bound is the piece's
+///   own distance, so nothing more is measured.
+///
+/// Both searches stop at a part in 10⁹ of the worst distance (and 64 ε of the
+/// coordinates), the measure's resolution.
 ///
 /// ```
 /// use glam::DVec2;
