@@ -310,12 +310,17 @@ fn demo_writes_the_page_and_prints_its_path() {
         "bezier-3d.svg",
         "affine.svg",
         "hermite.svg",
+        "deviation.svg",
     ] {
         assert!(html.contains(f), "{f} missing from the page");
         let svg = std::fs::read_to_string(out.join(f)).unwrap();
         assert!(svg.contains("<svg") && svg.len() > 1500, "{f}");
     }
     assert!(html.contains("<td>2.685</td>"));
+    // The two-sided deviation: a vertex moved 0.5 along the curve's normal is 0.5 from it,
+    // farther than any point of the curve is from the polyline.
+    let deviation = std::fs::read_to_string(out.join("deviation.svg")).unwrap();
+    assert!(deviation.contains("both ways 0.500"), "{deviation}");
 }
 
 #[test]

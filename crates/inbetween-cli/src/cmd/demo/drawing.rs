@@ -70,6 +70,103 @@ pub(super) fn methods_figure() -> Entry {
     )
 }
 
+/// The nearest point of a polyline to `q`: on its nearest segment.
+fn nearest_on_polyline(points: &[DVec2], q: DVec2) -> DVec2 {
+    points
+        .windows(2)
+        .map(|w| {
+            let ab = w[1] - w[0];
+            let s = ((q - w[0]).dot(ab) / ab.length_squared()).clamp(0.0, 1.0);
+            w[0] + ab * s
+        })
+        .min_by(|a, b| a.distance(q).total_cmp(&b.distance(q)))
+        .unwrap_or(q)
+}
+
+/// The distance between a curve and a polyline, both ways: the flattener's polyline
+/// (vertices on the curve), and the same with one vertex moved off it.
+pub(super) fn deviation_figure() -> Entry {
+    let c = demo_curve();
+    let tol = 0.05;
+    let mut fig = Figure::new(W, 252.0);
+    fig.grid = false;
+    let on = draw::flatten(&c, tol);
+    let mut off = on.clone();
+    let k = off.points.len() / 2;
+    let normal = c.derivative(off.params[k], 1).perp().normalize();
+    off.points[k] += normal * 0.5;
+    let mut captions = Vec::new();
+    for (i, poly) in [&on, &off].into_iter().enumerate() {
+        let shift = DVec2::new(5.2 * i as f64, 0.0);
+        let d = draw::deviation(&c, poly);
+        add_bezier_shifted(&mut fig, &c, shift);
+        let pts: Vec<DVec2> = poly.points.iter().map(|&p| p + shift).collect();
+        fig.push(Item::Polyline {
+            points: pts.clone(),
+            stroke: Stroke::solid(palette::CURVE2, 1.5),
+            closed: false,
+        });
+        dots(&mut fig, &pts, palette::CURVE2, 2.2);
+        // Where the measure is taken: the curve point `C(t)` it reports, joined to the
+        // farthest point (its nearest on the polyline where the curve's side decides,
+        // the polyline point it is nearest to where the polyline's does).
+        let on_curve = c.eval(d.t);
+        let other = if d.distance > d.from_curve {
+            poly.points[k]
+        } else {
+            nearest_on_polyline(&poly.points, on_curve)
+        };
+        fig.push(Item::Polyline {
+            points: vec![on_curve + shift, other + shift],
+            stroke: Stroke::solid(palette::TANGENT, 2.0),
+            closed: false,
+        });
+        dots(
+            &mut fig,
+            &[on_curve + shift, other + shift],
+            palette::TANGENT,
+            3.0,
+        );
+        let lines = [
+            if i == 0 {
+                "flattened at 0.05".to_string()
+            } else {
+                "one vertex moved 0.5 off".to_string()
+            },
+            format!("curve to polyline {:.3}", d.from_curve),
+            format!("both ways {:.3}", d.distance),
+        ];
+        for (row, text) in lines.into_iter().enumerate() {
+            fig.push(Item::Text {
+                at: DVec2::new(2.0, -1.0) + shift,
+                offset: DVec2::new(0.0, 14.0 * row as f64),
+                text,
+                size: 11.0,
+                color: palette::TEXT,
+                anchor: Anchor::Middle,
+            });
+        }
+        captions.push(d);
+    }
+    Entry::new(
+        "deviation.svg",
+        "How far a curve and a polyline are apart, both ways",
+        &format!(
+            "draw::deviation measures the largest distance from a point of the curve (blue) to the polyline and from a point of the polyline to the curve, each against the whole of the other, and reports the larger (red: where it is taken). Left: the adaptive flattener at 0.05, every vertex on the curve, both ways {:.3}. Right: the middle vertex moved 0.5 off the curve; every point of the curve stays within {:.3} of the polyline, but the vertex itself is {:.3} from the curve.",
+            captions[0].distance, captions[1].from_curve, captions[1].distance
+        ),
+        fig,
+    )
+}
+
+/// The cubic `c` drawn shifted by `shift`, as an exact cubic.
+fn add_bezier_shifted(fig: &mut Figure, c: &CubicBez<DVec2>, shift: DVec2) {
+    fig.push(Item::Cubic {
+        points: [c.p0 + shift, c.p1 + shift, c.p2 + shift, c.p3 + shift],
+        stroke: Stroke::solid(palette::CURVE, 2.0),
+    });
+}
+
 /// De Casteljau subdivision at depths 1 to 4, with the control polygons at the limit.
 pub(super) fn subdivision_figure() -> Entry {
     let c = demo_curve().to_bezier();

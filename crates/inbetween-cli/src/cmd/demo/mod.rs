@@ -113,6 +113,7 @@ fn entries() -> Vec<Entry> {
         splines::overshoot_figure(),
         drawing::methods_figure(),
         drawing::subdivision_figure(),
+        drawing::deviation_figure(),
         drawing::arclength_figure(),
         drawing::fit_figure(),
         drawing::glyphs_figure(),
