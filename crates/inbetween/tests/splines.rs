@@ -5,7 +5,7 @@ mod common;
 use common::polygon;
 use glam::{DVec2, DVec3};
 use inbetween::Error;
-use inbetween::measure::ArcLength;
+use inbetween::measure::{ArcLength, Nearest};
 use inbetween::prelude::*;
 use inbetween::spline::*;
 use proptest::prelude::*;
@@ -372,7 +372,11 @@ proptest! {
     fn bspline_properties(degree in 1usize..=5, extra in 0usize..6, gaps in prop::collection::vec(0.1f64..2.0, 12),
                           repeat in prop::collection::vec(any::<bool>(), 12), pts in polygon::<DVec2>(12, 12, 10.0), s in 0.0f64..=1.0) {
         let n = degree + 1 + extra;
-        let control = pts[..n].to_vec();
+        let mut control = pts[..n].to_vec();
+        if repeat[11] {
+            // Coincident control points (a zero-length end tangent).
+            control[1] = control[0];
+        }
         let knots = random_knots(degree, n + degree + 1, &gaps, &repeat);
         let b = BSpline::new(degree, control.clone(), knots.clone()).unwrap();
         let (a, e) = b.domain();
@@ -438,6 +442,21 @@ proptest! {
         }
         let measured = b.arclen_range(lo, hi, 1e-9);
         prop_assert!((measured - expected).abs() <= 2e-9, "{measured} vs {expected}");
+        // The nearest point, exact span by span (repeated knots and control points
+        // included), is never farther than dense samples of the B-spline and of the NURBS
+        // on the same points, and lies on the curve at its parameter.
+        let query = control[extra] * 0.5 + DVec2::new(3.0, -7.0) * s;
+        let weights: Vec<f64> = gaps.iter().cycle().take(n).map(|g| 0.2 + 2.0 * g).collect();
+        let rational = Nurbs::new(degree, control.clone(), weights, knots.clone()).unwrap();
+        for (name, near, dense) in [
+            ("B-spline", b.nearest(query), (0..=4000).map(|i| b.eval(a + (e - a) * i as f64 / 4000.0).distance(query)).fold(f64::INFINITY, f64::min)),
+            ("NURBS", rational.nearest(query), (0..=4000).map(|i| rational.eval(a + (e - a) * i as f64 / 4000.0).distance(query)).fold(f64::INFINITY, f64::min)),
+        ] {
+            prop_assert!(near.distance <= dense + 1e-9, "{name}: {} vs {dense}", near.distance);
+            prop_assert!(near.t >= a && near.t <= e);
+            let at = if name == "NURBS" { rational.eval(near.t) } else { b.eval(near.t) };
+            prop_assert!((at - near.point).length() < 1e-9 && (near.point.distance(query) - near.distance).abs() < 1e-9);
+        }
         // Local control: moving P_j changes nothing outside [t_j, t_{j+p+1}).
         let j = extra.min(n - 1);
         let mut moved = b.clone();
