@@ -2,6 +2,7 @@
 
 use crate::curve::{Curve, ScalarOf};
 use crate::curves::CubicBez;
+use crate::measure::Aabb;
 #[allow(unused_imports)]
 use crate::vector::{Float, FloatConst};
 use crate::vector::{Scalar, Vector};
@@ -168,7 +169,7 @@ pub fn deviation<C: Curve>(curve: &C, polyline: &Polyline<C::Point>) -> Deviatio
         }
         let whole = |t: ScalarOf<C>| {
             let q = curve.eval(t);
-            segments.nearest(q, near(i, q).0).0
+            segments.nearest(pts, q, near(i, q).0).0
         };
         let (t, v) = sampled_max(params[i], params[i + 1], whole);
         if v > worst.from_curve {
@@ -243,6 +244,7 @@ fn sampled_max<S: Scalar>(t0: S, t1: S, f: impl Fn(S) -> S) -> (S, S) {
 struct CurveSamples<P: Vector> {
     t: Vec<P::Scalar>,
     points: Vec<P>,
+    tree: BoxTree<P>,
 }
 
 impl<P: Vector> CurveSamples<P> {
@@ -253,15 +255,16 @@ impl<P: Vector> CurveSamples<P> {
             t.extend((0..SAMPLES).map(|k| w[0] + h * P::Scalar::from_usize(k)));
         }
         t.extend(params.last().copied());
-        let points = t.iter().map(|&t| curve.eval(t)).collect();
-        CurveSamples { t, points }
+        let points: Vec<P> = t.iter().map(|&t| curve.eval(t)).collect();
+        let tree = BoxTree::new(&points);
+        CurveSamples { t, points, tree }
     }
 
     /// The distance from `q` to the curve and the parameter of the nearest point: the
     /// samples' polyline nearest to `q`, then the curve refined between the samples
     /// around it.
-    fn nearest<C: Curve<Point = P>>(&self, curve: &C, tree: &BoxTree<P>, q: P) -> (P::Scalar, P::Scalar) {
-        let (_, j) = tree.nearest(q, P::Scalar::infinity());
+    fn nearest<C: Curve<Point = P>>(&self, curve: &C, q: P) -> (P::Scalar, P::Scalar) {
+        let (_, j) = self.tree.nearest(&self.points, q, P::Scalar::infinity());
         let last = self.t.len() - 1;
         let (lo, hi) = (j.saturating_sub(1), (j + 2).min(last));
         let (t, d) = brent_max(self.t[lo], self.t[hi], |t| -curve.eval(t).distance(q));
@@ -280,12 +283,11 @@ impl<P: Vector> CurveSamples<P> {
     /// The largest distance from a point of the segment `ab` to the curve, and the
     /// parameter of the curve point nearest to that point.
     fn farthest_along<C: Curve<Point = P>>(&self, curve: &C, a: P, b: P) -> (P::Scalar, P::Scalar) {
-        let tree = BoxTree::new(&self.points);
         let point = |s: P::Scalar| a + (b - a) * s;
         let h = P::Scalar::ONE / P::Scalar::from_usize(ALONG);
         let (mut best, mut best_j, mut best_t) = (P::Scalar::ZERO, 0, P::Scalar::ZERO);
         for j in 0..=ALONG {
-            let (d, t) = self.nearest(curve, &tree, point(h * P::Scalar::from_usize(j)));
+            let (d, t) = self.nearest(curve, point(h * P::Scalar::from_usize(j)));
             if d > best {
                 (best, best_j, best_t) = (d, j, t);
             }
@@ -293,9 +295,9 @@ impl<P: Vector> CurveSamples<P> {
         let (s, _) = brent_max(
             h * P::Scalar::from_usize(best_j.saturating_sub(1)),
             h * P::Scalar::from_usize((best_j + 1).min(ALONG)),
-            |s| self.nearest(curve, &tree, point(s)).0,
+            |s| self.nearest(curve, point(s)).0,
         );
-        let (d, t) = self.nearest(curve, &tree, point(s));
+        let (d, t) = self.nearest(curve, point(s));
         if d > best { (d, t) } else { (best, best_t) }
     }
 }
@@ -303,129 +305,83 @@ impl<P: Vector> CurveSamples<P> {
 /// Segments of a polyline per leaf of a [`BoxTree`].
 const LEAF: usize = 8;
 
-/// A bounding-box tree over the segments of a polyline, each node a run of consecutive
-/// segments (a polyline that follows a curve keeps such runs compact), for the nearest
-/// segment to a point.
-struct BoxTree<'a, P: Vector> {
-    points: &'a [P],
-    /// Per node: the box's corners, its segments `first..last`, and its children (none
-    /// for a leaf). The root is the last node.
+/// A bounding-box tree over the segments of a polyline (its points passed to each
+/// query), each node a run of consecutive segments (a polyline that follows a curve
+/// keeps such runs compact), for the nearest segment to a point.
+struct BoxTree<P: Vector> {
+    /// The root is the last node.
     nodes: Vec<BoxNode<P>>,
 }
 
+/// A node: its box, its segments `first..last`, and its children (none for a leaf).
 struct BoxNode<P> {
-    min: P,
-    max: P,
+    bounds: Aabb<P>,
     first: usize,
     last: usize,
     children: Option<(usize, usize)>,
 }
 
-impl<'a, P: Vector> BoxTree<'a, P> {
+impl<P: Vector> BoxTree<P> {
     /// The tree of the segments between `points` (at least two).
-    fn new(points: &'a [P]) -> Self {
+    fn new(points: &[P]) -> Self {
         let mut tree = BoxTree {
-            points,
             nodes: Vec::with_capacity(2 * points.len().div_ceil(LEAF)),
         };
-        tree.build(0, points.len() - 1);
+        tree.build(points, 0, points.len() - 1);
         tree
     }
 
-    fn build(&mut self, first: usize, last: usize) -> usize {
-        let node = if last - first <= LEAF {
-            let (mut min, mut max) = (self.points[first], self.points[first]);
-            for &p in &self.points[first + 1..=last] {
-                for axis in 0..P::DIM {
-                    let c = p.component(axis);
-                    min = min.with_component(axis, min.component(axis).min(c));
-                    max = max.with_component(axis, max.component(axis).max(c));
-                }
-            }
-            BoxNode {
-                min,
-                max,
-                first,
-                last,
-                children: None,
-            }
+    fn build(&mut self, points: &[P], first: usize, last: usize) -> usize {
+        let (bounds, children) = if last - first <= LEAF {
+            let bounds = Aabb::from_points(&points[first..=last]).expect("a segment has two points");
+            (bounds, None)
         } else {
             let mid = first + (last - first) / 2;
-            let (l, r) = (self.build(first, mid), self.build(mid, last));
-            let (a, b) = (&self.nodes[l], &self.nodes[r]);
-            let (mut min, mut max) = (a.min, a.max);
-            for axis in 0..P::DIM {
-                min = min.with_component(axis, a.min.component(axis).min(b.min.component(axis)));
-                max = max.with_component(axis, a.max.component(axis).max(b.max.component(axis)));
-            }
-            BoxNode {
-                min,
-                max,
-                first,
-                last,
-                children: Some((l, r)),
-            }
+            let (l, r) = (self.build(points, first, mid), self.build(points, mid, last));
+            (self.nodes[l].bounds.union(self.nodes[r].bounds), Some((l, r)))
         };
-        self.nodes.push(node);
+        self.nodes.push(BoxNode {
+            bounds,
+            first,
+            last,
+            children,
+        });
         self.nodes.len() - 1
     }
 
-    /// The distance from `q` to a node's box (zero inside).
-    fn box_distance(node: &BoxNode<P>, q: P) -> P::Scalar {
-        let mut c = q;
-        for axis in 0..P::DIM {
-            let v = q
-                .component(axis)
-                .max(node.min.component(axis))
-                .min(node.max.component(axis));
-            c = c.with_component(axis, v);
-        }
-        q.distance(c)
-    }
-
-    /// The distance from `q` to the nearest segment, and that segment, where nearer than
-    /// `bound` (otherwise `bound` and segment 0).
-    fn nearest(&self, q: P, bound: P::Scalar) -> (P::Scalar, usize) {
+    /// The distance from `q` to the nearest segment between `points` (those the tree was
+    /// built on), and that segment, where nearer than `bound` (otherwise `bound` and
+    /// segment 0).
+    fn nearest(&self, points: &[P], q: P, bound: P::Scalar) -> (P::Scalar, usize) {
         let mut best = (bound, 0);
-        // (A node's children are pushed after it is popped, so the stack holds at most
-        // one node per level beside the path: 2·log₂ of the node count.)
+        // (Depth first, both children pushed when a node is popped: the stack holds at
+        // most one node per level beside the path, and a tree over `usize` segments has
+        // fewer than 64 levels.)
         let mut stack = [0usize; 128];
         stack[0] = self.nodes.len() - 1;
         let mut top = 1;
         while top > 0 {
             top -= 1;
             let node = &self.nodes[stack[top]];
-            if !(Self::box_distance(node, q) < best.0) {
+            if !(node.bounds.distance(q) < best.0) {
                 continue;
             }
             match node.children {
                 None => {
                     for j in node.first..node.last {
-                        let d = distance_to_segment(q, self.points[j], self.points[j + 1]);
+                        let d = distance_to_segment(q, points[j], points[j + 1]);
                         if d < best.0 {
                             best = (d, j);
                         }
                     }
                 }
-                Some((l, r)) if top + 2 <= stack.len() => {
+                Some((l, r)) => {
                     // The nearer child on top, searched first.
-                    let (dl, dr) = (
-                        Self::box_distance(&self.nodes[l], q),
-                        Self::box_distance(&self.nodes[r], q),
-                    );
+                    let (dl, dr) = (self.nodes[l].bounds.distance(q), self.nodes[r].bounds.distance(q));
                     let (near, far) = if dl <= dr { (l, r) } else { (r, l) };
                     stack[top] = far;
                     stack[top + 1] = near;
                     top += 2;
-                }
-                Some(_) => {
-                    // (Deeper than any tree of `usize` segments; searched by its leaves.)
-                    for j in node.first..node.last {
-                        let d = distance_to_segment(q, self.points[j], self.points[j + 1]);
-                        if d < best.0 {
-                            best = (d, j);
-                        }
-                    }
                 }
             }
         }
@@ -613,39 +569,10 @@ pub(crate) fn chord_deviation<P: Vector>(s: &CubicBez<P>) -> P::Scalar {
                 (three * u * w)
                     * ((w * w * p + P::Scalar::from_f64(2.0) * u * w * q + u * u * r).max(zero)).sqrt()
             };
-            return sample_and_refine(g);
+            return sampled_max(zero, one, g).1;
         }
     }
     // General case: distance to the segment, maximised by dense sampling with refinement
     // (rare: the chord is degenerate or the piece doubles back past its end points).
-    sample_and_refine(|u| distance_to_segment(s.eval(u), a, b))
-}
-
-/// Maximum of a continuous function on `[0, 1]`: 64 samples, then golden-section search
-/// around the best.
-fn sample_and_refine<S: Scalar>(f: impl Fn(S) -> S) -> S {
-    let n = 64;
-    let h = S::ONE / S::from_usize(n);
-    let (mut best, mut at) = (S::ZERO, 0);
-    for k in 0..=n {
-        let v = f(h * S::from_usize(k));
-        if v > best {
-            best = v;
-            at = k;
-        }
-    }
-    let (mut a, mut b) = (
-        h * S::from_usize(at.saturating_sub(1)),
-        h * S::from_usize((at + 1).min(n)),
-    );
-    let g = S::from_f64(0.618_033_988_749_895);
-    for _ in 0..40 {
-        let (c, d) = (b - (b - a) * g, a + (b - a) * g);
-        if f(c) > f(d) {
-            b = d;
-        } else {
-            a = c;
-        }
-    }
-    best.max(f((a + b) * S::from_f64(0.5)))
+    sampled_max(zero, P::Scalar::ONE, |u| distance_to_segment(s.eval(u), a, b)).1
 }

@@ -61,6 +61,19 @@ impl<P: Vector> Aabb<P> {
         (self.min + self.max) * P::Scalar::from_f64(0.5)
     }
 
+    /// The distance from `p` to the box (zero inside): no point in the box is nearer.
+    ///
+    /// ```
+    /// use inbetween::Aabb;
+    /// use glam::DVec2;
+    /// let b = Aabb { min: DVec2::ZERO, max: DVec2::new(2.0, 1.0) };
+    /// assert_eq!(b.distance(DVec2::new(5.0, 5.0)), 5.0);
+    /// assert_eq!(b.distance(DVec2::new(1.0, 0.5)), 0.0);
+    /// ```
+    pub fn distance(&self, p: P) -> P::Scalar {
+        p.distance(p.max_by_component(self.min).min_by_component(self.max))
+    }
+
     /// `true` when `p` lies in the box grown by `tolerance` on every side.
     pub fn contains(&self, p: P, tolerance: P::Scalar) -> bool {
         (0..P::DIM).all(|axis| {

@@ -3,6 +3,7 @@
 use crate::basis::power;
 use crate::curve::{Curve, Differentiable, ScalarOf};
 use crate::curves::{Bezier, Circle, CubicBez, CubicHermite, CubicPoly, Line, Polynomial, QuadBez};
+use crate::measure::Aabb;
 use crate::measure::roots::roots_in;
 use crate::spline::{BSpline, Nurbs, Spline};
 #[allow(unused_imports)]
@@ -121,29 +122,6 @@ impl<P: Vector2> Nearest for Circle<P> {
     }
 }
 
-/// The distance from `p` to the box around `points` (zero inside): a lower bound of its
-/// distance to any curve in their convex hull.
-fn box_distance<P: Vector>(points: impl Iterator<Item = P>, p: P) -> P::Scalar {
-    let mut clamped = p;
-    let mut points = points.peekable();
-    let Some(&first) = points.peek() else {
-        return P::Scalar::infinity();
-    };
-    let (mut lo, mut hi) = (first, first);
-    for q in points {
-        for axis in 0..P::DIM {
-            let c = q.component(axis);
-            lo = lo.with_component(axis, lo.component(axis).min(c));
-            hi = hi.with_component(axis, hi.component(axis).max(c));
-        }
-    }
-    for axis in 0..P::DIM {
-        let c = p.component(axis).max(lo.component(axis)).min(hi.component(axis));
-        clamped = clamped.with_component(axis, c);
-    }
-    p.distance(clamped)
-}
-
 /// The spans of a B-spline of degree `p` with `n` control points, nearest box first:
 /// `(box distance, span)` for every non-empty span, the box around the span's `p + 1`
 /// points `point(i)`.
@@ -156,7 +134,11 @@ fn spans_by_box<S: Scalar, P: Vector<Scalar = S>>(
 ) -> Vec<(S, usize)> {
     let mut spans: Vec<(S, usize)> = (degree..n)
         .filter(|&k| knots[k] < knots[k + 1])
-        .map(|k| (box_distance((k - degree..=k).map(&point), p), k))
+        .map(|k| {
+            let bounds =
+                (k - degree + 1..=k).fold(Aabb::from_point(point(k - degree)), |b, i| b.including(point(i)));
+            (bounds.distance(p), k)
+        })
         .collect();
     // (NaN boxes last: the order must be total.)
     let key = |d: S| if d.is_nan() { S::infinity() } else { d };
